@@ -1,0 +1,134 @@
+# coaster - top-level Makefile. Build products go to $(BUILD)/.
+CC      ?= cc
+CXX     ?= c++
+PREFIX  ?= /usr/local
+DESTDIR ?=
+BUILD   ?= build
+CFLAGS  ?= -O2 -g
+LDFLAGS ?=
+PKG_CONFIG ?= pkg-config
+LIBDIR  ?= $(PREFIX)/lib
+INCDIR  ?= $(PREFIX)/include
+DATADIR ?= $(PREFIX)/share/coaster
+MANDIR  ?= $(PREFIX)/share/man
+BINDIR  ?= $(PREFIX)/bin
+
+VERSION := $(shell sed -n 's/^\#define COASTER_VERSION "\(.*\)"/\1/p' lib/coaster.h)
+WARN    := -std=c99 -pedantic -Wall -Wextra -Werror
+# sqrtf without errno lets it compile to one instruction (and vectorise).
+LIBFLAGS := $(WARN) -fno-math-errno -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib
+
+LIB_SRC := $(wildcard lib/*.c)
+LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
+LIB_A   := $(BUILD)/libcoaster.a
+LIB_SO  := $(BUILD)/libcoaster.so.0
+
+ifneq ($(NO_DEPS),1)
+DEPS_STEP = tools/deps
+else
+DEPS_STEP = true
+endif
+
+.PHONY: all lib run check install uninstall clean deps tests
+all: lib
+
+lib: $(LIB_A) $(LIB_SO)
+
+$(BUILD)/lib/%.o: lib/%.c lib/coaster.h lib/internal.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LIBFLAGS) -c $< -o $@
+
+$(LIB_A): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(LIB_SO): $(LIB_OBJ)
+	$(CC) $(CFLAGS) -shared -Wl,-soname,libcoaster.so.0 $(LDFLAGS) -o $@ $^ -lm
+	ln -sf libcoaster.so.0 $(BUILD)/libcoaster.so
+
+deps:
+	$(DEPS_STEP)
+
+# ---- tests ------------------------------------------------------------------
+CMOCKA_CFLAGS := $(shell $(PKG_CONFIG) --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
+TEST_SRC := $(wildcard tests/test_*.c)
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS)
+
+$(BUILD)/tests/%: tests/%.c tests/helpers.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(TEST_FLAGS) $< -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
+
+tests: $(TEST_BIN)
+
+# The library must not allocate, print, touch files or exit.
+FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf puts fputs fopen fwrite fread exit abort rand srand
+check-noalloc: $(LIB_OBJ)
+	@bad=$$(nm -u $(LIB_OBJ) | awk '{print $$NF}' | sort -u | grep -x -E '$(shell echo $(FORBIDDEN) | tr ' ' '|')' || true); \
+	if [ -n "$$bad" ]; then echo "check-noalloc: libcoaster references forbidden symbols: $$bad"; exit 1; fi; \
+	mut=$$(nm $(LIB_OBJ) | awk '$$2 ~ /^[BbDdCcGgSs]$$/ {print $$3}'); \
+	if [ -n "$$mut" ]; then echo "check-noalloc: libcoaster has mutable globals: $$mut"; exit 1; fi; \
+	exp=$$(nm -D --defined-only $(LIB_SO) | awk '$$2 ~ /^[A-Z]$$/ {print $$3}' | grep -v '^coaster_' || true); \
+	if [ -n "$$exp" ]; then echo "check-noalloc: libcoaster.so exports non-coaster symbols: $$exp"; exit 1; fi; \
+	echo "check-noalloc: no allocation, stdio, exit or mutable globals in libcoaster; exports are coaster_* only"
+
+# The README's example is compiled and run, so it cannot rot.
+$(BUILD)/readme_example.c: README.md
+	@mkdir -p $(@D)
+	awk '/<!-- example:begin -->/{f=1;next} /<!-- example:end -->/{f=0} f && !/^```/' README.md > $@
+
+$(BUILD)/readme_example: $(BUILD)/readme_example.c $(LIB_A)
+	$(CC) $(CFLAGS) $(WARN) -Ilib $< -o $@ $(LIB_A) -lm
+
+check-readme: $(BUILD)/readme_example
+	cd $(CURDIR) && ./$(BUILD)/readme_example
+
+run-tests: $(TEST_BIN)
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
+
+# Everything once more with clang, warnings as errors.
+check-clang:
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/clang CC=clang NO_DEPS=1 lib tests
+
+check: deps
+	$(MAKE) --no-print-directory NO_DEPS=1 all tests
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-readme check-install check-clang
+	@echo "check: all passed"
+
+# ---- install ------------------------------------------------------------------
+coaster.pc.in: ;
+$(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|' $< > $@
+
+install: all $(BUILD)/coaster.pc
+	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(DATADIR)
+	install -m 644 lib/coaster.h $(DESTDIR)$(INCDIR)/coaster.h
+	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/libcoaster.a
+	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/libcoaster.so.0
+	ln -sf libcoaster.so.0 $(DESTDIR)$(LIBDIR)/libcoaster.so
+	install -m 644 $(BUILD)/coaster.pc $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
+	install -m 644 data/track-1.txt data/track-2.txt data/track-3.txt data/teapot.bpt $(DESTDIR)$(DATADIR)/
+
+uninstall:
+	rm -f $(DESTDIR)$(INCDIR)/coaster.h $(DESTDIR)$(LIBDIR)/libcoaster.a $(DESTDIR)$(LIBDIR)/libcoaster.so.0 \
+	      $(DESTDIR)$(LIBDIR)/libcoaster.so $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
+	rm -f $(DESTDIR)$(DATADIR)/track-1.txt $(DESTDIR)$(DATADIR)/track-2.txt $(DESTDIR)$(DATADIR)/track-3.txt \
+	      $(DESTDIR)$(DATADIR)/teapot.bpt
+	-rmdir $(DESTDIR)$(DATADIR) 2>/dev/null
+
+# Install into a scratch tree and build a C and a C++ program against it via pkg-config.
+check-install:
+	@rm -rf $(BUILD)/stage
+	$(MAKE) --no-print-directory NO_DEPS=1 install DESTDIR=$(CURDIR)/$(BUILD)/stage PREFIX=/usr
+	@set -e; st=$(CURDIR)/$(BUILD)/stage; \
+	export PKG_CONFIG_SYSROOT_DIR=$$st PKG_CONFIG_PATH=$$st/usr/lib/pkgconfig; \
+	flags=$$($(PKG_CONFIG) --cflags --libs coaster); \
+	$(CC) $(WARN) tests/install/use.c -o $(BUILD)/stage/use_c $$flags; \
+	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -x c++ tests/install/use.c -o $(BUILD)/stage/use_cxx $$flags; \
+	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_c && LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_cxx; \
+	test -f $$st/usr/share/coaster/track-1.txt; \
+	echo "check-install: C and C++ programs built and ran against the installed tree"
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,54 @@
+/* classic.c - the report's slope-banded stepping (CheckSlope), faithfully. */
+#include <math.h>
+#include "internal.h"
+
+/* The report's bands in its order: (lo, hi) strict, target step, PE (0) or KE (1). */
+static const coaster_band bands[] = {
+    {2.5f, HUGE_VALF, 0.000001f, 0},  {2.3f, 2.5f, 0.0000005f, 0}, {2.0f, 2.3f, 0.0000003f, 0},
+    {1.8f, 2.0f, 0.0000002f, 0},      {1.7f, 1.8f, 0.00000015f, 0}, {1.6f, 1.7f, 0.0000001f, 0},
+    {1.4f, 1.6f, 0.00000009f, 0},     {1.2f, 1.4f, 0.00000001f, 0}, {1.0f, 1.1f, 0.0005f, 1},
+    {0.8f, 1.0f, 0.0006f, 1},         {0.6f, 0.8f, 0.0009f, 1},     {0.4f, 0.6f, 0.0007f, 1},
+    {0.2f, 0.4f, 0.002f, 1},          {-HUGE_VALF, 0.2f, 0.0007f, 1},
+};
+
+const coaster_band *coaster_classic_bands(int *count)
+{
+    if (count) *count = (int)(sizeof bands / sizeof bands[0]);
+    return bands;
+}
+
+float coaster_classic_step(float step, float k, float mass, float gravity, float dt)
+{
+    int i;
+    for (i = 0; i < (int)(sizeof bands / sizeof bands[0]); i++) {
+        if (k > bands[i].lo && k < bands[i].hi) {
+            float gain = (bands[i].kinetic ? 1.0f : 0.5f) * mass * gravity * 0.01f * dt;
+            return step + (bands[i].target - step) * gain; /* lerp(step, target, gain) */
+        }
+    }
+    return step; /* in a gap or on a boundary: the report's if-chain does nothing */
+}
+
+void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
+{
+    const float dt = 1.0f / COASTER_CLASSIC_RATE;
+    int seg = ride->segment, i;
+    float k, run, moved;
+    vec3 d1;
+    /* k of the fixed-step table sample under the car */
+    i = (int)(ride->t * (float)(COASTER_STEPS - 1));
+    coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
+    run = sqrtf(d1.x * d1.x + d1.z * d1.z);
+    k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
+    ride->step = coaster_classic_step(ride->step, k, ride->desc.mass, ride->desc.gravity, dt);
+    ride->u += ride->step;
+    while (ride->u >= (float)tr->count) { ride->u -= (float)tr->count; ride->laps++; }
+    seg = (int)ride->u;
+    if (seg >= tr->count) seg = tr->count - 1;
+    ride->segment = seg;
+    ride->t = ride->u - (float)seg;
+    coaster_track_distance_of(tr, seg, ride->t, &ride->distance);
+    moved = ride->distance - ride->prev_distance;
+    if (moved < 0.0f) moved += tr->length;
+    ride->speed = moved / dt;
+}

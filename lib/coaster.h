@@ -1,0 +1,326 @@
+/*
+ * coaster.h - libcoaster: a car riding a closed track of cubic Bezier curves.
+ *
+ * C99, no heap allocation, no I/O, no hidden global state. The caller owns
+ * every struct; capacities are compile-time macros (override with -D, and
+ * build the library and your program with the same values).
+ *
+ * Conventions: metres, seconds, kilograms, radians; y is up.
+ * Functions that can fail return a coaster_result (COASTER_OK == 0) and, when
+ * given a non-NULL coaster_status, fill it with a one-line message.
+ */
+#ifndef COASTER_H
+#define COASTER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(COASTER_BUILD) && defined(__GNUC__)
+#define COASTER_API __attribute__((visibility("default")))
+#else
+#define COASTER_API
+#endif
+
+#define COASTER_VERSION "0.1.0"
+
+/* ---- capacities (stb-style: override with -D) ---------------------------- */
+#ifndef COASTER_MAX_SEGMENTS
+#define COASTER_MAX_SEGMENTS 32   /* cubic segments in one track */
+#endif
+#ifndef COASTER_STEPS
+#define COASTER_STEPS 1000        /* fixed samples per segment, as in the report */
+#endif
+#ifndef COASTER_FRAME_KEYS
+#define COASTER_FRAME_KEYS 64     /* rotation-minimizing frame keys per segment */
+#endif
+#ifndef COASTER_MAX_LINE
+#define COASTER_MAX_LINE 256      /* longest accepted track-file line, bytes */
+#endif
+#define COASTER_MAX_COORD 1e6f    /* largest accepted |coordinate| */
+
+#if COASTER_STEPS < 2 || COASTER_FRAME_KEYS < 2 || COASTER_MAX_SEGMENTS < 1
+#error "coaster: COASTER_STEPS and COASTER_FRAME_KEYS must be >= 2, COASTER_MAX_SEGMENTS >= 1"
+#endif
+
+/* ---- status ---------------------------------------------------------------- */
+typedef enum coaster_result {
+    COASTER_OK = 0,
+    COASTER_EINVAL,     /* bad argument: NULL, t outside [0,1], index out of range */
+    COASTER_EPARSE,     /* track text is malformed */
+    COASTER_ERANGE,     /* a value is not finite or out of the allowed range */
+    COASTER_ECAPACITY,  /* more than the compile-time capacity */
+    COASTER_EEMPTY,     /* no segments */
+    COASTER_EZEROLEN,   /* the track has zero length */
+    COASTER_ESPACE      /* output buffer too small (output truncated, terminated) */
+} coaster_result;
+
+typedef struct coaster_status {
+    coaster_result code;
+    int line;           /* 1-based line in the parsed text, 0 if none */
+    int segment;        /* segment concerned, -1 if none */
+    char message[120];  /* one line, no trailing newline */
+} coaster_status;
+
+COASTER_API const char *coaster_version(void);
+COASTER_API const char *coaster_result_name(coaster_result r);
+
+/* ---- vectors and cubic Bezier evaluation ------------------------------------ */
+typedef struct coaster_vec3 { float x, y, z; } coaster_vec3;
+
+/* de Casteljau (the report's ComputeBezier lerp cascade): point, first and
+ * second derivative of the cubic with control points cp[0..3] at t in [0,1].
+ * Any output pointer may be NULL. */
+COASTER_API coaster_result coaster_bezier_eval(const coaster_vec3 cp[4], float t,
+                                               coaster_vec3 *p, coaster_vec3 *d1,
+                                               coaster_vec3 *d2);
+/* Split a cubic at t into two cubics (left[3] == right[0]). */
+COASTER_API coaster_result coaster_bezier_split(const coaster_vec3 cp[4], float t,
+                                                coaster_vec3 left[4], coaster_vec3 right[4]);
+/* Bicubic tensor-product patch, 16 control points row-major (cp[4*row+col], u
+ * along columns, v along rows): de Casteljau in both directions. */
+COASTER_API coaster_result coaster_patch_eval(const coaster_vec3 cp[16], float u, float v,
+                                              coaster_vec3 *p, coaster_vec3 *du,
+                                              coaster_vec3 *dv);
+
+/* ---- the track -------------------------------------------------------------- */
+/*
+ * Storage choice (see README, Performance): per sample the table keeps only
+ * the cumulative arc length (one float). Position, unit tangent and slope at
+ * a sample are evaluated exactly from per-segment power-basis coefficients
+ * with t = i / (COASTER_STEPS - 1) taken from the sample's integer index, so
+ * they never drift and cost no RAM. Frames are kept at COASTER_FRAME_KEYS keys
+ * per segment. With the defaults a whole track is ~156 KiB.
+ */
+typedef struct coaster_track {
+    int count;                                   /* segments */
+    coaster_vec3 cp[COASTER_MAX_SEGMENTS][4];    /* control points */
+    unsigned char lift[COASTER_MAX_SEGMENTS];    /* 1: chain lift segment */
+    float lift_speed[COASTER_MAX_SEGMENTS];      /* m/s, 0: the ride's default */
+    int src_line[COASTER_MAX_SEGMENTS];          /* line of the segment's first point */
+    /* derived by coaster_track_build(): */
+    int built;
+    float coef[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
+    float arc[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
+    float seg_start[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
+    float length;                                /* whole loop, metres */
+    coaster_vec3 up_key[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* RMF up at t = j/(KEYS-1) */
+    coaster_vec3 bbox_min, bbox_max;
+} coaster_track;
+
+/* Zero the track (no segments). */
+COASTER_API void coaster_track_init(coaster_track *track);
+/* Append one segment (control points as given; not closed, not built). */
+COASTER_API coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec3 cp[4],
+                                                     int lift, float lift_speed, coaster_status *st);
+/* The report's SetupCurves rule: each segment's last point becomes the next
+ * segment's first point, the last segment's becomes the first's. */
+COASTER_API coaster_result coaster_track_close(coaster_track *track);
+/* Optional: make the closed track C1 at every joint by mirroring handles
+ * (each incoming handle becomes the reflection of the outgoing one). */
+COASTER_API coaster_result coaster_track_make_c1(coaster_track *track);
+/* Build coefficients, arc-length table, frames. Fails on an empty or zero-length track. */
+COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
+/* Move control point `index` (0..3) of `segment`; a joint point moves both
+ * segments that share it. Rebuilds; on failure the track is unchanged. */
+COASTER_API coaster_result coaster_track_move_point(coaster_track *track, int segment, int index,
+                                                    coaster_vec3 pos, coaster_status *st);
+
+/* A point on the track with its frame. tangent is the unit direction of
+ * travel, up and lateral (= tangent x up, the rider's right) complete a
+ * right-handed orthonormal frame. curvature is the curvature vector
+ * (towards the centre, magnitude 1/radius). */
+typedef struct coaster_point {
+    int segment;
+    float t;
+    float distance;            /* from the loop's start */
+    coaster_vec3 pos, tangent, up, lateral, curvature;
+    float slope_k;             /* dy / sqrt(dx^2 + dz^2) along travel, clamped to +-1e6 */
+    float pitch;               /* atan2(dy, horizontal run), positive climbing */
+} coaster_point;
+
+/* Evaluate at (segment, t), t in [0,1]. */
+COASTER_API coaster_result coaster_track_eval(const coaster_track *track, int segment, float t,
+                                              coaster_point *out);
+/* Sample i (0..COASTER_STEPS-1) of the fixed-step table of a segment. */
+COASTER_API coaster_result coaster_track_sample(const coaster_track *track, int segment, int i,
+                                                coaster_point *out);
+/* Random access by loop distance (wrapped into [0, length)). */
+COASTER_API coaster_result coaster_track_at_distance(const coaster_track *track, float distance,
+                                                     coaster_point *out);
+/* Loop distance of (segment, t), linear between table samples. */
+COASTER_API coaster_result coaster_track_distance_of(const coaster_track *track, int segment,
+                                                     float t, float *distance);
+
+/* Incremental look-up for motion: remembers where it was, walks from there. */
+typedef struct coaster_cursor { int segment; int sample; } coaster_cursor;
+COASTER_API coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur,
+                                               float distance, int *segment, float *t);
+
+/* ---- track text format (see the interface spec) ------------------------------ */
+/* Parse one file's text and append its segments. `name` is used in messages.
+ * On any error the track is left exactly as it was. Does not close or build. */
+COASTER_API coaster_result coaster_track_parse(coaster_track *track, const char *name,
+                                               const char *text, size_t len, coaster_status *st);
+/* Write the track's segments in the track format into buf (always terminated
+ * when size > 0). *written (optional) gets the length needed, excluding NUL. */
+COASTER_API coaster_result coaster_track_format(const coaster_track *track, char *buf, size_t size,
+                                                size_t *written);
+
+/* ---- random tracks ------------------------------------------------------------- */
+/* A small integer PRNG the caller owns: same seed, same numbers everywhere. */
+typedef struct coaster_rng { uint64_t state; } coaster_rng;
+COASTER_API void coaster_rng_seed(coaster_rng *rng, uint64_t seed);
+COASTER_API uint32_t coaster_rng_next(coaster_rng *rng);
+COASTER_API float coaster_rng_float(coaster_rng *rng); /* [0,1), 24 bits */
+
+/* A random closed, smooth track inside x,z in [-90,90], y in [1,40]: segment
+ * 0 is a chain lift to the highest point, later hills stay lower so the car
+ * gets round. Only + - * / sqrt are used, so a seed gives the same track on
+ * every IEEE-754 platform. The result is closed and built. */
+COASTER_API coaster_result coaster_track_random(coaster_track *track, uint64_t seed,
+                                                coaster_status *st);
+
+/* ---- the ride ------------------------------------------------------------------ */
+/*
+ * Modes:
+ *  - CLASSIC: the report's CheckSlope, faithfully. The state is a parameter
+ *    position and a "step" (parameter advance per tick, 60 ticks/s). Each
+ *    tick the slope k of the table sample under the car picks a band of the
+ *    report's table; step <- lerp(step, target, gain) with gain
+ *    0.5*m*g*0.01*dt (PE bands) or m*g*0.01*dt (KE bands). Bounds are strict,
+ *    so a k in a gap or on a boundary keeps the step. It is not physics: the
+ *    bands were tuned by hand for one curve; steep climbs (k > 1.2) stall.
+ *    Where the report's code differs from its text: its k expression mixes
+ *    the step into the coordinates (we use the table's dy/run), and its
+ *    rotation computes 1/cos(x) where acos was meant (we report
+ *    pitch = atan k, so theta = pi/2 + pitch).
+ *  - CONSTANT: constant speed along arc length (the report's constant
+ *    parameter step was not constant speed).
+ *  - PHYSICS: the car's energy per unit mass e = v^2/2 + g y is the state.
+ *    Moving ds loses (mu * N/m + drag/m * v^2) * ds (rolling friction on the
+ *    normal load, quadratic air drag); v follows from e at the new height,
+ *    so frictionless rides conserve energy exactly, through loops and
+ *    vertical drops alike. Lift segments pull the car at their speed, and
+ *    a minimum speed keeps any track from stalling; both flag `lift`.
+ */
+typedef enum coaster_mode {
+    COASTER_MODE_DEFAULT = 0, /* physics */
+    COASTER_MODE_PHYSICS,
+    COASTER_MODE_CLASSIC,
+    COASTER_MODE_CONSTANT
+} coaster_mode;
+
+#define COASTER_DISABLED (-1.0f) /* for friction / drag: none at all (0 means default) */
+
+/* Zero means default for every field (sokol-style). */
+typedef struct coaster_ride_desc {
+    coaster_mode mode;  /* physics */
+    float mass;         /* 50 kg */
+    float gravity;      /* 9.8 m/s^2 */
+    float rate;         /* 120 ticks/s for constant and physics; classic always 60 */
+    float speed;        /* constant mode: 10 m/s */
+    float friction;     /* rolling coefficient: 0.015; COASTER_DISABLED for none */
+    float drag;         /* F = drag * v^2, kg/m: 0.02; COASTER_DISABLED for none */
+    float min_speed;    /* physics floor: 1.5 m/s */
+    float lift_speed;   /* chain speed for `lift` segments without their own: 4 m/s */
+    float start_speed;  /* physics speed at the start: min_speed */
+    float start_distance; /* loop distance where the car starts: 0 */
+} coaster_ride_desc;
+
+/* The resolved values of a desc (zero replaced by defaults, disabled by 0). */
+COASTER_API coaster_ride_desc coaster_ride_desc_resolve(const coaster_ride_desc *desc);
+COASTER_API const char *coaster_mode_name(coaster_mode mode);
+
+typedef struct coaster_ride {
+    coaster_ride_desc desc;   /* resolved */
+    double time0;             /* simulated seconds before the current clock run */
+    double fed;               /* seconds fed to the clock since time0 */
+    uint64_t ticks;           /* ticks run since time0 */
+    uint64_t laps;
+    int segment;              /* where the car is after the last tick */
+    float t;
+    float distance, prev_distance;
+    float speed;
+    float energy;             /* physics: per unit mass, J/kg */
+    float u;                  /* classic: segment + t */
+    float step;               /* classic: parameter advance per tick */
+    float track_length;       /* length the distance refers to (rescaled on edits) */
+    int lift;                 /* energy added on the last tick */
+    coaster_vec3 tangent, curvature; /* physics: at the car, for the next tick's load */
+    coaster_cursor cursor;
+} coaster_ride;
+
+/* Everything a program shows or logs (the log columns, plus the frame). */
+typedef struct coaster_ride_state {
+    double time_s;
+    uint64_t lap;
+    int segment;
+    float t;
+    float distance;
+    coaster_vec3 pos;
+    float speed, height, slope_k, pitch, g_vert, g_lat, kinetic, potential;
+    int lift;
+    coaster_vec3 tangent, up, lateral;
+    coaster_mode mode;
+} coaster_ride_state;
+
+COASTER_API coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
+                                             const coaster_ride_desc *desc);
+/* Seconds per tick of this ride's mode. */
+COASTER_API double coaster_ride_tick_seconds(const coaster_ride *ride);
+/* Run exactly one tick. */
+COASTER_API coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track);
+/* Feed frame time: runs the whole ticks now due and returns in *alpha the
+ * fraction of a tick left over (for drawing between ticks). The state after
+ * the same total time does not depend on how it was cut into frames. */
+COASTER_API coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track,
+                                                double seconds, float *alpha);
+/* The state, with the car drawn `alpha` of the way from the previous tick's
+ * position to the current one (0 gives exactly the current tick). */
+COASTER_API coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track *track,
+                                              float alpha, coaster_ride_state *out);
+/* Switch mode keeping the car where it is. */
+COASTER_API coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track,
+                                                 coaster_mode mode);
+
+/* The classic mode's band table, as data (the report's CheckSlope). */
+typedef struct coaster_band {
+    float lo, hi;        /* strict: lo < k < hi */
+    float target;        /* step the band pulls towards */
+    int kinetic;         /* 1: KE gain m*g*0.01*dt, 0: PE gain 0.5*m*g*0.01*dt */
+} coaster_band;
+COASTER_API const coaster_band *coaster_classic_bands(int *count);
+/* One application of the band rule: the new step for slope k. */
+COASTER_API float coaster_classic_step(float step, float k, float mass, float gravity, float dt);
+
+/* ---- morphing -------------------------------------------------------------------- */
+/* From one track to another by lerping control points with smoothstep easing,
+ * as the report did. Tracks with different segment counts are matched by
+ * splitting the longest segments of the shorter one (which keeps its shape). */
+typedef struct coaster_morph {
+    int count;
+    coaster_vec3 from[COASTER_MAX_SEGMENTS][4], to[COASTER_MAX_SEGMENTS][4];
+    unsigned char lift_from[COASTER_MAX_SEGMENTS], lift_to[COASTER_MAX_SEGMENTS];
+    float speed_from[COASTER_MAX_SEGMENTS], speed_to[COASTER_MAX_SEGMENTS];
+    float duration, elapsed;
+    int active;
+} coaster_morph;
+
+COASTER_API coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from,
+                                               const coaster_track *to, float seconds,
+                                               coaster_status *st);
+/* Advance the morph by dt seconds and rebuild `track` (which should be the
+ * track being ridden) to the in-between shape. The ride keeps its fraction
+ * of the loop (see coaster_ride). Returns COASTER_OK; *done (optional) is 1
+ * once the target shape is reached. */
+COASTER_API coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
+                                                 float dt, int *done, coaster_status *st);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* COASTER_H */

@@ -1,0 +1,40 @@
+/* format.c - write a track back in the track format (parses to the same track). */
+#include "internal.h"
+
+typedef struct out { char *buf; size_t size, n; } out;
+
+static void put(out *o, const char *s, size_t len)
+{
+    size_t i;
+    for (i = 0; i < len; i++, o->n++)
+        if (o->n + 1 < o->size) o->buf[o->n] = s[i];
+}
+static void puts_(out *o, const char *s) { size_t n = 0; while (s[n]) n++; put(o, s, n); }
+static void putf(out *o, float f) { char b[40]; size_t n = coaster_priv_format_float(f, b, sizeof b); put(o, b, n); }
+
+coaster_result coaster_track_format(const coaster_track *track, char *buf, size_t size, size_t *written)
+{
+    out o;
+    int s, i;
+    if (!track || (!buf && size) || track->count < 0 || track->count > COASTER_MAX_SEGMENTS) return COASTER_EINVAL;
+    o.buf = buf; o.size = size; o.n = 0;
+    puts_(&o, "# coaster track: one control point per line (x y z), 4 per cubic segment\n");
+    for (s = 0; s < track->count; s++) {
+        puts_(&o, "# segment ");
+        { char b[16]; size_t n = coaster_priv_format_float((float)s, b, sizeof b); put(&o, b, n); }
+        puts_(&o, "\n");
+        if (track->lift[s]) {
+            puts_(&o, "lift");
+            if (track->lift_speed[s] > 0.0f) { puts_(&o, " "); putf(&o, track->lift_speed[s]); }
+            puts_(&o, "\n");
+        }
+        for (i = 0; i < 4; i++) {
+            putf(&o, track->cp[s][i].x); puts_(&o, " ");
+            putf(&o, track->cp[s][i].y); puts_(&o, " ");
+            putf(&o, track->cp[s][i].z); puts_(&o, "\n");
+        }
+    }
+    if (size) buf[o.n < size ? o.n : size - 1] = '\0';
+    if (written) *written = o.n;
+    return o.n < size ? COASTER_OK : COASTER_ESPACE;
+}

@@ -1,0 +1,53 @@
+/* internal.h - helpers shared by the library's files; not installed. */
+#ifndef COASTER_INTERNAL_H
+#define COASTER_INTERNAL_H
+
+#include "coaster.h"
+
+typedef coaster_vec3 vec3;
+
+static inline vec3 v3(float x, float y, float z) { vec3 r; r.x = x; r.y = y; r.z = z; return r; }
+static inline vec3 v_add(vec3 a, vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline vec3 v_sub(vec3 a, vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline vec3 v_scale(vec3 a, float s) { return v3(a.x * s, a.y * s, a.z * s); }
+static inline float v_dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline vec3 v_cross(vec3 a, vec3 b)
+{
+    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static inline vec3 v_lerp(vec3 a, vec3 b, float t)
+{
+    return v3(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t);
+}
+static inline int f_finite(float f) { return f == f && f - f == 0.0f; }
+
+float coaster_priv_len(vec3 a);
+vec3 coaster_priv_normalize(vec3 a, vec3 fallback);
+
+/* Status helpers: set code and compose a one-line message without stdio. */
+coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
+                                 const char *a, const char *b, long n, const char *c);
+
+/* Power-basis evaluation of a built segment. */
+void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2);
+vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
+vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
+coaster_result coaster_priv_build_frames(coaster_track *tr);
+float coaster_priv_local_t(const coaster_track *tr, int seg, float local, int *hint);
+void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out);
+
+/* Number text <-> float (locale-independent). */
+int coaster_priv_parse_number(const char *s, size_t n, double *out);
+size_t coaster_priv_format_float(float f, char *buf, size_t size);
+
+
+/* Ride internals shared by ride.c, classic.c and physics.c. */
+void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr);
+void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr);
+void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr);
+void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr);
+float coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, float d);
+#define COASTER_CLASSIC_RATE 60.0f
+#define COASTER_CLASSIC_START_STEP 0.0007f
+
+#endif

@@ -1,0 +1,93 @@
+/* morph.c - lerp one track's control points into another's, as the report did. */
+#include <string.h>
+#include "internal.h"
+
+static float polygon_length(const vec3 cp[4])
+{
+    return coaster_priv_len(v_sub(cp[1], cp[0])) + coaster_priv_len(v_sub(cp[2], cp[1])) +
+           coaster_priv_len(v_sub(cp[3], cp[2]));
+}
+
+/* Split the longest segment in two at its middle (the shape is unchanged). */
+static void split_longest(vec3 (*cp)[4], unsigned char *lift, float *speed, int *count)
+{
+    int i, best = 0;
+    float bl = -1.0f;
+    vec3 l[4], r[4];
+    for (i = 0; i < *count; i++) {
+        float len = polygon_length(cp[i]);
+        if (len > bl) { bl = len; best = i; }
+    }
+    coaster_bezier_split(cp[best], 0.5f, l, r);
+    for (i = *count; i > best + 1; i--) {
+        memcpy(cp[i], cp[i - 1], sizeof cp[i]);
+        lift[i] = lift[i - 1];
+        speed[i] = speed[i - 1];
+    }
+    memcpy(cp[best], l, sizeof l);
+    memcpy(cp[best + 1], r, sizeof r);
+    lift[best + 1] = lift[best];
+    speed[best + 1] = speed[best];
+    (*count)++;
+}
+
+coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from, const coaster_track *to,
+                                   float seconds, coaster_status *st)
+{
+    int nf, nt;
+    if (!morph || !from || !to || from->count < 1 || to->count < 1 || from->count > COASTER_MAX_SEGMENTS ||
+        to->count > COASTER_MAX_SEGMENTS || !(seconds >= 0.0f) || !f_finite(seconds))
+        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "morph needs two non-empty tracks and a duration >= 0", 0, -1, 0);
+    memset(morph, 0, sizeof *morph);
+    nf = from->count;
+    nt = to->count;
+    memcpy(morph->from, from->cp, sizeof(vec3) * 4 * (size_t)nf);
+    memcpy(morph->to, to->cp, sizeof(vec3) * 4 * (size_t)nt);
+    memcpy(morph->lift_from, from->lift, (size_t)nf);
+    memcpy(morph->lift_to, to->lift, (size_t)nt);
+    memcpy(morph->speed_from, from->lift_speed, sizeof(float) * (size_t)nf);
+    memcpy(morph->speed_to, to->lift_speed, sizeof(float) * (size_t)nt);
+    while (nf < nt) split_longest(morph->from, morph->lift_from, morph->speed_from, &nf);
+    while (nt < nf) split_longest(morph->to, morph->lift_to, morph->speed_to, &nt);
+    morph->count = nf;
+    morph->duration = seconds;
+    morph->active = 1;
+    return COASTER_OK;
+}
+
+static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coaster_status *st)
+{
+    float e = f * f * (3.0f - 2.0f * f); /* smoothstep: starts and lands gently */
+    int s, i;
+    track->count = m->count;
+    for (s = 0; s < m->count; s++) {
+        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from[s][i], m->to[s][i], e);
+        track->lift[s] = f < 0.5f ? m->lift_from[s] : m->lift_to[s];
+        track->lift_speed[s] = f < 0.5f ? m->speed_from[s] : m->speed_to[s];
+        track->src_line[s] = 0;
+    }
+    return coaster_track_build(track, st);
+}
+
+coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track, float dt, int *done,
+                                     coaster_status *st)
+{
+    float f0, f;
+    coaster_result r;
+    if (!morph || !track || !(dt >= 0.0f) || !f_finite(dt))
+        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "bad morph arguments", 0, -1, 0);
+    if (!morph->active) { if (done) *done = 1; return COASTER_OK; }
+    f0 = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;
+    morph->elapsed += dt;
+    f = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;
+    if (f >= 1.0f) f = 1.0f;
+    r = shape(morph, track, f, st);
+    if (r != COASTER_OK) { /* an in-between shape that cannot be built: keep the last good one */
+        morph->elapsed -= dt;
+        shape(morph, track, f0 > 1.0f ? 1.0f : f0, NULL);
+        return r;
+    }
+    if (f >= 1.0f) morph->active = 0;
+    if (done) *done = !morph->active;
+    return COASTER_OK;
+}

@@ -1,0 +1,148 @@
+/* parse.c - the track text format (interface spec): validate the whole text
+ * first, then append, so a bad file never changes the destination. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+
+typedef struct pending {
+    vec3 pts[4];
+    int npts, lift, line;
+    float lift_speed;
+} pending;
+
+static int is_sep(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f'; }
+
+static coaster_result fail(coaster_status *st, coaster_result code, const char *name, int line,
+                           const char *what, long n, const char *tail)
+{
+    char pre[64];
+    size_t k = 0;
+    const char *s = name ? name : "<track>";
+    while (*s && k < 40) pre[k++] = *s++;
+    if (*s) { pre[k++] = '.'; pre[k++] = '.'; pre[k++] = '.'; }
+    pre[k++] = ':';
+    pre[k] = '\0';
+    {
+        char msg[120];
+        coaster_status tmp;
+        /* name:line: what */
+        coaster_priv_fail(&tmp, code, line, -1, pre, 0, line, ": ");
+        memcpy(msg, tmp.message, sizeof msg);
+        coaster_priv_fail(&tmp, code, line, -1, msg, what, n, tail);
+        if (st) *st = tmp;
+    }
+    return code;
+}
+
+/* One pass over the text. With track == NULL it only validates and counts. */
+static coaster_result pass(coaster_track *track, int base, const char *name, const char *text,
+                           size_t len, coaster_status *st, int *segments)
+{
+    size_t at = 0;
+    int line = 0, nseg = 0, any_point = 0;
+    pending pd;
+    memset(&pd, 0, sizeof pd);
+    if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
+        (unsigned char)text[2] == 0xBF)
+        at = 3;
+    while (at < len) {
+        size_t start = at, end, i;
+        const char *tok[4];
+        size_t toklen[4];
+        int ntok = 0;
+        line++;
+        while (at < len && text[at] != '\n') {
+            if (text[at] == '\0') return fail(st, COASTER_EPARSE, name, line, "NUL byte in text", -1, "");
+            at++;
+        }
+        end = at;
+        if (at < len) at++; /* the newline */
+        if (end - start > COASTER_MAX_LINE)
+            return fail(st, COASTER_EPARSE, name, line, "line longer than ", COASTER_MAX_LINE, " bytes");
+        for (i = start; i < end; i++)
+            if (text[i] == '#') { end = i; break; }
+        for (i = start; i < end;) {
+            size_t b;
+            while (i < end && is_sep(text[i])) i++;
+            if (i >= end) break;
+            b = i;
+            while (i < end && !is_sep(text[i])) i++;
+            if (ntok < 4) { tok[ntok] = text + b; toklen[ntok] = i - b; }
+            ntok++;
+        }
+        if (ntok == 0) continue;
+        if (toklen[0] == 4 && memcmp(tok[0], "lift", 4) == 0) {
+            double v = 0.0;
+            if (pd.npts != 0)
+                return fail(st, COASTER_EPARSE, name, line, "'lift' inside a segment (must precede its first point)", -1, "");
+            if (pd.lift) return fail(st, COASTER_EPARSE, name, line, "second 'lift' for one segment", -1, "");
+            if (ntok > 2) return fail(st, COASTER_EPARSE, name, line, "'lift' takes at most one speed", -1, "");
+            if (ntok == 2) {
+                if (!coaster_priv_parse_number(tok[1], toklen[1], &v))
+                    return fail(st, COASTER_EPARSE, name, line, "lift speed is not a number", -1, "");
+                if (!(v > 0.0 && v <= 100.0))
+                    return fail(st, COASTER_ERANGE, name, line, "lift speed must be in (0, 100] m/s", -1, "");
+            }
+            pd.lift = 1;
+            pd.lift_speed = (float)v;
+            pd.line = line;
+            continue;
+        }
+        if (ntok != 3)
+            return fail(st, COASTER_EPARSE, name, line, "expected 3 numbers (x y z), found ", ntok, " fields");
+        {
+            double c[3];
+            int k;
+            for (k = 0; k < 3; k++) {
+                if (!coaster_priv_parse_number(tok[k], toklen[k], &c[k]))
+                    return fail(st, COASTER_EPARSE, name, line, "not a number in field ", k + 1, "");
+                if (!(fabs(c[k]) <= (double)COASTER_MAX_COORD))
+                    return fail(st, COASTER_ERANGE, name, line,
+                                c[k] == c[k] && c[k] - c[k] == 0.0 ? "coordinate beyond 1e6 in field "
+                                                                   : "coordinate not finite in field ",
+                                k + 1, "");
+            }
+            if (pd.npts == 0) pd.line = pd.lift ? pd.line : line;
+            pd.pts[pd.npts++] = v3((float)c[0], (float)c[1], (float)c[2]);
+            any_point = 1;
+        }
+        if (pd.npts == 4) {
+            if (base + nseg >= COASTER_MAX_SEGMENTS)
+                return fail(st, COASTER_ECAPACITY, name, pd.line, "more than ", COASTER_MAX_SEGMENTS,
+                            " segments in the track (COASTER_MAX_SEGMENTS)");
+            if (track) {
+                int s = base + nseg;
+                memcpy(track->cp[s], pd.pts, sizeof pd.pts);
+                track->lift[s] = (unsigned char)pd.lift;
+                track->lift_speed[s] = pd.lift_speed;
+                track->src_line[s] = pd.line;
+            }
+            nseg++;
+            memset(&pd, 0, sizeof pd);
+        }
+    }
+    if (pd.npts != 0)
+        return fail(st, COASTER_EPARSE, name, pd.line, "segment has ", pd.npts,
+                    " of 4 points (point count must be a multiple of 4)");
+    if (pd.lift) return fail(st, COASTER_EPARSE, name, pd.line, "'lift' not followed by a segment", -1, "");
+    if (!any_point) return fail(st, COASTER_EEMPTY, name, line > 0 ? line : 1, "no control points", -1, "");
+    *segments = nseg;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_parse(coaster_track *track, const char *name, const char *text, size_t len,
+                                   coaster_status *st)
+{
+    int nseg = 0;
+    coaster_result r;
+    if (!track || (!text && len)) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL argument", 0, -1, 0);
+    if (track->count < 0 || track->count > COASTER_MAX_SEGMENTS)
+        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "track not initialised", 0, -1, 0);
+    r = pass(NULL, track->count, name, text ? text : "", len, st, &nseg);
+    if (r != COASTER_OK) return r;
+    pass(track, track->count, name, text, len, NULL, &nseg);
+    track->count += nseg;
+    track->built = 0;
+    if (st) { st->code = COASTER_OK; st->line = 0; st->segment = -1; st->message[0] = '\0'; }
+    return COASTER_OK;
+}

@@ -1,0 +1,196 @@
+/* ride.c - the ride: defaults, the fixed-step clock, the state query, mode changes. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+
+coaster_ride_desc coaster_ride_desc_resolve(const coaster_ride_desc *desc)
+{
+    coaster_ride_desc d;
+    if (desc) d = *desc; else memset(&d, 0, sizeof d);
+    if (d.mode == COASTER_MODE_DEFAULT) d.mode = COASTER_MODE_PHYSICS;
+    if (!(d.mass > 0.0f)) d.mass = 50.0f;
+    if (!(d.gravity > 0.0f)) d.gravity = 9.8f;
+    if (!(d.rate > 0.0f)) d.rate = 120.0f;
+    if (!(d.speed > 0.0f)) d.speed = 10.0f;
+    d.friction = d.friction < 0.0f ? 0.0f : d.friction > 0.0f ? d.friction : 0.015f;
+    d.drag = d.drag < 0.0f ? 0.0f : d.drag > 0.0f ? d.drag : 0.02f;
+    if (!(d.min_speed > 0.0f)) d.min_speed = 1.5f;
+    if (!(d.lift_speed > 0.0f)) d.lift_speed = 4.0f;
+    if (!(d.start_speed > 0.0f)) d.start_speed = d.min_speed;
+    if (!(d.start_distance >= 0.0f) || !f_finite(d.start_distance)) d.start_distance = 0.0f;
+    return d;
+}
+
+const char *coaster_mode_name(coaster_mode mode)
+{
+    switch (mode) {
+    case COASTER_MODE_DEFAULT:
+    case COASTER_MODE_PHYSICS: return "physics";
+    case COASTER_MODE_CLASSIC: return "classic";
+    case COASTER_MODE_CONSTANT: return "constant";
+    }
+    return "unknown";
+}
+
+static int ready(const coaster_ride *ride, const coaster_track *tr)
+{
+    return ride && tr && tr->built && tr->count > 0 && tr->length > 0.0f;
+}
+
+double coaster_ride_tick_seconds(const coaster_ride *ride)
+{
+    if (!ride) return 0.0;
+    return ride->desc.mode == COASTER_MODE_CLASSIC ? 1.0 / COASTER_CLASSIC_RATE : 1.0 / ride->desc.rate;
+}
+
+/* Advance the loop distance by d >= 0, counting laps. */
+float coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, float d)
+{
+    float s = ride->distance + d;
+    while (s >= tr->length) { s -= tr->length; ride->laps++; }
+    if (s < 0.0f) s = 0.0f;
+    return s;
+}
+
+/* Place the car at its distance (after init, a mode change or a track change). */
+static void place(coaster_ride *ride, const coaster_track *tr)
+{
+    ride->cursor.segment = -1;
+    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
+    ride->u = (float)ride->segment + ride->t;
+    if (ride->u >= (float)tr->count) ride->u = 0.0f;
+    ride->track_length = tr->length;
+    if (ride->desc.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
+}
+
+/* The track changed length under the car (an edit or a morph): keep the
+ * car's fraction of the loop (classic keeps its parameter position). */
+static void follow_track(coaster_ride *ride, const coaster_track *tr)
+{
+    float f;
+    if (ride->track_length == tr->length) return;
+    if (ride->desc.mode == COASTER_MODE_CLASSIC) {
+        int seg;
+        if (ride->u >= (float)tr->count) ride->u = 0.0f;
+        seg = (int)ride->u;
+        coaster_track_distance_of(tr, seg, ride->u - (float)seg, &ride->distance);
+        ride->prev_distance = ride->distance;
+        ride->track_length = tr->length;
+        return;
+    }
+    f = ride->track_length > 0.0f ? tr->length / ride->track_length : 1.0f;
+    ride->distance *= f;
+    ride->prev_distance *= f;
+    if (!(ride->distance < tr->length)) ride->distance = 0.0f;
+    if (!(ride->prev_distance < tr->length)) ride->prev_distance = ride->distance;
+    place(ride, tr);
+}
+
+coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
+{
+    if (!ride || !ready(ride, track)) return COASTER_EINVAL;
+    memset(ride, 0, sizeof *ride);
+    ride->desc = coaster_ride_desc_resolve(desc);
+    ride->distance = fmodf(ride->desc.start_distance, track->length);
+    ride->prev_distance = ride->distance;
+    ride->speed = ride->desc.mode == COASTER_MODE_CONSTANT ? ride->desc.speed : ride->desc.start_speed;
+    ride->step = COASTER_CLASSIC_START_STEP;
+    place(ride, track);
+    return COASTER_OK;
+}
+
+coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
+{
+    if (!ready(ride, track)) return COASTER_EINVAL;
+    follow_track(ride, track);
+    ride->prev_distance = ride->distance;
+    ride->lift = 0;
+    switch (ride->desc.mode) {
+    case COASTER_MODE_CLASSIC: coaster_priv_tick_classic(ride, track); break;
+    case COASTER_MODE_CONSTANT: coaster_priv_tick_constant(ride, track); break;
+    default: coaster_priv_tick_physics(ride, track); break;
+    }
+    ride->ticks++;
+    return COASTER_OK;
+}
+
+coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track, double seconds, float *alpha)
+{
+    double per, due, a;
+    if (!ready(ride, track) || !(seconds >= 0.0) || seconds > 1e9) return COASTER_EINVAL;
+    per = coaster_ride_tick_seconds(ride);
+    ride->fed += seconds;
+    /* whole ticks due for the total time fed, so the cut into frames cannot matter */
+    due = floor(ride->fed / per + 1e-7);
+    while ((double)ride->ticks < due) coaster_ride_tick(ride, track);
+    a = ride->fed / per - (double)ride->ticks;
+    if (alpha) *alpha = (float)(a < 0.0 ? 0.0 : a >= 1.0 ? 0.999999 : a);
+    return COASTER_OK;
+}
+
+coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track, coaster_mode mode)
+{
+    if (!ready(ride, track) || mode < COASTER_MODE_DEFAULT || mode > COASTER_MODE_CONSTANT) return COASTER_EINVAL;
+    if (mode == COASTER_MODE_DEFAULT) mode = COASTER_MODE_PHYSICS;
+    follow_track(ride, track);
+    /* restart the clock run at the current simulated time, in the new tick length */
+    ride->time0 += (double)ride->ticks * coaster_ride_tick_seconds(ride);
+    ride->fed = 0.0;
+    ride->ticks = 0;
+    if (mode == COASTER_MODE_CLASSIC && ride->desc.mode != COASTER_MODE_CLASSIC) {
+        /* carry the speed over as a parameter step */
+        float seglen = track->arc[ride->segment][COASTER_STEPS - 1];
+        ride->step = seglen > 0.0f ? ride->speed / COASTER_CLASSIC_RATE / seglen : COASTER_CLASSIC_START_STEP;
+        if (!(ride->step > 1e-6f)) ride->step = 1e-6f;
+        if (ride->step > 0.01f) ride->step = 0.01f;
+    }
+    ride->desc.mode = mode;
+    if (mode == COASTER_MODE_CONSTANT) ride->speed = ride->desc.speed;
+    if (!(ride->speed > 0.0f)) ride->speed = ride->desc.min_speed;
+    place(ride, track);
+    return COASTER_OK;
+}
+
+coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track *track, float alpha,
+                                  coaster_ride_state *out)
+{
+    coaster_point pt;
+    float scale, d, g, v;
+    vec3 a;
+    if (!ready(ride, track) || !out || !(alpha >= 0.0f && alpha <= 1.0f)) return COASTER_EINVAL;
+    scale = ride->track_length > 0.0f ? track->length / ride->track_length : 1.0f;
+    if (alpha == 0.0f && scale == 1.0f) {
+        coaster_priv_fill_point(track, ride->segment, ride->t, &pt);
+        pt.distance = ride->distance;
+    } else {
+        float from = ride->prev_distance * scale, to = ride->distance * scale;
+        if (to < from) to += track->length; /* crossed the seam this tick */
+        d = from + (to - from) * alpha;
+        coaster_track_at_distance(track, d, &pt);
+    }
+    g = ride->desc.gravity;
+    v = ride->speed;
+    memset(out, 0, sizeof *out);
+    out->time_s = ride->time0 + (double)ride->ticks * coaster_ride_tick_seconds(ride);
+    out->lap = ride->laps;
+    out->segment = pt.segment;
+    out->t = pt.t >= 1.0f ? 0.99999994f : pt.t;
+    out->distance = pt.distance;
+    out->pos = pt.pos;
+    out->speed = v;
+    out->height = pt.pos.y;
+    out->slope_k = pt.slope_k;
+    out->pitch = pt.pitch;
+    /* felt acceleration: centripetal v^2 kappa plus the reaction to gravity */
+    a = v_add(v_scale(pt.curvature, v * v), v3(0.0f, g, 0.0f));
+    out->g_vert = v_dot(a, pt.up) / g;
+    out->g_lat = v_dot(a, pt.lateral) / g;
+    out->kinetic = 0.5f * ride->desc.mass * v * v;
+    out->potential = ride->desc.mass * g * pt.pos.y;
+    out->lift = ride->lift;
+    out->tangent = pt.tangent;
+    out->up = pt.up;
+    out->lateral = pt.lateral;
+    out->mode = ride->desc.mode;
+    return COASTER_OK;
+}

@@ -1,0 +1,35 @@
+/* status.c - one-line messages composed into the caller's status, no stdio. */
+#include "internal.h"
+
+static size_t put(char *buf, size_t at, size_t cap, const char *s)
+{
+    while (s && *s && at + 1 < cap) buf[at++] = *s++;
+    buf[at < cap ? at : cap - 1] = '\0';
+    return at;
+}
+
+coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
+                                 const char *a, const char *b, long n, const char *c)
+{
+    if (st) {
+        size_t at = 0, cap = sizeof st->message;
+        st->code = code;
+        st->line = line;
+        st->segment = segment;
+        st->message[0] = '\0';
+        at = put(st->message, at, cap, a);
+        at = put(st->message, at, cap, b);
+        if (n >= 0) {
+            char num[24];
+            int k = 0, i;
+            char tmp[24];
+            long v = n;
+            do { tmp[k++] = (char)('0' + v % 10); v /= 10; } while (v && k < 23);
+            for (i = 0; i < k; i++) num[i] = tmp[k - 1 - i];
+            num[k] = '\0';
+            at = put(st->message, at, cap, num);
+        }
+        put(st->message, at, cap, c);
+    }
+    return code;
+}

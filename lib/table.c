@@ -1,0 +1,191 @@
+/* table.c - evaluation of a built track and look-ups in its arc-length table. */
+#include <math.h>
+#include "internal.h"
+
+#define LAST (COASTER_STEPS - 1)
+
+void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
+{
+    const float (*c)[4] = tr->coef[seg];
+    if (p)
+        *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
+                c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
+                c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
+    if (d1)
+        *d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]),
+                 c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
+                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
+    if (d2)
+        *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
+                 2.0f * c[2][2] + 6.0f * t * c[2][3]);
+}
+
+/* Unit direction of travel, defined even where the derivative vanishes
+ * (coincident control points): the first non-zero higher derivative gives the
+ * direction of the limit, with the sign that points forwards. */
+vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t)
+{
+    vec3 d1, d2, d3, zero = v3(0, 0, 0);
+    const float tiny = 1e-20f;
+    coaster_priv_eval_raw(tr, seg, t, NULL, &d1, &d2);
+    if (v_dot(d1, d1) > tiny) return coaster_priv_normalize(d1, zero);
+    if (v_dot(d2, d2) > tiny) return coaster_priv_normalize(v_scale(d2, t < 0.5f ? 1.0f : -1.0f), zero);
+    d3 = v3(tr->coef[seg][0][3], tr->coef[seg][1][3], tr->coef[seg][2][3]);
+    if (v_dot(d3, d3) > tiny) return coaster_priv_normalize(d3, zero);
+    return coaster_priv_normalize(v_sub(tr->cp[seg][3], tr->cp[seg][0]), zero);
+}
+
+void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out)
+{
+    vec3 p, d1, d2, tan, up;
+    float run, speed2, kmag;
+    coaster_priv_eval_raw(tr, seg, t, &p, &d1, &d2);
+    tan = coaster_priv_unit_tangent(tr, seg, t);
+    if (v_dot(tan, tan) == 0.0f) { /* a segment that is a single point: borrow a neighbour's */
+        int s, k;
+        for (k = 1; k <= tr->count && v_dot(tan, tan) == 0.0f; k++) {
+            s = (seg + tr->count - k) % tr->count;
+            tan = coaster_priv_unit_tangent(tr, s, 1.0f);
+        }
+        if (v_dot(tan, tan) == 0.0f) tan = v3(1, 0, 0);
+    }
+    up = coaster_priv_frame_up(tr, seg, t, tan);
+    out->segment = seg;
+    out->t = t;
+    coaster_track_distance_of(tr, seg, t, &out->distance);
+    out->pos = p;
+    out->tangent = tan;
+    out->up = up;
+    out->lateral = coaster_priv_normalize(v_cross(tan, up), v3(0, 0, 1));
+    /* curvature vector = normal part of the second derivative over |d1|^2 */
+    speed2 = v_dot(d1, d1);
+    if (speed2 > 1e-12f) {
+        vec3 kv = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), 1.0f / speed2);
+        kmag = coaster_priv_len(kv);
+        if (kmag > 1000.0f) kv = v_scale(kv, 1000.0f / kmag); /* cusp: 1 mm radius at most */
+        out->curvature = kv;
+    } else {
+        out->curvature = v3(0, 0, 0);
+    }
+    run = sqrtf(tan.x * tan.x + tan.z * tan.z);
+    out->pitch = atan2f(tan.y, run);
+    if (fabsf(tan.y) < run * 1e6f)
+        out->slope_k = tan.y / run;
+    else
+        out->slope_k = tan.y >= 0.0f ? 1e6f : -1e6f;
+}
+
+static int check(const coaster_track *tr, int seg) { return tr && tr->built && seg >= 0 && seg < tr->count; }
+
+coaster_result coaster_track_eval(const coaster_track *track, int segment, float t, coaster_point *out)
+{
+    if (!check(track, segment) || !out || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
+    coaster_priv_fill_point(track, segment, t, out);
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_sample(const coaster_track *track, int segment, int i, coaster_point *out)
+{
+    if (!check(track, segment) || !out || i < 0 || i > LAST) return COASTER_EINVAL;
+    coaster_priv_fill_point(track, segment, (float)i / (float)LAST, out);
+    out->distance = track->seg_start[segment] + track->arc[segment][i];
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_distance_of(const coaster_track *track, int segment, float t, float *distance)
+{
+    float f, fr;
+    int i;
+    if (!check(track, segment) || !distance || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
+    f = t * (float)LAST;
+    i = (int)f;
+    if (i >= LAST) i = LAST - 1;
+    fr = f - (float)i;
+    *distance = track->seg_start[segment] + track->arc[segment][i] +
+                (track->arc[segment][i + 1] - track->arc[segment][i]) * fr;
+    return COASTER_OK;
+}
+
+/* t for a segment-local arc length; *hint is a sample index to walk from
+ * (-1: binary search). */
+float coaster_priv_local_t(const coaster_track *tr, int seg, float local, int *hint)
+{
+    const float *arc = tr->arc[seg];
+    int i;
+    float span;
+    if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
+    if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
+    if (hint && *hint >= 0 && *hint < LAST) {
+        i = *hint;
+        while (i < LAST - 1 && arc[i + 1] <= local) i++;
+        while (i > 0 && arc[i] > local) i--;
+    } else {
+        int lo = 0, hi = LAST; /* arc[lo] <= local < arc[hi] */
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2;
+            if (arc[mid] <= local) lo = mid; else hi = mid;
+        }
+        i = lo;
+    }
+    if (hint) *hint = i;
+    span = arc[i + 1] - arc[i];
+    return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) / (float)LAST;
+}
+
+static float wrap(const coaster_track *tr, float d)
+{
+    if (d >= 0.0f && d < tr->length) return d;
+    d = fmodf(d, tr->length);
+    if (d < 0.0f) d += tr->length;
+    if (!(d < tr->length)) d = 0.0f;
+    return d;
+}
+
+static int find_segment(const coaster_track *tr, float d)
+{
+    int lo = 0, hi = tr->count; /* seg_start[lo] <= d < seg_start[hi] */
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (tr->seg_start[mid] <= d) lo = mid; else hi = mid;
+    }
+    return lo;
+}
+
+coaster_result coaster_track_at_distance(const coaster_track *track, float distance, coaster_point *out)
+{
+    int seg;
+    float t, d;
+    if (!track || !track->built || !out || !f_finite(distance)) return COASTER_EINVAL;
+    d = wrap(track, distance);
+    seg = find_segment(track, d);
+    t = coaster_priv_local_t(track, seg, d - track->seg_start[seg], NULL);
+    coaster_priv_fill_point(track, seg, t, out);
+    out->distance = d;
+    return COASTER_OK;
+}
+
+coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur, float distance,
+                                   int *segment, float *t)
+{
+    int seg, guard;
+    float d;
+    if (!track || !track->built || !cur || !f_finite(distance)) return COASTER_EINVAL;
+    d = wrap(track, distance);
+    seg = cur->segment;
+    if (seg < 0 || seg >= track->count) { seg = 0; cur->sample = 0; }
+    /* walk to the segment holding d; normally zero or one step */
+    for (guard = 0; guard <= track->count; guard++) {
+        if (d < track->seg_start[seg]) seg = seg > 0 ? seg - 1 : track->count - 1;
+        else if (d >= track->seg_start[seg + 1] && seg + 1 < track->count) seg++;
+        else break;
+    }
+    if (guard > track->count) seg = find_segment(track, d);
+    if (seg != cur->segment) cur->sample = d >= track->seg_start[seg] + track->arc[seg][LAST] * 0.5f ? LAST - 1 : 0;
+    cur->segment = seg;
+    {
+        float tt = coaster_priv_local_t(track, seg, d - track->seg_start[seg], &cur->sample);
+        if (segment) *segment = seg;
+        if (t) *t = tt;
+    }
+    return COASTER_OK;
+}

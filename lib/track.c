@@ -1,0 +1,174 @@
+/* track.c - the track's control points: adding, closing, smoothing, editing, building. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+
+void coaster_track_init(coaster_track *track)
+{
+    if (track) memset(track, 0, sizeof *track);
+}
+
+static int point_ok(vec3 p)
+{
+    return f_finite(p.x) && f_finite(p.y) && f_finite(p.z) && fabsf(p.x) <= COASTER_MAX_COORD &&
+           fabsf(p.y) <= COASTER_MAX_COORD && fabsf(p.z) <= COASTER_MAX_COORD;
+}
+
+coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec3 cp[4], int lift,
+                                         float lift_speed, coaster_status *st)
+{
+    int i;
+    if (!track || !cp) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL argument", 0, -1, 0);
+    if (track->count >= COASTER_MAX_SEGMENTS)
+        return coaster_priv_fail(st, COASTER_ECAPACITY, 0, track->count, "more than ", 0,
+                                 COASTER_MAX_SEGMENTS, " segments (COASTER_MAX_SEGMENTS)");
+    for (i = 0; i < 4; i++)
+        if (!point_ok(cp[i]))
+            return coaster_priv_fail(st, COASTER_ERANGE, 0, track->count,
+                                     "control point not finite or beyond 1e6", 0, -1, 0);
+    if (!(lift_speed >= 0.0f && lift_speed <= 100.0f))
+        return coaster_priv_fail(st, COASTER_ERANGE, 0, track->count, "lift speed outside 0..100 m/s",
+                                 0, -1, 0);
+    memcpy(track->cp[track->count], cp, 4 * sizeof cp[0]);
+    track->lift[track->count] = (unsigned char)(lift != 0);
+    track->lift_speed[track->count] = lift_speed;
+    track->src_line[track->count] = 0;
+    track->count++;
+    track->built = 0;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_close(coaster_track *track)
+{
+    int i;
+    if (!track || track->count < 1) return COASTER_EINVAL;
+    for (i = 0; i < track->count; i++) track->cp[i][3] = track->cp[(i + 1) % track->count][0];
+    track->built = 0;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_make_c1(coaster_track *track)
+{
+    int i, n;
+    if (!track || track->count < 1) return COASTER_EINVAL;
+    coaster_track_close(track);
+    n = track->count;
+    for (i = 0; i < n; i++) {
+        const vec3 *next = track->cp[(i + 1) % n];
+        track->cp[i][2] = v_sub(next[0], v_sub(next[1], next[0]));
+    }
+    track->built = 0;
+    return COASTER_OK;
+}
+
+static void build_coefficients(coaster_track *tr, int s)
+{
+    const vec3 *p = tr->cp[s];
+    const float *a = &p[0].x, *b = &p[1].x, *c = &p[2].x, *d = &p[3].x;
+    int k;
+    for (k = 0; k < 3; k++) {
+        float *o = tr->coef[s][k];
+        o[0] = a[k];
+        o[1] = 3.0f * (b[k] - a[k]);
+        o[2] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
+        o[3] = d[k] - a[k] + 3.0f * (b[k] - c[k]);
+    }
+}
+
+/* Segment-local cumulative chord length at the fixed samples. The chord
+ * p(t+h) - p(t) is evaluated as its own quadratic in t, which is exact where
+ * subtracting two nearby positions would cancel; the loop has no carried
+ * dependency so it vectorises, and the prefix sum runs after it. */
+static void build_arc(coaster_track *tr, int s)
+{
+    const float h = 1.0f / (float)(COASTER_STEPS - 1);
+    float e[3][3];
+    float *arc = tr->arc[s];
+    int k, i;
+    for (k = 0; k < 3; k++) {
+        const float *c = tr->coef[s][k];
+        e[k][0] = h * (c[1] + h * (c[2] + h * c[3]));
+        e[k][1] = h * (2.0f * c[2] + 3.0f * h * c[3]);
+        e[k][2] = h * 3.0f * c[3];
+    }
+    arc[0] = 0.0f;
+    for (i = 1; i < COASTER_STEPS; i++) {
+        float t = (float)(i - 1) * h;
+        float dx = e[0][0] + t * (e[0][1] + t * e[0][2]);
+        float dy = e[1][0] + t * (e[1][1] + t * e[1][2]);
+        float dz = e[2][0] + t * (e[2][1] + t * e[2][2]);
+        arc[i] = sqrtf(dx * dx + dy * dy + dz * dz);
+    }
+    for (i = 1; i < COASTER_STEPS; i++) arc[i] += arc[i - 1];
+}
+
+coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+{
+    int s, i, same = 1;
+    float total = 0.0f;
+    if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (track->count < 1) return coaster_priv_fail(st, COASTER_EEMPTY, 0, -1, "track has no segments", 0, -1, 0);
+    if (track->count > COASTER_MAX_SEGMENTS)
+        return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "segment count beyond capacity", 0, -1, 0);
+    for (s = 0; s < track->count; s++)
+        for (i = 0; i < 4; i++) {
+            if (!point_ok(track->cp[s][i]))
+                return coaster_priv_fail(st, COASTER_ERANGE, track->src_line[s], s,
+                                         "control point not finite or beyond 1e6 in segment ", 0, s, "");
+            if (memcmp(&track->cp[s][i], &track->cp[0][0], sizeof(vec3)) != 0) same = 0;
+        }
+    if (same)
+        return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0,
+                                 "track has zero length (all control points coincide)", 0, -1, 0);
+    track->bbox_min = track->bbox_max = track->cp[0][0];
+    for (s = 0; s < track->count; s++) {
+        build_coefficients(track, s);
+        build_arc(track, s);
+        track->seg_start[s] = total;
+        total += track->arc[s][COASTER_STEPS - 1];
+        for (i = 0; i < 4; i++) {
+            vec3 p = track->cp[s][i];
+            if (p.x < track->bbox_min.x) track->bbox_min.x = p.x;
+            if (p.y < track->bbox_min.y) track->bbox_min.y = p.y;
+            if (p.z < track->bbox_min.z) track->bbox_min.z = p.z;
+            if (p.x > track->bbox_max.x) track->bbox_max.x = p.x;
+            if (p.y > track->bbox_max.y) track->bbox_max.y = p.y;
+            if (p.z > track->bbox_max.z) track->bbox_max.z = p.z;
+        }
+    }
+    track->seg_start[track->count] = total;
+    if (!(total > 1e-6f) || !f_finite(total)) {
+        track->built = 0;
+        return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0, "track has zero length", 0, -1, 0);
+    }
+    track->length = total;
+    track->built = 1;
+    coaster_priv_build_frames(track);
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_move_point(coaster_track *track, int segment, int index, coaster_vec3 pos,
+                                        coaster_status *st)
+{
+    vec3 saved[COASTER_MAX_SEGMENTS > 0 ? 2 : 1][4];
+    int n, prev, next, r;
+    if (!track || !track->built || segment < 0 || segment >= track->count || index < 0 || index > 3)
+        return coaster_priv_fail(st, COASTER_EINVAL, 0, segment, "no such control point", 0, -1, 0);
+    if (!point_ok(pos))
+        return coaster_priv_fail(st, COASTER_ERANGE, 0, segment, "position not finite or beyond 1e6", 0, -1, 0);
+    n = track->count;
+    prev = (segment + n - 1) % n;
+    next = (segment + 1) % n;
+    memcpy(saved[0], track->cp[segment], sizeof saved[0]);
+    memcpy(saved[1], track->cp[index == 0 ? prev : next], sizeof saved[1]);
+    track->cp[segment][index] = pos;
+    if (index == 0) track->cp[prev][3] = pos;
+    if (index == 3) track->cp[next][0] = pos;
+    r = coaster_track_build(track, st);
+    if (r != COASTER_OK) {
+        memcpy(track->cp[index == 0 ? prev : next], saved[1], sizeof saved[1]);
+        memcpy(track->cp[segment], saved[0], sizeof saved[0]);
+        coaster_track_build(track, NULL);
+    }
+    return (coaster_result)r;
+}

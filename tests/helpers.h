@@ -1,0 +1,82 @@
+/* helpers.h - shared by the cmocka tests. */
+#ifndef COASTER_TEST_HELPERS_H
+#define COASTER_TEST_HELPERS_H
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "coaster.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define DATA_DIR "data"
+
+static inline float vlen(coaster_vec3 a) { return sqrtf(a.x * a.x + a.y * a.y + a.z * a.z); }
+static inline float vdot(coaster_vec3 a, coaster_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline coaster_vec3 vsub(coaster_vec3 a, coaster_vec3 b)
+{
+    coaster_vec3 r = {a.x - b.x, a.y - b.y, a.z - b.z};
+    return r;
+}
+static inline coaster_vec3 V(float x, float y, float z) { coaster_vec3 r = {x, y, z}; return r; }
+
+/* Read a file into buf (NUL-terminated); returns its length or -1. */
+static inline long read_file(const char *path, char *buf, size_t cap)
+{
+    FILE *f = fopen(path, "rb");
+    size_t n;
+    if (!f) return -1;
+    n = fread(buf, 1, cap - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return (long)n;
+}
+
+/* The default track from data/, closed and built. */
+static inline void load_default(coaster_track *tr)
+{
+    char buf[8192], path[64];
+    int i;
+    coaster_status st;
+    coaster_track_init(tr);
+    for (i = 1; i <= 3; i++) {
+        long n;
+        snprintf(path, sizeof path, DATA_DIR "/track-%d.txt", i);
+        n = read_file(path, buf, sizeof buf);
+        assert_true(n > 0);
+        assert_int_equal(coaster_track_parse(tr, path, buf, (size_t)n, &st), COASTER_OK);
+    }
+    coaster_track_close(tr);
+    assert_int_equal(coaster_track_build(tr, &st), COASTER_OK);
+}
+
+/* The four-arc Bezier approximation of a horizontal circle of radius r at height y. */
+static inline void make_circle(coaster_track *tr, float r, float y)
+{
+    const float k = 0.5522847498f * r;
+    coaster_vec3 q[4][4] = {
+        {{r, y, 0}, {r, y, k}, {k, y, r}, {0, y, r}},
+        {{0, y, r}, {-k, y, r}, {-r, y, k}, {-r, y, 0}},
+        {{-r, y, 0}, {-r, y, -k}, {-k, y, -r}, {0, y, -r}},
+        {{0, y, -r}, {k, y, -r}, {r, y, -k}, {r, y, 0}},
+    };
+    int i;
+    coaster_track_init(tr);
+    for (i = 0; i < 4; i++) assert_int_equal(coaster_track_add_segment(tr, q[i], 0, 0.0f, NULL), COASTER_OK);
+    coaster_track_close(tr);
+    assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
+}
+
+/* A deterministic LCG for test inputs. */
+static inline float test_rand(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (float)(*s >> 8) / 16777216.0f;
+}
+#endif

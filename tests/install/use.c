@@ -1,0 +1,17 @@
+/* Built against an installed tree by `make check-install`, as C and as C++. */
+#include <coaster.h>
+#include <string.h>
+
+static coaster_track track;
+
+int main(void)
+{
+    coaster_status st;
+    static const char text[] = "0 1 0\n10 1 0\n20 1 10\n30 1 10\n";
+    coaster_track_init(&track);
+    if (strcmp(coaster_version(), COASTER_VERSION) != 0) return 1;
+    if (coaster_track_parse(&track, "inline", text, sizeof text - 1, &st) != COASTER_OK) return 2;
+    coaster_track_close(&track);
+    if (coaster_track_build(&track, &st) != COASTER_OK) return 3;
+    return track.length > 0.0f ? 0 : 4;
+}

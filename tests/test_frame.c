@@ -1,0 +1,98 @@
+/* test_frame.c - rotation-minimizing frames: orthonormal, smooth, closed, upright on the flat. */
+#include "helpers.h"
+
+static coaster_track tr;
+
+static float angle(coaster_vec3 a, coaster_vec3 b)
+{
+    float c = vdot(a, b) / (vlen(a) * vlen(b));
+    return acosf(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+static void check_track(const coaster_track *t, float max_step_angle)
+{
+    coaster_point prev, pt, first, last;
+    float d, step = t->length / 5000.0f;
+    int n = 0;
+    coaster_track_at_distance(t, 0.0f, &first);
+    prev = first;
+    for (d = step; d < t->length; d += step, n++) {
+        coaster_track_at_distance(t, d, &pt);
+        assert_float_equal(vlen(pt.tangent), 1, 1e-5);
+        assert_float_equal(vlen(pt.up), 1, 1e-5);
+        assert_float_equal(vlen(pt.lateral), 1, 1e-5);
+        assert_float_equal(vdot(pt.tangent, pt.up), 0, 1e-5);
+        assert_float_equal(vdot(pt.tangent, pt.lateral), 0, 1e-5);
+        assert_float_equal(vdot(pt.up, pt.lateral), 0, 1e-5);
+        assert_true(angle(pt.up, prev.up) < max_step_angle);
+        prev = pt;
+    }
+    /* closed at the seam: the frame just before the end meets the start */
+    coaster_track_at_distance(t, t->length - 1e-3f, &last);
+    assert_true(angle(last.up, first.up) < 0.01f);
+    assert_true(n > 4000);
+}
+
+static void default_track_frames(void **state)
+{
+    (void)state;
+    load_default(&tr);
+    check_track(&tr, 0.02f);
+}
+
+static void flat_circle_keeps_world_up(void **state)
+{
+    float d;
+    (void)state;
+    make_circle(&tr, 20.0f, 3.0f);
+    check_track(&tr, 0.01f);
+    for (d = 0; d < tr.length; d += 0.5f) {
+        coaster_point pt;
+        coaster_track_at_distance(&tr, d, &pt);
+        assert_float_equal(pt.up.y, 1.0, 1e-5);
+        /* curvature points at the centre with magnitude 1/R */
+        /* the four-arc approximation bends within about 2% of 1/R */
+        assert_float_equal(vlen(pt.curvature), 1.0 / 20.0, 0.03 / 20.0);
+        assert_true(vdot(pt.curvature, pt.pos) < 0);
+    }
+}
+
+/* A helix-like 3D loop with a vertical climb: the RMF has twist to spread. */
+static void twisted_loop_closes(void **state)
+{
+    coaster_vec3 a[4] = {{0, 2, 0}, {20, 2, 0}, {30, 2, 10}, {30, 12, 20}};
+    coaster_vec3 b[4] = {{30, 12, 20}, {30, 30, 30}, {10, 30, 20}, {0, 20, 10}};
+    coaster_vec3 c[4] = {{0, 20, 10}, {-10, 10, 0}, {-20, 2, 0}, {0, 2, 0}};
+    coaster_vec3 vert[4] = {{0, 20, 10}, {0, 25, 10}, {0, 30, 10}, {0, 35, 10}};
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, a, 0, 0, NULL);
+    coaster_track_add_segment(&tr, b, 0, 0, NULL);
+    coaster_track_add_segment(&tr, c, 0, 0, NULL);
+    coaster_track_make_c1(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    check_track(&tr, 0.05f);
+    /* a vertical straight start: no division by a zero run */
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, vert, 0, 0, NULL);
+    coaster_track_add_segment(&tr, c, 0, 0, NULL);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    {
+        coaster_point pt;
+        coaster_track_eval(&tr, 0, 0.2f, &pt);
+        assert_true(isfinite(pt.slope_k) && pt.slope_k >= 1e5f);
+        assert_float_equal(pt.pitch, M_PI / 2, 1e-5);
+        assert_float_equal(vlen(pt.up), 1, 1e-5);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(default_track_frames),
+        cmocka_unit_test(flat_circle_keeps_world_up),
+        cmocka_unit_test(twisted_loop_closes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,166 @@
+/* test_parse.c - the track format: what is accepted, every rejection class with
+ * its line, the destination untouched on failure, exact round trip. */
+#include "helpers.h"
+
+static coaster_track tr, before;
+
+static coaster_result parse(const char *text, size_t len, coaster_status *st)
+{
+    return coaster_track_parse(&tr, "t.txt", text, len, st);
+}
+#define PARSE(s, st) parse(s, sizeof(s) - 1, st)
+
+static void accepts_variants(void **state)
+{
+    static const char text[] =
+        "\xEF\xBB\xBF# a comment\r\n"
+        "\r\n"
+        "lift 3.5\r\n"
+        "0,1,0\r\n"
+        "1.5\t2e1  -3   # trailing comment\r\n"
+        "+2, .5, 5.\r\n"
+        "3 1 0\r\n"
+        "lift\n"
+        "3 1 0\n4 1 1\n5 1 2\n0 1 0";
+    coaster_status st;
+    (void)state;
+    coaster_track_init(&tr);
+    assert_int_equal(PARSE(text, &st), COASTER_OK);
+    assert_int_equal(tr.count, 2);
+    assert_int_equal(tr.lift[0], 1);
+    assert_float_equal(tr.lift_speed[0], 3.5, 0);
+    assert_int_equal(tr.lift[1], 1);
+    assert_float_equal(tr.lift_speed[1], 0, 0);
+    assert_float_equal(tr.cp[0][1].y, 20.0, 0);
+    assert_float_equal(tr.cp[0][1].z, -3.0, 0);
+    assert_float_equal(tr.cp[0][2].y, 0.5, 0);
+    assert_float_equal(tr.cp[0][2].z, 5.0, 0);
+    assert_float_equal(tr.cp[1][3].x, 0.0, 0);
+    assert_int_equal(tr.src_line[1], 8);
+    /* a second file appends */
+    assert_int_equal(PARSE("1 1 1\n2 2 2\n3 3 3\n4 4 4\n", &st), COASTER_OK);
+    assert_int_equal(tr.count, 3);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
+}
+
+typedef struct bad { const char *text; size_t len; int line; coaster_result code; const char *needle; } bad;
+
+static void rejects_with_line(void **state)
+{
+    static char longline[COASTER_MAX_LINE + 20];
+    static char toomany[COASTER_MAX_SEGMENTS * 4 * 8 + 64];
+    static const char nul[] = "0 0 0\n1 1\0 1\n";
+    bad cases[16];
+    int n = 0, i;
+    (void)state;
+    memset(longline, ' ', sizeof longline);
+    memcpy(longline, "0 0 0\n1", 7);
+    longline[sizeof longline - 1] = '\0';
+    toomany[0] = '\0';
+    for (i = 0; i < (COASTER_MAX_SEGMENTS + 1) * 4; i++) strcat(toomany, "1 2 3\n");
+#define CASE(t, l, c, s) do { cases[n].text = t; cases[n].len = strlen(t); cases[n].line = l; cases[n].code = c; cases[n].needle = s; n++; } while (0)
+    CASE("0 0 0\n1 x 1\n", 2, COASTER_EPARSE, "not a number");
+    CASE("0 0 0\n\n1 nan 1\n", 3, COASTER_EPARSE, "not a number");
+    CASE("0 0 0\n1 1 inf\n", 2, COASTER_EPARSE, "not a number");
+    CASE("0 0 0\n1 1 1e39\n", 2, COASTER_ERANGE, "beyond 1e6");
+    CASE("0 0 0\n1 1 1e400\n", 2, COASTER_ERANGE, "not finite");
+    CASE("0 0 0\n1 -1000001 0\n", 2, COASTER_ERANGE, "beyond 1e6");
+    CASE("0 0 0\n1 1\n", 2, COASTER_EPARSE, "found 2");
+    CASE("0 0 0\n1 1 1 1\n", 2, COASTER_EPARSE, "found 4");
+    CASE("# x\n0 0 0\n1 1 1\n2 2 2\n3 3 3\n4 4 4\n5 5 5\n", 6, COASTER_EPARSE, "2 of 4");
+    CASE("", 1, COASTER_EEMPTY, "no control points");
+    CASE("# only a comment\n\n", 2, COASTER_EEMPTY, "no control points");
+    CASE("0 0 0\nlift\n1 1 1\n", 2, COASTER_EPARSE, "inside a segment");
+    CASE("lift -2\n", 1, COASTER_ERANGE, "lift speed");
+    CASE(longline, 2, COASTER_EPARSE, "longer than");
+    /* the destination already holds the default track's 3 segments */
+    CASE(toomany, 4 * (COASTER_MAX_SEGMENTS - 3) + 1, COASTER_ECAPACITY, "more than");
+    for (i = 0; i < n; i++) {
+        coaster_status st;
+        load_default(&tr);
+        before = tr;
+        assert_int_equal(parse(cases[i].text, cases[i].len, &st), cases[i].code);
+        if (st.line != cases[i].line || !strstr(st.message, cases[i].needle))
+            fail_msg("case %d: line %d (want %d), message '%s' (want '%s')", i, st.line, cases[i].line,
+                     st.message, cases[i].needle);
+        assert_true(strncmp(st.message, "t.txt:", 6) == 0);
+        assert_null(strchr(st.message, '\n'));
+        assert_memory_equal(&tr, &before, sizeof tr); /* untouched */
+    }
+    {
+        coaster_status st;
+        load_default(&tr);
+        before = tr;
+        assert_int_equal(parse(nul, sizeof nul - 1, &st), COASTER_EPARSE);
+        assert_int_equal(st.line, 2);
+        assert_non_null(strstr(st.message, "NUL"));
+        assert_memory_equal(&tr, &before, sizeof tr);
+    }
+}
+
+static void rejects_zero_length_track(void **state)
+{
+    coaster_status st;
+    (void)state;
+    coaster_track_init(&tr);
+    assert_int_equal(PARSE("\n5 5 5\n5 5 5\n5 5 5\n5 5 5\n", &st), COASTER_OK);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, &st), COASTER_EZEROLEN);
+    assert_int_equal(st.line, 2);
+}
+
+static void round_trip_exact(void **state)
+{
+    static char buf[65536];
+    static coaster_track back;
+    uint32_t s = 99;
+    size_t n;
+    int i, k;
+    (void)state;
+    coaster_track_init(&tr);
+    for (i = 0; i < 10; i++) {
+        coaster_vec3 cp[4];
+        for (k = 0; k < 4; k++) {
+            cp[k].x = (test_rand(&s) - 0.5f) * 2e6f * (k == 1 ? 1e-6f : 1.0f);
+            cp[k].y = (test_rand(&s) - 0.5f) * 3.0f;
+            cp[k].z = (test_rand(&s) - 0.5f) * 1e-3f;
+        }
+        assert_int_equal(coaster_track_add_segment(&tr, cp, i % 3 == 0, i == 3 ? 4.25f : 0.0f, NULL), COASTER_OK);
+    }
+    assert_int_equal(coaster_track_format(&tr, buf, sizeof buf, &n), COASTER_OK);
+    assert_int_equal(strlen(buf), n);
+    coaster_track_init(&back);
+    assert_int_equal(coaster_track_parse(&back, "fmt", buf, n, NULL), COASTER_OK);
+    assert_int_equal(back.count, tr.count);
+    for (i = 0; i < tr.count; i++) {
+        assert_memory_equal(back.cp[i], tr.cp[i], sizeof tr.cp[i]);
+        assert_int_equal(back.lift[i], tr.lift[i]);
+        assert_memory_equal(&back.lift_speed[i], &tr.lift_speed[i], sizeof(float));
+    }
+    /* a small buffer truncates safely and says so */
+    {
+        char small[32];
+        size_t need;
+        memset(small, 'x', sizeof small);
+        assert_int_equal(coaster_track_format(&tr, small, sizeof small, &need), COASTER_ESPACE);
+        assert_int_equal(need, n);
+        assert_int_equal(small[sizeof small - 1], '\0');
+    }
+    /* the default track too; and plain numbers stay plain */
+    load_default(&tr);
+    assert_int_equal(coaster_track_format(&tr, buf, sizeof buf, &n), COASTER_OK);
+    assert_non_null(strstr(buf, "\n-20 1 0\n"));
+    assert_non_null(strstr(buf, "lift\n"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(accepts_variants),
+        cmocka_unit_test(rejects_with_line),
+        cmocka_unit_test(rejects_zero_length_track),
+        cmocka_unit_test(round_trip_exact),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

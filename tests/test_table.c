@@ -1,0 +1,195 @@
+/* test_table.c - the fixed-step table: entries, arc length, look-ups, cursor. */
+#include "helpers.h"
+
+static coaster_track tr;
+
+static void entries_match_direct_evaluation(void **state)
+{
+    int s, i;
+    (void)state;
+    load_default(&tr);
+    for (s = 0; s < tr.count; s++)
+        for (i = 0; i < COASTER_STEPS; i += 37) {
+            coaster_point pt;
+            coaster_vec3 p, d1;
+            float run;
+            assert_int_equal(coaster_track_sample(&tr, s, i, &pt), COASTER_OK);
+            coaster_bezier_eval(tr.cp[s], (float)i / (COASTER_STEPS - 1), &p, &d1, NULL);
+            assert_true(vlen(vsub(pt.pos, p)) < 1e-4f);
+            assert_float_equal(vdot(pt.tangent, d1) / vlen(d1), 1.0, 1e-5);
+            run = sqrtf(d1.x * d1.x + d1.z * d1.z);
+            assert_float_equal(pt.slope_k, d1.y / run, 1e-4 * (1 + fabsf(pt.slope_k)));
+            assert_float_equal(pt.pitch, atanf(pt.slope_k), 1e-5);
+        }
+}
+
+static void straight_segment_equals_chord(void **state)
+{
+    coaster_vec3 a[4] = {{0, 1, 0}, {3, 2, 1}, {6, 3, 2}, {9, 4, 3}};
+    coaster_vec3 b[4] = {{9, 4, 3}, {6, 3, 2}, {3, 2, 1}, {0, 1, 0}};
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, a, 0, 0, NULL);
+    coaster_track_add_segment(&tr, b, 0, 0, NULL);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    assert_float_equal(tr.length, 2 * sqrt(81 + 9 + 9), 1e-4);
+    assert_float_equal(tr.seg_start[1], sqrt(99), 1e-4);
+}
+
+static void circle_circumference(void **state)
+{
+    (void)state;
+    make_circle(&tr, 20.0f, 5.0f);
+    assert_true(fabs(tr.length - 2 * M_PI * 20) / (2 * M_PI * 20) < 1e-3);
+    make_circle(&tr, 1000.0f, 5.0f);
+    assert_true(fabs(tr.length - 2 * M_PI * 1000) / (2 * M_PI * 1000) < 1e-3);
+}
+
+static void distance_lookup_inverts_arc_length(void **state)
+{
+    int s, i;
+    (void)state;
+    load_default(&tr);
+    for (s = 0; s < tr.count; s++)
+        for (i = 0; i <= 100; i++) {
+            float t = i / 100.0f, d;
+            coaster_point pt;
+            assert_int_equal(coaster_track_distance_of(&tr, s, t, &d), COASTER_OK);
+            assert_int_equal(coaster_track_at_distance(&tr, d, &pt), COASTER_OK);
+            if (i == 100 && s == tr.count - 1) continue; /* the end wraps to the start */
+            if (i == 100) { assert_int_equal(pt.segment, s + 1); assert_float_equal(pt.t, 0, 1e-4); continue; }
+            assert_int_equal(pt.segment, s);
+            assert_float_equal(pt.t, t, 2e-5);
+            assert_float_equal(pt.distance, d, 1e-4);
+        }
+    /* wrapping: negative and beyond one lap */
+    {
+        coaster_point a, b;
+        coaster_track_at_distance(&tr, 10.0f, &a);
+        coaster_track_at_distance(&tr, 10.0f + 3 * tr.length, &b);
+        assert_true(vlen(vsub(a.pos, b.pos)) < 1e-2f);
+        coaster_track_at_distance(&tr, 10.0f - tr.length, &b);
+        assert_true(vlen(vsub(a.pos, b.pos)) < 1e-2f);
+    }
+}
+
+static void cursor_agrees_with_random_access(void **state)
+{
+    coaster_cursor cur = {0, 0};
+    float d;
+    (void)state;
+    load_default(&tr);
+    for (d = 0; d < 3 * tr.length; d += 0.173f) {
+        int seg;
+        float t;
+        coaster_point pt;
+        assert_int_equal(coaster_cursor_find(&tr, &cur, d, &seg, &t), COASTER_OK);
+        coaster_track_at_distance(&tr, d, &pt);
+        assert_int_equal(seg, pt.segment);
+        assert_float_equal(t, pt.t, 1e-6);
+    }
+    /* and backwards */
+    for (d = tr.length; d > 0; d -= 0.31f) {
+        int seg;
+        float t;
+        coaster_point pt;
+        coaster_cursor_find(&tr, &cur, d, &seg, &t);
+        coaster_track_at_distance(&tr, d, &pt);
+        assert_int_equal(seg, pt.segment);
+        assert_float_equal(t, pt.t, 1e-6);
+    }
+}
+
+static void invalid_arguments(void **state)
+{
+    coaster_point pt;
+    float d;
+    (void)state;
+    load_default(&tr);
+    assert_int_equal(coaster_track_eval(&tr, 0, 1.5f, &pt), COASTER_EINVAL);
+    assert_int_equal(coaster_track_eval(&tr, 3, 0.5f, &pt), COASTER_EINVAL);
+    assert_int_equal(coaster_track_eval(&tr, -1, 0.5f, &pt), COASTER_EINVAL);
+    assert_int_equal(coaster_track_eval(NULL, 0, 0.5f, &pt), COASTER_EINVAL);
+    assert_int_equal(coaster_track_sample(&tr, 0, COASTER_STEPS, &pt), COASTER_EINVAL);
+    assert_int_equal(coaster_track_distance_of(&tr, 0, -0.5f, &d), COASTER_EINVAL);
+    assert_int_equal(coaster_track_at_distance(&tr, NAN, &pt), COASTER_EINVAL);
+    coaster_track_init(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_EEMPTY);
+    assert_int_equal(coaster_track_at_distance(&tr, 1.0f, &pt), COASTER_EINVAL);
+}
+
+static void zero_length_track_rejected(void **state)
+{
+    coaster_vec3 p[4] = {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}};
+    coaster_status st;
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, p, 0, 0, NULL);
+    coaster_track_add_segment(&tr, p, 0, 0, NULL);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, &st), COASTER_EZEROLEN);
+    assert_non_null(strstr(st.message, "zero length"));
+}
+
+static void c1_mirrors_handles(void **state)
+{
+    coaster_vec3 a[4] = {{0, 1, 0}, {5, 1, 0}, {10, 1, 5}, {10, 1, 10}};
+    coaster_vec3 b[4] = {{10, 1, 10}, {0, 1, 20}, {-10, 1, 10}, {0, 1, 0}};
+    int i;
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, a, 0, 0, NULL);
+    coaster_track_add_segment(&tr, b, 0, 0, NULL);
+    assert_int_equal(coaster_track_make_c1(&tr), COASTER_OK);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    for (i = 0; i < 2; i++) {
+        coaster_vec3 d_end, d_start;
+        coaster_bezier_eval(tr.cp[i], 1.0f, NULL, &d_end, NULL);
+        coaster_bezier_eval(tr.cp[(i + 1) % 2], 0.0f, NULL, &d_start, NULL);
+        assert_true(vlen(vsub(d_end, d_start)) < 1e-4f);
+    }
+    /* the default track is already C1 at its joints */
+    load_default(&tr);
+    for (i = 0; i < 3; i++) {
+        coaster_vec3 d_end, d_start;
+        coaster_bezier_eval(tr.cp[i], 1.0f, NULL, &d_end, NULL);
+        coaster_bezier_eval(tr.cp[(i + 1) % 3], 0.0f, NULL, &d_start, NULL);
+        assert_true(vlen(vsub(d_end, d_start)) < 1e-4f);
+    }
+}
+
+static void move_point_moves_joint_and_rebuilds(void **state)
+{
+    float before;
+    coaster_vec3 p = {-20, 3, 0};
+    coaster_status st;
+    (void)state;
+    load_default(&tr);
+    before = tr.length;
+    assert_int_equal(coaster_track_move_point(&tr, 0, 0, p, &st), COASTER_OK);
+    assert_memory_equal(&tr.cp[2][3], &p, sizeof p);
+    assert_memory_equal(&tr.cp[0][0], &p, sizeof p);
+    assert_true(tr.length != before);
+    p.x = NAN;
+    before = tr.length;
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, &st), COASTER_ERANGE);
+    assert_float_equal(tr.length, before, 0);
+    assert_int_equal(coaster_track_move_point(&tr, 5, 2, p, &st), COASTER_EINVAL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(entries_match_direct_evaluation),
+        cmocka_unit_test(straight_segment_equals_chord),
+        cmocka_unit_test(circle_circumference),
+        cmocka_unit_test(distance_lookup_inverts_arc_length),
+        cmocka_unit_test(cursor_agrees_with_random_access),
+        cmocka_unit_test(invalid_arguments),
+        cmocka_unit_test(zero_length_track_rejected),
+        cmocka_unit_test(c1_mirrors_handles),
+        cmocka_unit_test(move_point_moves_joint_and_rebuilds),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
