@@ -84,7 +84,7 @@ coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster
     for (j = 0; j < n; j++) { /* Catmull-Rom tangents; level at the station and the crest */
         vec3 t = v_scale(v_sub(p[(j + 1) % n], p[(j + n - 1) % n]), 0.5f / 3.0f);
         if (j <= 1) t.y = 0.0f;
-        tan[j] = v_scale(t, fit(p[j], t, top));
+        tan[j] = v_scale(t, 0.999f * fit(p[j], t, top)); /* margin for rounding */
     }
     coaster_track_init(track);
     for (j = 0; j < n; j++) {

@@ -1,0 +1,405 @@
+/* test_ride.c - the three ride modes, g-forces, the clock, random tracks, morphing, editing. */
+#include "helpers.h"
+
+static coaster_track tr, tr2;
+static coaster_ride ride;
+static coaster_morph morph;
+
+static int state_finite(const coaster_ride_state *s)
+{
+    const float f[] = {s->t, s->distance, s->pos.x, s->pos.y, s->pos.z, s->speed, s->height, s->slope_k,
+                       s->pitch, s->g_vert, s->g_lat, s->kinetic, s->potential, s->tangent.x, s->up.y,
+                       s->lateral.z};
+    size_t i;
+    for (i = 0; i < sizeof f / sizeof f[0]; i++)
+        if (!isfinite(f[i])) return 0;
+    return isfinite(s->time_s) && s->t >= 0.0f && s->t < 1.0f;
+}
+
+/* Rolling hills, no lift: a closed loop in x-z with ups and downs. */
+static void make_hills(coaster_track *t)
+{
+    coaster_vec3 s[4][4] = {
+        {{0, 20, 0}, {20, 20, 0}, {30, 4, 10}, {40, 6, 30}},
+        {{40, 6, 30}, {50, 8, 50}, {30, 14, 60}, {10, 10, 60}},
+        {{10, 10, 60}, {-10, 6, 60}, {-30, 3, 40}, {-30, 8, 20}},
+        {{-30, 8, 20}, {-30, 13, 0}, {-20, 20, 0}, {0, 20, 0}},
+    };
+    int i;
+    coaster_track_init(t);
+    for (i = 0; i < 4; i++) coaster_track_add_segment(t, s[i], 0, 0, NULL);
+    coaster_track_make_c1(t);
+    assert_int_equal(coaster_track_build(t, NULL), COASTER_OK);
+}
+
+static void desc_defaults_resolve(void **state)
+{
+    coaster_ride_desc d = {0}, r;
+    (void)state;
+    r = coaster_ride_desc_resolve(&d);
+    assert_int_equal(r.mode, COASTER_MODE_PHYSICS);
+    assert_float_equal(r.mass, 50, 0);
+    assert_float_equal(r.gravity, 9.8f, 0);
+    assert_float_equal(r.rate, 120, 0);
+    assert_float_equal(r.speed, 10, 0);
+    assert_true(r.friction > 0 && r.friction < 0.05f);
+    assert_true(r.drag > 0 && r.drag < 0.5f);
+    d.friction = COASTER_DISABLED;
+    d.drag = COASTER_DISABLED;
+    d.mass = 70;
+    r = coaster_ride_desc_resolve(&d);
+    assert_float_equal(r.friction, 0, 0);
+    assert_float_equal(r.drag, 0, 0);
+    assert_float_equal(r.mass, 70, 0);
+    assert_string_equal(coaster_mode_name(COASTER_MODE_CLASSIC), "classic");
+}
+
+static void frictionless_energy_conserved(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    double e0, worst = 0;
+    long ticks = 0, lift_ticks = 0;
+    (void)state;
+    make_hills(&tr);
+    d.friction = COASTER_DISABLED;
+    d.drag = COASTER_DISABLED;
+    d.start_speed = 3.0f;
+    assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
+    coaster_ride_query(&ride, &tr, 0, &s);
+    e0 = s.kinetic + s.potential;
+    while (ride.laps < 100 && ticks < 10000000) {
+        coaster_ride_tick(&ride, &tr);
+        coaster_ride_query(&ride, &tr, 0, &s);
+        ticks++;
+        if (s.lift) { lift_ticks++; continue; }
+        worst = fmax(worst, fabs(s.kinetic + s.potential - e0) / e0);
+        assert_true(state_finite(&s));
+    }
+    assert_int_equal(ride.laps, 100);
+    assert_int_equal(lift_ticks, 0);
+    assert_true(worst < 1e-3);
+}
+
+static void friction_and_drag_only_lose_energy(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    double prev;
+    int pass;
+    long lifts = 0;
+    (void)state;
+    for (pass = 0; pass < 3; pass++) {
+        make_hills(&tr);
+        memset(&d, 0, sizeof d);
+        d.start_speed = 3;
+        if (pass == 1) d.drag = COASTER_DISABLED;
+        if (pass == 2) d.friction = COASTER_DISABLED;
+        coaster_ride_init(&ride, &tr, &d);
+        coaster_ride_query(&ride, &tr, 0, &s);
+        prev = s.kinetic + s.potential;
+        while (ride.laps < 20) {
+            double e;
+            coaster_ride_tick(&ride, &tr);
+            coaster_ride_query(&ride, &tr, 0, &s);
+            e = s.kinetic + s.potential;
+            if (s.lift) lifts++;
+            else assert_true(e <= prev * (1 + 1e-6) + 1e-3);
+            prev = e;
+        }
+    }
+    assert_true(lifts > 0); /* friction eventually slows it to the floor speed, which is flagged */
+}
+
+static void constant_speed_is_constant(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state a, b;
+    int i;
+    (void)state;
+    load_default(&tr);
+    d.mode = COASTER_MODE_CONSTANT;
+    d.speed = 12.0f;
+    coaster_ride_init(&ride, &tr, &d);
+    coaster_ride_query(&ride, &tr, 0, &a);
+    for (i = 0; i < 120 * 60; i++) {
+        float moved, dd;
+        coaster_ride_tick(&ride, &tr);
+        coaster_ride_query(&ride, &tr, 0, &b);
+        moved = vlen(vsub(b.pos, a.pos)); /* the real distance in space */
+        dd = b.distance - a.distance;
+        if (dd < 0) dd += tr.length;
+        assert_float_equal(b.speed, 12.0, 12.0 * 0.005);
+        assert_float_equal(moved, 12.0 / 120, 0.1 * 0.005);
+        assert_float_equal(dd, 12.0 / 120, 0.1 * 0.005);
+        a = b;
+    }
+    assert_true(ride.laps >= 3);
+}
+
+static void g_forces(void **state)
+{
+    coaster_vec3 out[4] = {{0, 5, 0}, {10, 5, 0}, {20, 5, 0}, {30, 5, 0}};
+    coaster_vec3 back[4] = {{30, 5, 0}, {20, 5, 0}, {10, 5, 0}, {0, 5, 0}};
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    int i;
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, out, 0, 0, NULL);
+    coaster_track_add_segment(&tr, back, 0, 0, NULL);
+    coaster_track_close(&tr);
+    coaster_track_build(&tr, NULL);
+    d.mode = COASTER_MODE_CONSTANT;
+    d.speed = 1e-3f; /* all but at rest */
+    d.start_distance = 15.0f;
+    coaster_ride_init(&ride, &tr, &d);
+    coaster_ride_tick(&ride, &tr);
+    coaster_ride_query(&ride, &tr, 0, &s);
+    assert_float_equal(s.g_vert, 1.0, 1e-5);
+    assert_float_equal(s.g_lat, 0.0, 1e-5);
+    assert_float_equal(s.slope_k, 0.0, 1e-6);
+
+    make_circle(&tr, 20.0f, 2.0f);
+    d.speed = 10.0f;
+    d.start_distance = 0;
+    coaster_ride_init(&ride, &tr, &d);
+    for (i = 0; i < 1200; i++) {
+        coaster_ride_tick(&ride, &tr);
+        coaster_ride_query(&ride, &tr, 0, &s);
+        assert_float_equal(s.g_lat, 100.0 / 20.0 / 9.8, 0.510 * 0.03);
+        assert_float_equal(s.g_vert, 1.0, 1e-4);
+    }
+}
+
+/* The report's CheckSlope if-chain, transcribed literally (with m, g, dt as the ride uses). */
+static float report_check_slope(float step, float k, float dt)
+{
+    const float m = 50.0f;
+    float pe = (dt * (0.5f * m * 9.8f)) * 0.01f, ke = (dt * (m * 9.8f)) * 0.01f;
+#define L(g, t) (step + ((t) - step) * (g))
+    if (k > 2.5f) step = L(pe, 0.000001f);
+    else if (k > 2.3f && k < 2.5f) step = L(pe, 0.0000005f);
+    else if (k > 2.0f && k < 2.3f) step = L(pe, 0.0000003f);
+    else if (k > 1.8f && k < 2.0f) step = L(pe, 0.0000002f);
+    else if (k > 1.7f && k < 1.8f) step = L(pe, 0.00000015f);
+    else if (k > 1.6f && k < 1.7f) step = L(pe, 0.0000001f);
+    else if (k > 1.4f && k < 1.6f) step = L(pe, 0.00000009f);
+    else if (k > 1.2f && k < 1.4f) step = L(pe, 0.00000001f);
+    else if (k > 1.0f && k < 1.1f) step = L(ke, 0.0005f);
+    else if (k > 0.8f && k < 1.0f) step = L(ke, 0.0006f);
+    else if (k > 0.6f && k < 0.8f) step = L(ke, 0.0009f);
+    else if (k > 0.4f && k < 0.6f) step = L(ke, 0.0007f);
+    else if (k > 0.2f && k < 0.4f) step = L(ke, 0.002f);
+    else if (k < 0.2f) step = L(ke, 0.0007f);
+#undef L
+    return step;
+}
+
+static void classic_matches_report(void **state)
+{
+    const float dt = 1.0f / 60.0f;
+    const float probes[] = {-5, -0.1f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.7f, 0.9f, 1.0f, 1.05f, 1.1f, 1.15f,
+                            1.2f, 1.3f, 1.5f, 1.65f, 1.75f, 1.9f, 2.1f, 2.4f, 2.5f, 3.0f, 1e6f};
+    coaster_ride_desc d = {0};
+    size_t i;
+    int tick, nb;
+    float step = 0.0009f;
+    (void)state;
+    assert_non_null(coaster_classic_bands(&nb));
+    assert_int_equal(nb, 14);
+    for (i = 0; i < sizeof probes / sizeof probes[0]; i++) {
+        float a = coaster_classic_step(step, probes[i], 50, 9.8f, dt);
+        assert_float_equal(a, report_check_slope(step, probes[i], dt), 1e-12);
+    }
+    /* gaps and boundaries keep the step */
+    assert_float_equal(coaster_classic_step(step, 1.15f, 50, 9.8f, dt), step, 0);
+    assert_float_equal(coaster_classic_step(step, 1.0f, 50, 9.8f, dt), step, 0);
+    assert_float_equal(coaster_classic_step(step, 2.5f, 50, 9.8f, dt), step, 0);
+    /* tick by tick on the default track, against the table's slope at the car */
+    load_default(&tr);
+    d.mode = COASTER_MODE_CLASSIC;
+    coaster_ride_init(&ride, &tr, &d);
+    assert_float_equal(coaster_ride_tick_seconds(&ride), 1.0 / 60, 1e-12);
+    step = ride.step;
+    for (tick = 0; tick < 60 * 240; tick++) {
+        coaster_point p;
+        int seg = ride.segment, idx = (int)(ride.t * (COASTER_STEPS - 1));
+        coaster_track_sample(&tr, seg, idx, &p);
+        step = report_check_slope(step, p.slope_k, dt);
+        coaster_ride_tick(&ride, &tr);
+        assert_float_equal(ride.step, step, 1e-9);
+    }
+    /* and it gets round: laps on the default track */
+    assert_true(ride.laps >= 3);
+}
+
+static void clock_is_frame_rate_independent(void **state)
+{
+    const double rates[] = {30, 60, 144, 7.3};
+    coaster_ride ref;
+    coaster_ride_desc d = {0};
+    size_t i;
+    int mode;
+    (void)state;
+    load_default(&tr);
+    for (mode = COASTER_MODE_PHYSICS; mode <= COASTER_MODE_CONSTANT; mode++) {
+        d.mode = (coaster_mode)mode;
+        coaster_ride_init(&ref, &tr, &d);
+        coaster_ride_advance(&ref, &tr, 20.0, NULL);
+        for (i = 0; i < sizeof rates / sizeof rates[0]; i++) {
+            int f, frames = (int)(20.0 * rates[i] + 0.5);
+            float alpha = -1;
+            coaster_ride_init(&ride, &tr, &d);
+            for (f = 0; f < frames; f++) coaster_ride_advance(&ride, &tr, 1.0 / rates[i], &alpha);
+            if (i < 3) {
+                assert_int_equal(ride.ticks, ref.ticks);
+                assert_memory_equal(&ride.distance, &ref.distance, sizeof ride.distance);
+                assert_memory_equal(&ride.speed, &ref.speed, sizeof ride.speed);
+                assert_int_equal(ride.laps, ref.laps);
+            }
+            assert_true(alpha >= 0 && alpha < 1);
+        }
+        /* identical inputs, identical results */
+        coaster_ride_init(&ride, &tr, &d);
+        coaster_ride_advance(&ride, &tr, 20.0, NULL);
+        assert_memory_equal(&ride, &ref, sizeof ride);
+    }
+}
+
+static void vertical_loop_is_finite(void **state)
+{
+    const float r = 10.0f, k = 0.5522847498f * 10.0f;
+    /* a full vertical circle in the x-y plane, entered from the bottom */
+    coaster_vec3 q[4][4] = {
+        {{0, 1, 0}, {k, 1, 0}, {r, 11 - k, 0}, {r, 11, 0}},
+        {{r, 11, 0}, {r, 11 + k, 0}, {k, 21, 0}, {0, 21, 0}},
+        {{0, 21, 0}, {-k, 21, 0}, {-r, 11 + k, 0}, {-r, 11, 0}},
+        {{-r, 11, 0}, {-r, 11 - k, 0}, {-k, 1, 0}, {0, 1, 0}},
+    };
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    int i, mode;
+    (void)state;
+    coaster_track_init(&tr);
+    for (i = 0; i < 4; i++) coaster_track_add_segment(&tr, q[i], 0, 0, NULL);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    for (mode = COASTER_MODE_PHYSICS; mode <= COASTER_MODE_CONSTANT; mode++) {
+        float gmax = 0;
+        d.mode = (coaster_mode)mode;
+        d.start_speed = 16;
+        coaster_ride_init(&ride, &tr, &d);
+        for (i = 0; i < 120 * 60; i++) {
+            coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL);
+            coaster_ride_query(&ride, &tr, 0.5f, &s);
+            assert_true(state_finite(&s));
+            gmax = fmaxf(gmax, s.g_vert);
+        }
+        /* classic stalls on climbs steeper than its bands (the report's limit) */
+        if (mode != COASTER_MODE_CLASSIC) assert_true(ride.laps >= 1);
+        if (mode == COASTER_MODE_PHYSICS) assert_true(gmax > 2.0f); /* the loop's bottom presses */
+    }
+}
+
+static void random_tracks(void **state)
+{
+    coaster_status st;
+    uint64_t seed;
+    int i, j;
+    (void)state;
+    assert_int_equal(coaster_track_random(&tr, 42, &st), COASTER_OK);
+    assert_int_equal(coaster_track_random(&tr2, 42, &st), COASTER_OK);
+    assert_int_equal(tr.count, tr2.count);
+    assert_memory_equal(tr.cp, tr2.cp, sizeof(coaster_vec3) * 4 * (size_t)tr.count);
+    assert_int_equal(coaster_track_random(&tr2, 43, &st), COASTER_OK);
+    assert_true(tr.count != tr2.count || memcmp(tr.cp, tr2.cp, sizeof(coaster_vec3) * 4 * (size_t)tr.count) != 0);
+    {
+        /* a known value pins the generator across platforms */
+        coaster_rng rng;
+        coaster_rng_seed(&rng, 42);
+        assert_int_equal(coaster_rng_next(&rng), 0xc2f57bd6u);
+    }
+    for (seed = 1; seed <= 100; seed++) {
+        coaster_ride_desc d = {0};
+        float top = -1;
+        assert_int_equal(coaster_track_random(&tr, seed, &st), COASTER_OK);
+        assert_int_equal(tr.lift[0], 1);
+        for (i = 0; i < tr.count; i++)
+            for (j = 0; j < 4; j++) {
+                coaster_vec3 p = tr.cp[i][j];
+                assert_true(fabsf(p.x) <= 90 && fabsf(p.z) <= 90 && p.y >= 1 && p.y <= 40);
+                if (p.y > top) top = p.y;
+            }
+        assert_float_equal(tr.cp[0][3].y, top, 0); /* the lift climbs to the highest point */
+        coaster_ride_init(&ride, &tr, &d);
+        coaster_ride_advance(&ride, &tr, 180.0, NULL);
+        if (ride.laps < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance, tr.length);
+    }
+}
+
+static void morph_storm_stays_finite_and_smooth(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state s, prev;
+    int m, f, done;
+    (void)state;
+    load_default(&tr);
+    coaster_ride_init(&ride, &tr, &d);
+    coaster_ride_advance(&ride, &tr, 5.0, NULL);
+    coaster_ride_query(&ride, &tr, 0, &prev);
+    for (m = 0; m < 300; m++) {
+        assert_int_equal(coaster_track_random(&tr2, (uint64_t)m * 7919u + 1u, NULL), COASTER_OK);
+        assert_int_equal(coaster_morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
+        assert_int_equal(morph.count, tr.count > tr2.count ? tr.count : tr2.count);
+        for (f = 0, done = 0; !done; f++) {
+            assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 60, &done, NULL), COASTER_OK);
+            coaster_ride_advance(&ride, &tr, 1.0 / 60, NULL);
+            coaster_ride_query(&ride, &tr, 0, &s);
+            assert_true(state_finite(&s));
+            /* no jump: the car moves by its ride plus the track's own motion, never across the map */
+            if (vlen(vsub(s.pos, prev.pos)) > 12.0f) fail_msg("morph %d frame %d: car jumped %.2f m", m, f, vlen(vsub(s.pos, prev.pos)));
+            prev = s;
+            assert_true(f < 100);
+        }
+        assert_memory_equal(tr.cp[0], morph.to[0], sizeof tr.cp[0]);
+    }
+}
+
+static void editing_while_riding(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    float frac;
+    coaster_vec3 p;
+    (void)state;
+    load_default(&tr);
+    coaster_ride_init(&ride, &tr, &d);
+    coaster_ride_advance(&ride, &tr, 8.0, NULL);
+    frac = ride.distance / tr.length;
+    p = tr.cp[1][2];
+    p.y += 3;
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, NULL), COASTER_OK);
+    coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL);
+    coaster_ride_query(&ride, &tr, 0, &s);
+    assert_true(state_finite(&s));
+    assert_float_equal(ride.distance / tr.length, frac, 0.01);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(desc_defaults_resolve),
+        cmocka_unit_test(frictionless_energy_conserved),
+        cmocka_unit_test(friction_and_drag_only_lose_energy),
+        cmocka_unit_test(constant_speed_is_constant),
+        cmocka_unit_test(g_forces),
+        cmocka_unit_test(classic_matches_report),
+        cmocka_unit_test(clock_is_frame_rate_independent),
+        cmocka_unit_test(vertical_loop_is_finite),
+        cmocka_unit_test(random_tracks),
+        cmocka_unit_test(morph_storm_stays_finite_and_smooth),
+        cmocka_unit_test(editing_while_riding),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
