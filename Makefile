@@ -29,8 +29,8 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib run check install uninstall clean deps tests
-all: lib
+.PHONY: all lib programs run check install uninstall clean deps tests
+all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
 
@@ -48,6 +48,38 @@ $(LIB_SO): $(LIB_OBJ)
 
 deps:
 	$(DEPS_STEP)
+
+# ---- programs -------------------------------------------------------------------
+FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common
+COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c
+COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
+
+# The installed data directory, regenerated whenever DATADIR changes (make install PREFIX=...).
+$(BUILD)/fe/datadir.c: FORCE
+	@mkdir -p $(@D)
+	@echo 'const char coaster_datadir[] = "$(DATADIR)";' > $@.new
+	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
+$(BUILD)/fe/datadir.o: $(BUILD)/fe/datadir.c
+	$(CC) $(CFLAGS) -c $< -o $@
+FORCE:
+
+$(BUILD)/fe/%.o: frontends/%.c $(wildcard frontends/common/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) $(FE_EXTRA) -c $< -o $@
+
+# GPIO backend from the installed libgpiod: 1.x -> v1, 2.x -> v2, none -> refuse real chips.
+GPIOD_VERSION := $(shell $(PKG_CONFIG) --modversion libgpiod 2>/dev/null)
+GPIO_BACKEND ?= $(if $(filter 1.%,$(GPIOD_VERSION)),v1,$(if $(filter 2.%,$(GPIOD_VERSION)),v2,none))
+GPIO_LIBS := $(if $(filter none,$(GPIO_BACKEND)),,$(shell $(PKG_CONFIG) --libs libgpiod))
+RIDE_SRC := frontends/ride/main.c frontends/ride/led.c frontends/ride/gpio_stub.c frontends/ride/gpio_$(GPIO_BACKEND).c
+RIDE_OBJ := $(RIDE_SRC:frontends/%.c=$(BUILD)/fe/%.o)
+$(RIDE_OBJ): $(wildcard frontends/ride/*.h)
+
+$(BUILD)/coaster-ride: $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A) $(GPIO_LIBS) -lm
+
+PROGRAMS := $(BUILD)/coaster-ride
+programs: $(PROGRAMS)
 
 # ---- tests ------------------------------------------------------------------
 CMOCKA_CFLAGS := $(shell $(PKG_CONFIG) --cflags cmocka 2>/dev/null)
@@ -87,13 +119,18 @@ check-readme: $(BUILD)/readme_example
 run-tests: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
 
+# The programs as users run them (python3, standard library only).
+PROGRAM_TESTS := $(wildcard tests/programs/test_*.py)
+check-programs: programs
+	@set -e; for t in $(PROGRAM_TESTS); do echo "== $$t"; BUILD=$(BUILD) python3 $$t; done
+
 # Everything once more with clang, warnings as errors.
 check-clang:
-	$(MAKE) --no-print-directory BUILD=$(BUILD)/clang CC=clang NO_DEPS=1 lib tests
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/clang CC=clang NO_DEPS=1 all tests run-tests
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-programs check-readme check-install check-clang
 	@echo "check: all passed"
 
 # ---- install ------------------------------------------------------------------
@@ -102,6 +139,7 @@ $(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h
 	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|' $< > $@
 
 install: all $(BUILD)/coaster.pc
+	$(MAKE) --no-print-directory NO_DEPS=1 programs
 	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(DATADIR)
 	install -m 644 lib/coaster.h $(DESTDIR)$(INCDIR)/coaster.h
 	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/libcoaster.a
@@ -109,10 +147,14 @@ install: all $(BUILD)/coaster.pc
 	ln -sf libcoaster.so.0 $(DESTDIR)$(LIBDIR)/libcoaster.so
 	install -m 644 $(BUILD)/coaster.pc $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
 	install -m 644 data/track-1.txt data/track-2.txt data/track-3.txt data/teapot.bpt $(DESTDIR)$(DATADIR)/
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -m 755 $(PROGRAMS) $(DESTDIR)$(BINDIR)/
+	install -m 644 $(PROGRAMS:$(BUILD)/%=man/%.1) $(DESTDIR)$(MANDIR)/man1/
 
 uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/coaster.h $(DESTDIR)$(LIBDIR)/libcoaster.a $(DESTDIR)$(LIBDIR)/libcoaster.so.0 \
 	      $(DESTDIR)$(LIBDIR)/libcoaster.so $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
+	rm -f $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(BINDIR)/%) $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(MANDIR)/man1/%.1)
 	rm -f $(DESTDIR)$(DATADIR)/track-1.txt $(DESTDIR)$(DATADIR)/track-2.txt $(DESTDIR)$(DATADIR)/track-3.txt \
 	      $(DESTDIR)$(DATADIR)/teapot.bpt
 	-rmdir $(DESTDIR)$(DATADIR) 2>/dev/null
@@ -128,6 +170,7 @@ check-install:
 	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -x c++ tests/install/use.c -o $(BUILD)/stage/use_cxx $$flags; \
 	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_c && LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_cxx; \
 	test -f $$st/usr/share/coaster/track-1.txt; \
+	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
 	echo "check-install: C and C++ programs built and ran against the installed tree"
 
 clean:

@@ -1,0 +1,107 @@
+/* cli.c - see cli.h. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+const char *cli_prog = "coaster";
+
+void cli_die(int code, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "%s: ", cli_prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    exit(code);
+}
+
+double cli_double(const char *flag, const char *arg, double lo, double hi)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(arg, &end);
+    if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(v))
+        cli_die(EXIT_USAGE, "%s: '%s' is not a number", flag, arg);
+    if (v < lo || v > hi) cli_die(EXIT_USAGE, "%s: %s is outside %g..%g", flag, arg, lo, hi);
+    return v;
+}
+
+long cli_long(const char *flag, const char *arg, long lo, long hi)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(arg, &end, 10);
+    if (end == arg || *end != '\0' || errno == ERANGE) cli_die(EXIT_USAGE, "%s: '%s' is not a whole number", flag, arg);
+    if (v < lo || v > hi) cli_die(EXIT_USAGE, "%s: %s is outside %ld..%ld", flag, arg, lo, hi);
+    return v;
+}
+
+uint64_t cli_u64(const char *flag, const char *arg)
+{
+    char *end;
+    unsigned long long v;
+    errno = 0;
+    if (arg[0] == '-') cli_die(EXIT_USAGE, "%s: '%s' must not be negative", flag, arg);
+    v = strtoull(arg, &end, 0);
+    if (end == arg || *end != '\0' || errno == ERANGE) cli_die(EXIT_USAGE, "%s: '%s' is not a whole number", flag, arg);
+    return (uint64_t)v;
+}
+
+void cli_size(const char *flag, const char *arg, int maxw, int maxh, int *w, int *h)
+{
+    char *end, *x;
+    long a, b;
+    x = strchr(arg, 'x');
+    if (!x) cli_die(EXIT_USAGE, "%s: '%s' is not WxH", flag, arg);
+    errno = 0;
+    a = strtol(arg, &end, 10);
+    if (end != x || errno) cli_die(EXIT_USAGE, "%s: '%s' is not WxH", flag, arg);
+    b = strtol(x + 1, &end, 10);
+    if (*end != '\0' || end == x + 1 || errno) cli_die(EXIT_USAGE, "%s: '%s' is not WxH", flag, arg);
+    if (a < 1 || b < 1 || a > maxw || b > maxh)
+        cli_die(EXIT_USAGE, "%s: %s is outside 1x1..%dx%d", flag, arg, maxw, maxh);
+    *w = (int)a;
+    *h = (int)b;
+}
+
+coaster_mode cli_mode(const char *arg)
+{
+    if (strcmp(arg, "physics") == 0) return COASTER_MODE_PHYSICS;
+    if (strcmp(arg, "classic") == 0) return COASTER_MODE_CLASSIC;
+    if (strcmp(arg, "constant") == 0) return COASTER_MODE_CONSTANT;
+    cli_die(EXIT_USAGE, "--mode: '%s' is not classic, constant or physics", arg);
+}
+
+int cli_track_option(cli_track_opts *o, int opt, const char *arg)
+{
+    double v;
+    switch (opt) {
+    case CLI_OPT_TRACK:
+        if (o->ntracks >= CLI_MAX_TRACKS) cli_die(EXIT_USAGE, "--track: at most %d files", CLI_MAX_TRACKS);
+        o->tracks[o->ntracks++] = arg;
+        return 1;
+    case CLI_OPT_RANDOM:
+        o->random = 1;
+        o->seed = cli_u64("--random", arg);
+        return 1;
+    case CLI_OPT_MODE: o->desc.mode = cli_mode(arg); return 1;
+    case CLI_OPT_SPEED: o->desc.speed = (float)cli_double("--speed", arg, 0.01, 1000); return 1;
+    case CLI_OPT_FRICTION:
+        v = cli_double("--friction", arg, 0, 1);
+        o->desc.friction = v == 0 ? COASTER_DISABLED : (float)v;
+        return 1;
+    case CLI_OPT_DRAG:
+        v = cli_double("--drag", arg, 0, 100);
+        o->desc.drag = v == 0 ? COASTER_DISABLED : (float)v;
+        return 1;
+    case CLI_OPT_RATE: o->desc.rate = (float)cli_double("--rate", arg, 1, 100000); return 1;
+    }
+    return 0;
+}

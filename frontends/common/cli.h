@@ -1,0 +1,57 @@
+/* cli.h - small helpers shared by the programs: dying with one line, strict number flags. */
+#ifndef COASTER_CLI_H
+#define COASTER_CLI_H
+#include <stdint.h>
+#include "coaster.h"
+
+#define EXIT_RUNTIME 1
+#define EXIT_USAGE 2
+
+extern const char *cli_prog;
+
+/* One line on stderr, "prog: message", then exit with the code. */
+void cli_die(int code, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((noreturn, format(printf, 2, 3)))
+#endif
+    ;
+/* Strict number parsing for flag values; dies with exit 2 naming the flag. */
+double cli_double(const char *flag, const char *arg, double lo, double hi);
+long cli_long(const char *flag, const char *arg, long lo, long hi);
+uint64_t cli_u64(const char *flag, const char *arg);
+void cli_size(const char *flag, const char *arg, int maxw, int maxh, int *w, int *h);
+coaster_mode cli_mode(const char *arg);
+
+/* Flags the three programs share (interface spec). */
+#define CLI_MAX_TRACKS 32
+typedef struct cli_track_opts {
+    const char *tracks[CLI_MAX_TRACKS];
+    int ntracks;
+    int random;
+    uint64_t seed;
+    coaster_ride_desc desc;
+} cli_track_opts;
+
+/* Handle --track/--random/--mode/--speed/--friction/--drag/--rate; returns 1 if the option was one of them. */
+int cli_track_option(cli_track_opts *o, int opt, const char *arg);
+#define CLI_OPT_TRACK 1000
+#define CLI_OPT_RANDOM 1001
+#define CLI_OPT_MODE 1002
+#define CLI_OPT_SPEED 1003
+#define CLI_OPT_FRICTION 1004
+#define CLI_OPT_DRAG 1005
+#define CLI_OPT_RATE 1006
+#define CLI_TRACK_LONGOPTS                                                                                      \
+    {"track", required_argument, 0, CLI_OPT_TRACK}, {"random", required_argument, 0, CLI_OPT_RANDOM},           \
+    {"mode", required_argument, 0, CLI_OPT_MODE}, {"speed", required_argument, 0, CLI_OPT_SPEED},               \
+    {"friction", required_argument, 0, CLI_OPT_FRICTION}, {"drag", required_argument, 0, CLI_OPT_DRAG},         \
+    {"rate", required_argument, 0, CLI_OPT_RATE}
+#define CLI_TRACK_HELP                                                                                          \
+    "  --track FILE          track file (repeatable, in order; default: the default track)\n"                 \
+    "  --random SEED         a random closed track (same seed, same track)\n"                                 \
+    "  --mode MODE           classic | constant | physics (default physics)\n"                                \
+    "  --speed MPS           constant mode's speed (default 10)\n"                                            \
+    "  --friction MU         rolling friction coefficient (default 0.015; 0 turns it off)\n"                  \
+    "  --drag K              quadratic air drag, N per (m/s)^2 (default 0.02; 0 turns it off)\n"              \
+    "  --rate HZ             ticks per second for constant and physics (default 120)\n"
+#endif

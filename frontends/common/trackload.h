@@ -1,0 +1,17 @@
+/* trackload.h - read track files (or make a random track) into a built track. */
+#ifndef COASTER_TRACKLOAD_H
+#define COASTER_TRACKLOAD_H
+#include <stddef.h>
+#include "cli.h"
+
+/* The data directory: $COASTER_DATA, the source tree beside the program, or the installed one. */
+const char *trackload_data_dir(void);
+/* Path of a data file (static buffer). */
+const char *trackload_data_path(const char *name);
+/* Read a whole file (at most cap-1 bytes) into buf; 0 on success, else errno-style message in err. */
+int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *err, size_t errlen);
+/* Build `out` from the options: files in order, or a random seed, or the default track.
+ * Returns 0, or EXIT_USAGE with a one-line "file:line: what" message in err.
+ * `out` is written only on success (a failed reload keeps the running track). */
+int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_t errlen);
+#endif

@@ -1,0 +1,83 @@
+/* gpio_stub.c - the test double of the hardware backends: same calls, same
+ * error paths, but it records each change of a line (CSV time_s,line,value,
+ * the physical level) instead of driving one. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include "gpio.h"
+#include "outfile.h"
+
+typedef struct stub {
+    outfile out;
+    int tracing;
+    long writes;
+    gpio_stub_faults faults;
+    int level[GPIO_MAX_LINES]; /* physical, -1: never driven */
+} stub;
+
+static stub the_stub;
+
+static void record(gpio_dev *d, int idx, int value, double t)
+{
+    stub *s = d->impl;
+    int level = value ^ d->active_low;
+    if (s->level[idx] == level) return;
+    s->level[idx] = level;
+    if (s->tracing) fprintf(s->out.f, "%.6f,%u,%d\n", t, d->offsets[idx], level);
+}
+
+static int stub_set(gpio_dev *d, int idx, int value, double t, char *err, size_t errlen)
+{
+    stub *s = d->impl;
+    s->writes++;
+    if (s->faults.fail_write > 0 && s->writes >= s->faults.fail_write) {
+        snprintf(err, errlen, "%s line %u: cannot set value: %s", d->chip, d->offsets[idx], strerror(EIO));
+        return -1;
+    }
+    d->value[idx] = value;
+    record(d, idx, value, t);
+    return 0;
+}
+
+static void stub_close(gpio_dev *d, double t)
+{
+    stub *s = d->impl;
+    int i;
+    char err[256];
+    for (i = 0; i < d->n; i++) record(d, i, 0, t); /* off, even after a failed write */
+    if (s->tracing && outfile_commit(&s->out, err, sizeof err) != 0) fprintf(stderr, "coaster-ride: %s\n", err);
+    s->tracing = 0;
+}
+
+static const gpio_ops stub_ops = {stub_set, stub_close};
+
+int gpio_open_stub(gpio_dev *d, const char *trace, const unsigned *offsets, int n, int active_low,
+                   const gpio_stub_faults *faults, char *err, size_t errlen)
+{
+    stub *s = &the_stub;
+    int i;
+    memset(d, 0, sizeof *d);
+    memset(s, 0, sizeof *s);
+    snprintf(d->chip, sizeof d->chip, "stub");
+    d->ops = &stub_ops;
+    d->impl = s;
+    d->n = n;
+    d->active_low = active_low ? 1 : 0;
+    memcpy(d->offsets, offsets, sizeof(unsigned) * (size_t)n);
+    if (faults) s->faults = *faults;
+    else s->faults.busy_line = -1;
+    for (i = 0; i < n; i++) {
+        s->level[i] = -1;
+        if (s->faults.busy_line >= 0 && offsets[i] == (unsigned)s->faults.busy_line) {
+            snprintf(err, errlen, "stub line %u: cannot request line: %s", offsets[i], strerror(EBUSY));
+            return -1;
+        }
+    }
+    if (trace) {
+        if (outfile_open(&s->out, trace, err, errlen) != 0) return -1;
+        s->tracing = 1;
+        fprintf(s->out.f, "time_s,line,value\n");
+    }
+    for (i = 0; i < n; i++) record(d, i, 0, 0.0); /* requested as outputs, initially off */
+    return 0;
+}

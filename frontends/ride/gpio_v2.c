@@ -1,0 +1,103 @@
+/* gpio_v2.c - libgpiod 2.x (newer distributions). One request per line, so a
+ * busy line is named in the error. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <gpiod.h>
+#include "gpio.h"
+
+typedef struct hw {
+    struct gpiod_chip *chip;
+    struct gpiod_line_request *req[GPIO_MAX_LINES];
+} hw;
+static hw the_hw;
+
+const char *gpio_hw_backend(void) { return "libgpiod v2"; }
+
+static int hw_set(gpio_dev *d, int idx, int value, double t, char *err, size_t errlen)
+{
+    hw *h = d->impl;
+    (void)t;
+    if (gpiod_line_request_set_value(h->req[idx], d->offsets[idx],
+                                     value ? GPIOD_LINE_VALUE_ACTIVE : GPIOD_LINE_VALUE_INACTIVE) < 0) {
+        snprintf(err, errlen, "%s line %u: cannot set value: %s", d->chip, d->offsets[idx], strerror(errno));
+        return -1;
+    }
+    d->value[idx] = value;
+    return 0;
+}
+
+static void release(gpio_dev *d, hw *h, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (h->req[i]) {
+            gpiod_line_request_set_value(h->req[i], d->offsets[i], GPIOD_LINE_VALUE_INACTIVE);
+            gpiod_line_request_release(h->req[i]);
+            h->req[i] = NULL;
+        }
+    if (h->chip) gpiod_chip_close(h->chip);
+    h->chip = NULL;
+}
+
+static void hw_close(gpio_dev *d, double t)
+{
+    (void)t;
+    release(d, d->impl, d->n);
+}
+
+static const gpio_ops hw_ops = {hw_set, hw_close};
+
+static struct gpiod_line_request *request_one(struct gpiod_chip *chip, unsigned offset, int active_low)
+{
+    struct gpiod_line_settings *ls = gpiod_line_settings_new();
+    struct gpiod_line_config *lc = gpiod_line_config_new();
+    struct gpiod_request_config *rc = gpiod_request_config_new();
+    struct gpiod_line_request *req = NULL;
+    if (ls && lc && rc) {
+        gpiod_line_settings_set_direction(ls, GPIOD_LINE_DIRECTION_OUTPUT);
+        gpiod_line_settings_set_active_low(ls, active_low != 0);
+        gpiod_line_settings_set_output_value(ls, GPIOD_LINE_VALUE_INACTIVE);
+        gpiod_request_config_set_consumer(rc, GPIO_CONSUMER);
+        if (gpiod_line_config_add_line_settings(lc, &offset, 1, ls) == 0) req = gpiod_chip_request_lines(chip, rc, lc);
+    }
+    {
+        int saved = errno;
+        if (rc) gpiod_request_config_free(rc);
+        if (lc) gpiod_line_config_free(lc);
+        if (ls) gpiod_line_settings_free(ls);
+        errno = saved;
+    }
+    return req;
+}
+
+int gpio_open_hw(gpio_dev *d, const char *chip, const unsigned *offsets, int n, int active_low, char *err,
+                 size_t errlen)
+{
+    hw *h = &the_hw;
+    char path[300];
+    int i;
+    memset(d, 0, sizeof *d);
+    memset(h, 0, sizeof *h);
+    snprintf(d->chip, sizeof d->chip, "%s", chip);
+    d->ops = &hw_ops;
+    d->impl = h;
+    d->n = n;
+    d->active_low = active_low ? 1 : 0;
+    memcpy(d->offsets, offsets, sizeof(unsigned) * (size_t)n);
+    snprintf(path, sizeof path, strchr(chip, '/') ? "%s" : "/dev/%s", chip);
+    h->chip = gpiod_chip_open(path);
+    if (!h->chip) {
+        snprintf(err, errlen, "%s: cannot open GPIO chip: %s", chip, strerror(errno ? errno : ENODEV));
+        return -1;
+    }
+    for (i = 0; i < n; i++) {
+        h->req[i] = request_one(h->chip, offsets[i], active_low);
+        if (!h->req[i]) {
+            snprintf(err, errlen, "%s line %u: cannot request line: %s", chip, offsets[i], strerror(errno));
+            release(d, h, i);
+            return -1;
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,263 @@
+"""coaster-ride as a user runs it: the log, exit codes, the LED through the stub."""
+import math
+import os
+import signal
+import subprocess
+import time
+
+from harness import ROOT, main, one_line_error, prog, read_csv, run, tmpdir
+
+RIDE = prog("coaster-ride")
+COLUMNS = ("time_s,lap,segment,t,distance_m,x,y,z,speed_mps,height_m,slope_k,pitch_rad,"
+           "g_vert,g_lat,kinetic_j,potential_j,lift").split(",")
+
+
+def corr(a, b):
+    ma, mb = sum(a) / len(a), sum(b) / len(b)
+    sa = math.sqrt(sum((x - ma) ** 2 for x in a))
+    sb = math.sqrt(sum((y - mb) ** 2 for y in b))
+    return sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (sa * sb)
+
+
+def trace_levels(path):
+    """{line: [(time, level), ...]} from a stub trace."""
+    head, rows = read_csv(path)
+    assert head == ["time_s", "line", "value"], head
+    out = {}
+    for t, line, v in rows:
+        out.setdefault(int(line), []).append((float(t), int(v)))
+    return out
+
+
+def on_fraction(changes, t0, t1):
+    """Share of [t0, t1) a line spent at level 1."""
+    on, level, last = 0.0, 0, t0
+    for t, v in changes:
+        if t >= t1:
+            break
+        if t > t0:
+            if level:
+                on += t - last
+            last = t
+        level = v
+    if level:
+        on += t1 - max(last, t0)
+    return on / (t1 - t0)
+
+
+def speeds(log):
+    head, rows = read_csv(log)
+    i, j = head.index("time_s"), head.index("speed_mps")
+    return [(float(r[0 if i == 0 else i]), float(r[j])) for r in rows]
+
+
+def window_means(samples, t0, t1):
+    v = [s for t, s in samples if t0 <= t < t1]
+    return sum(v) / len(v)
+
+
+def test_help_and_version():
+    r = run([RIDE, "--help"])
+    assert r.returncode == 0 and "Usage: coaster-ride" in r.stdout and "Examples:" in r.stdout
+    r = run([RIDE, "--version"])
+    assert r.returncode == 0 and r.stdout.startswith("coaster-ride ")
+
+
+def test_log_header_columns_and_laps():
+    d = tmpdir()
+    log = os.path.join(d, "ride.csv")
+    r = run([RIDE, "--log", log])
+    assert r.returncode == 0, r.stderr
+    head, rows = read_csv(log)
+    assert head == COLUMNS, head
+    assert len(rows) == 60 * 120 + 1
+    assert all(len(row) == len(COLUMNS) for row in rows)
+    assert int(rows[-1][1]) >= 1, "the default ride should complete a lap in 60 s"
+    for row in rows:
+        vals = [float(x) for x in row]
+        assert all(math.isfinite(v) for v in vals)
+        assert 0 <= vals[3] < 1 and vals[15] == round(vals[15], 2)
+    # --log-every and stdout
+    r = run([RIDE, "--seconds", "10", "--log-every", "120", "--log", "-"])
+    lines = r.stdout.strip().splitlines()
+    assert lines[0].split(",") == COLUMNS and len(lines) == 12
+    assert [float(x.split(",")[0]) for x in lines[1:]] == [float(i) for i in range(11)]
+
+
+def test_modes_and_random():
+    for mode in ("classic", "constant", "physics"):
+        r = run([RIDE, "--mode", mode, "--seconds", "200", "--log-every", "600", "--log", "-"])
+        assert r.returncode == 0, r.stderr
+        last = r.stdout.strip().splitlines()[-1].split(",")
+        assert int(last[1]) >= 1, f"{mode}: no lap in 200 s"
+    a = run([RIDE, "--random", "7", "--seconds", "5", "--log", "-"]).stdout
+    b = run([RIDE, "--random", "7", "--seconds", "5", "--log", "-"]).stdout
+    c = run([RIDE, "--random", "8", "--seconds", "5", "--log", "-"]).stdout
+    assert a == b and a != c
+    r = run([RIDE, "--mode", "constant", "--speed", "7", "--seconds", "3", "--log", "-"])
+    assert all(abs(float(x.split(",")[8]) - 7) < 1e-3 for x in r.stdout.strip().splitlines()[1:])
+
+
+def test_bad_flags_exit_2():
+    for args, needle in [
+        (["--bogus"], "--bogus"),
+        (["--seconds", "-1"], "--seconds"),
+        (["--seconds"], "--seconds"),
+        (["--seconds", "ten"], "--seconds"),
+        (["--rate", "0"], "--rate"),
+        (["--pwm-hz", "1e9"], "--pwm-hz"),
+        (["--mode", "fast"], "--mode"),
+        (["--log-every", "0"], "--log-every"),
+        (["--gpio-lines", "1,,2"], "--gpio-lines"),
+        (["--gpio-lines", "17,17"], "--gpio-lines"),
+        (["--led", "rainbow"], "--led"),
+        (["--random", "-3"], "--random"),
+        (["--gpio-trace", "x.csv"], "--gpio-trace"),
+        (["extra"], "extra"),
+    ]:
+        one_line_error(run([RIDE] + args), 2, needle)
+
+
+def test_bad_tracks_exit_2_and_name_file_and_line():
+    d = tmpdir()
+    bad = os.path.join(d, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("# a track\n0 1 0\n1 2\n")
+    one_line_error(run([RIDE, "--track", bad]), 2, "bad.txt:3:")
+    one_line_error(run([RIDE, "--track", os.path.join(d, "missing.txt")]), 2, "missing.txt")
+    one_line_error(run([RIDE, "--track", d]), 2, "directory")
+    flat = os.path.join(d, "zero.txt")
+    with open(flat, "w") as f:
+        f.write("\n5 5 5\n5 5 5\n5 5 5\n5 5 5\n")
+    one_line_error(run([RIDE, "--track", flat]), 2, "zero.txt:2:", "zero length")
+
+
+def test_failed_run_keeps_existing_log():
+    d = tmpdir()
+    log = os.path.join(d, "keep.csv")
+    with open(log, "w") as f:
+        f.write("precious\n")
+    bad = os.path.join(d, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("0 0 nan\n")
+    one_line_error(run([RIDE, "--track", bad, "--log", log]), 2, "bad.txt:1:")
+    one_line_error(run([RIDE, "--rate", "0", "--log", log]), 2)
+    one_line_error(run([RIDE, "--gpio-chip", "gpiochip99", "--log", log]), 1, "gpiochip99")
+    with open(log) as f:
+        assert f.read() == "precious\n"
+    assert sorted(os.listdir(d)) == ["bad.txt", "keep.csv"], os.listdir(d)  # no temporaries left
+    one_line_error(run([RIDE, "--log", os.path.join(d, "no", "such", "dir.csv")]), 1, "dir.csv")
+
+
+def test_absent_chip_exit_1():
+    one_line_error(run([RIDE, "--gpio-chip", "gpiochip99", "--seconds", "1"]), 1, "gpiochip99")
+
+
+def test_pwm_duty_follows_speed():
+    d = tmpdir()
+    log, trace = os.path.join(d, "log.csv"), os.path.join(d, "trace.csv")
+    r = run([RIDE, "--seconds", "60", "--log", log, "--gpio-chip", "stub", "--gpio-trace", trace,
+             "--max-speed", "20"])
+    assert r.returncode == 0, r.stderr
+    lv = trace_levels(trace)
+    assert list(lv) == [17]
+    sp = speeds(log)
+    duty, want = [], []
+    for k in range(119):
+        t0, t1 = k * 0.5, k * 0.5 + 0.5
+        duty.append(on_fraction(lv[17], t0, t1))
+        want.append(min(1.0, window_means(sp, t0, t1) / 20.0))
+    assert corr(duty, want) > 0.98, corr(duty, want)
+    assert max(abs(a - b) for a, b in zip(duty, want)) < 0.05
+    # the edges are at the PWM frequency: about 2 per 10 ms period while the duty is partial
+    assert len(lv[17]) > 60 * 100
+
+
+def test_blink_rate_follows_speed():
+    d = tmpdir()
+    log, trace = os.path.join(d, "log.csv"), os.path.join(d, "trace.csv")
+    r = run([RIDE, "--seconds", "60", "--log", log, "--gpio-chip", "stub", "--gpio-trace", trace,
+             "--led", "blink", "--blink-hz", "20", "--max-speed", "20"])
+    assert r.returncode == 0, r.stderr
+    ch = trace_levels(trace)[17]
+    sp = speeds(log)
+    rate, want = [], []
+    for k in range(30):
+        t0, t1 = 2.0 * k, 2.0 * k + 2.0
+        toggles = sum(1 for t, _ in ch if t0 <= t < t1)
+        rate.append(toggles / 2.0 / 2.0)  # two toggles per blink
+        want.append(20.0 * min(1.0, window_means(sp, t0, t1) / 20.0))
+    assert corr(rate, want) > 0.95, corr(rate, want)
+
+
+def test_bar_uses_exactly_the_lines_given():
+    d = tmpdir()
+    log, trace = os.path.join(d, "log.csv"), os.path.join(d, "trace.csv")
+    lines = [5, 6, 13, 19]
+    r = run([RIDE, "--seconds", "60", "--log", log, "--gpio-chip", "stub", "--gpio-trace", trace,
+             "--led", "bar", "--gpio-lines", ",".join(map(str, lines)), "--max-speed", "20"])
+    assert r.returncode == 0, r.stderr
+    lv = trace_levels(trace)
+    assert sorted(lv) == lines
+    # at every logged tick the number of lit lines is floor(speed / (max / n)), lit from the first line
+    sp = speeds(log)
+    for t, s in sp[1::37]:
+        lit = [line for line in lines if on_fraction(lv[line], t + 1e-7, t + 2e-7) > 0.5]
+        n = min(4, int(math.floor(s / 20.0 * 4 + 1e-9)))
+        assert lit == lines[:n], (t, s, lit)
+
+
+def test_sigterm_turns_everything_off_and_keeps_log_whole():
+    d = tmpdir()
+    log, trace = os.path.join(d, "log.csv"), os.path.join(d, "trace.csv")
+    p = subprocess.Popen([RIDE, "--realtime", "--seconds", "60", "--log", log, "--gpio-chip", "stub",
+                          "--gpio-trace", trace, "--gpio-lines", "17,27"], cwd=ROOT,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    p.send_signal(signal.SIGTERM)
+    t0 = time.monotonic()
+    out, err = p.communicate(timeout=5)
+    assert time.monotonic() - t0 < 1.0, "did not stop within a second"
+    assert p.returncode == 0, err
+    for line, ch in trace_levels(trace).items():
+        assert ch[-1][1] == 0, f"line {line} left on"
+    with open(log) as f:
+        text = f.read()
+    assert text.endswith("\n")
+    head, rows = read_csv(log)
+    assert head == COLUMNS and len(rows) > 100
+    assert all(len(r) == len(COLUMNS) for r in rows)
+
+
+def test_active_low_inverts():
+    d = tmpdir()
+    trace = os.path.join(d, "trace.csv")
+    r = run([RIDE, "--seconds", "5", "--gpio-chip", "stub", "--gpio-trace", trace, "--active-low"])
+    assert r.returncode == 0, r.stderr
+    ch = trace_levels(trace)[17]
+    assert ch[0] == (0.0, 1) and ch[-1][1] == 1  # off is high on an active-low LED
+
+
+def test_realtime_pacing():
+    t0 = time.monotonic()
+    r = run([RIDE, "--realtime", "--seconds", "2", "--gpio-chip", "stub"])
+    el = time.monotonic() - t0
+    assert r.returncode == 0, r.stderr
+    assert abs(el - 2.0) < 0.2, el
+
+
+def test_gpio_faults():
+    d = tmpdir()
+    log, trace = os.path.join(d, "log.csv"), os.path.join(d, "trace.csv")
+    r = run([RIDE, "--seconds", "30", "--log", log, "--gpio-chip", "stub", "--gpio-trace", trace,
+             "--stub-fail-write", "500"])
+    one_line_error(r, 1, "stub line 17", "Input/output error")
+    head, rows = read_csv(log)
+    assert head == COLUMNS and 10 < len(rows) < 30 * 120
+    assert trace_levels(trace)[17][-1][1] == 0
+    r = run([RIDE, "--seconds", "1", "--gpio-chip", "stub", "--gpio-lines", "4,17", "--stub-busy-line", "17"])
+    one_line_error(r, 1, "line 17", "busy")
+
+
+if __name__ == "__main__":
+    main(globals())
