@@ -29,7 +29,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib programs run check install uninstall clean deps tests
+.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders bench FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -78,7 +78,22 @@ $(RIDE_OBJ): $(wildcard frontends/ride/*.h)
 $(BUILD)/coaster-ride: $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A) $(GPIO_LIBS) -lm
 
-PROGRAMS := $(BUILD)/coaster-ride
+# The scene is compiled into each program against the one GL it links (OSMesa or libGL,
+# never both: with libGL loaded first, OSMesa renders black without an error).
+SCENE_SRC := frontends/common/scene.c frontends/common/camera.c frontends/common/teapot.c frontends/common/png_write.c
+RENDER_OBJ := $(BUILD)/fe/render/main.o $(SCENE_SRC:frontends/common/%.c=$(BUILD)/fe/render/%.o)
+OSMESA_CFLAGS := $(shell $(PKG_CONFIG) --cflags osmesa libpng 2>/dev/null)
+OSMESA_LIBS := $(shell $(PKG_CONFIG) --libs osmesa libpng 2>/dev/null)
+$(BUILD)/fe/render/%.o: frontends/common/%.c $(wildcard frontends/common/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) $(OSMESA_CFLAGS) -c $< -o $@
+$(BUILD)/fe/render/main.o: frontends/render/main.c $(wildcard frontends/common/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) $(OSMESA_CFLAGS) -c $< -o $@
+$(BUILD)/coaster-render: $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A) $(OSMESA_LIBS) -lm
+
+PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render
 programs: $(PROGRAMS)
 
 # ---- tests ------------------------------------------------------------------
@@ -172,6 +187,15 @@ check-install:
 	test -f $$st/usr/share/coaster/track-1.txt; \
 	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
 	echo "check-install: C and C++ programs built and ran against the installed tree"
+
+# Refresh the golden image of the default scene, on purpose, after a deliberate change to the scene.
+golden: programs
+	BUILD=$(BUILD) python3 tests/programs/test_render.py --refresh-golden
+
+# Pictures for the README: one render per camera.
+docs-renders: programs
+	@mkdir -p docs
+	for c in follow free ride; do ./$(BUILD)/coaster-render --camera $$c --time 20 --size 960x540 --out docs/render-$$c.png; done
 
 clean:
 	rm -rf $(BUILD)

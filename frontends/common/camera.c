@@ -1,0 +1,109 @@
+/* camera.c - see camera.h. */
+#include <math.h>
+#include <string.h>
+#include "camera.h"
+
+#define FOLLOW_BACK 9.0f
+#define FOLLOW_UP 4.0f
+#define FOLLOW_TAU 0.35f /* seconds: how quickly the follow camera catches up */
+
+static coaster_vec3 add(coaster_vec3 a, coaster_vec3 b) { coaster_vec3 r = {a.x + b.x, a.y + b.y, a.z + b.z}; return r; }
+static coaster_vec3 scale(coaster_vec3 a, float s) { coaster_vec3 r = {a.x * s, a.y * s, a.z * s}; return r; }
+
+const char *camera_name(cam_mode m)
+{
+    return m == CAM_FREE ? "free" : m == CAM_FOLLOW ? "follow" : "ride";
+}
+
+int camera_parse(const char *s, cam_mode *m)
+{
+    if (strcmp(s, "free") == 0) *m = CAM_FREE;
+    else if (strcmp(s, "follow") == 0) *m = CAM_FOLLOW;
+    else if (strcmp(s, "ride") == 0) *m = CAM_RIDE;
+    else return -1;
+    return 0;
+}
+
+void camera_init(camera *c, cam_mode mode, const coaster_track *track)
+{
+    coaster_vec3 lo = track->bbox_min, hi = track->bbox_max, mid;
+    float ext = fmaxf(hi.x - lo.x, hi.z - lo.z);
+    memset(c, 0, sizeof *c);
+    c->mode = mode;
+    mid.x = 0.5f * (lo.x + hi.x);
+    mid.y = 0.5f * (lo.y + hi.y);
+    mid.z = 0.5f * (lo.z + hi.z);
+    /* from the south-east, above, looking at the middle */
+    c->pos.x = mid.x + 0.55f * ext;
+    c->pos.y = hi.y + 0.35f * ext;
+    c->pos.z = mid.z + 0.75f * ext;
+    {
+        float dx = mid.x - c->pos.x, dy = mid.y - c->pos.y, dz = mid.z - c->pos.z;
+        c->yaw = atan2f(dx, -dz);
+        c->pitch = atan2f(dy, sqrtf(dx * dx + dz * dz));
+    }
+}
+
+static coaster_vec3 follow_goal(const coaster_ride_state *s)
+{
+    /* behind the car along its direction of travel, above it in world up (so loops do not spin the view) */
+    coaster_vec3 back = s->tangent;
+    float h = sqrtf(back.x * back.x + back.z * back.z);
+    coaster_vec3 g;
+    if (h > 1e-3f) { back.x /= h; back.z /= h; } else { back.x = 0; back.z = 1; }
+    g.x = s->pos.x - back.x * FOLLOW_BACK;
+    g.y = s->pos.y + FOLLOW_UP;
+    g.z = s->pos.z - back.z * FOLLOW_BACK;
+    return g;
+}
+
+void camera_update(camera *c, const coaster_ride_state *s, float dt)
+{
+    coaster_vec3 g = follow_goal(s);
+    float a;
+    if (!c->follow_valid) { c->follow = g; c->follow_valid = 1; return; }
+    a = 1.0f - expf(-dt / FOLLOW_TAU); /* the report's lerp, made independent of the frame rate */
+    c->follow.x += (g.x - c->follow.x) * a;
+    c->follow.y += (g.y - c->follow.y) * a;
+    c->follow.z += (g.z - c->follow.z) * a;
+}
+
+void camera_view(const camera *c, const coaster_ride_state *s, view *v)
+{
+    coaster_vec3 wup = {0, 1, 0};
+    switch (c->mode) {
+    case CAM_FREE: {
+        coaster_vec3 f = {sinf(c->yaw) * cosf(c->pitch), sinf(c->pitch), -cosf(c->yaw) * cosf(c->pitch)};
+        v->eye = c->pos;
+        v->target = add(c->pos, f);
+        v->up = wup;
+        return;
+    }
+    case CAM_FOLLOW:
+        v->eye = c->follow_valid ? c->follow : follow_goal(s);
+        v->target = add(s->pos, scale(wup, 1.0f));
+        v->up = wup;
+        return;
+    default:
+        /* in the seat: up the frame's up, looking along the track; banks and loops with it */
+        v->eye = add(add(s->pos, scale(s->up, 1.5f)), scale(s->tangent, 1.4f)); /* just ahead of the spout */
+        v->target = add(v->eye, add(s->tangent, scale(s->up, -0.12f)));
+        v->up = s->up;
+        return;
+    }
+}
+
+void camera_move(camera *c, float forward, float right, float up)
+{
+    coaster_vec3 f = {sinf(c->yaw) * cosf(c->pitch), sinf(c->pitch), -cosf(c->yaw) * cosf(c->pitch)};
+    coaster_vec3 r = {cosf(c->yaw), 0, sinf(c->yaw)};
+    c->pos = add(c->pos, add(scale(f, forward), add(scale(r, right), (coaster_vec3){0, up, 0})));
+}
+
+void camera_look(camera *c, float dyaw, float dpitch)
+{
+    c->yaw += dyaw;
+    c->pitch += dpitch;
+    if (c->pitch > 1.5f) c->pitch = 1.5f;
+    if (c->pitch < -1.5f) c->pitch = -1.5f;
+}

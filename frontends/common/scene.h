@@ -1,0 +1,49 @@
+/* scene.h - the report's 3D scene in fixed-function OpenGL 1.x: the track as a
+ * line strip and as a coaster (rails, ties, posts), the lit teapot riding it,
+ * ground, sky, fog and a HUD. Compiled into each program against its own GL. */
+#ifndef COASTER_SCENE_H
+#define COASTER_SCENE_H
+#include <GL/gl.h>
+#include "camera.h"
+#include "teapot.h"
+
+#define SCENE_HISTORY 240       /* speed chart samples */
+#define SCENE_HISTORY_DT 0.05   /* seconds per sample: 12 s of history */
+
+typedef struct hud_info {
+    const char *camera;
+    float fps;                  /* < 0: not shown */
+    const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
+    const char *help;           /* the help overlay's text, or NULL */
+    int paused;
+    float time_scale;
+} hud_info;
+
+typedef struct scene {
+    const teapot *pot;
+    GLuint teapot_list, track_list, ground_list;
+    int track_dirty;
+    int immediate;              /* draw as the report did: every vertex every frame (benchmark baseline) */
+    int show_curve;             /* the report's line strip of the table's samples */
+    int show_controls;          /* control polygon and points */
+    int show_hud;
+    int sel_seg, sel_pt;        /* selected control point, -1 if none */
+    float hist[SCENE_HISTORY];
+    int hist_count, hist_head;
+    double hist_next;
+    /* last frame's matrices, for projecting points to pixels */
+    GLdouble model[16], proj[16];
+    GLint vp[4];
+} scene;
+
+void scene_init(scene *s, const teapot *pot);
+void scene_track_changed(scene *s);
+void scene_free(scene *s);
+/* Record the speed for the HUD chart (call every tick with the ride's time). */
+void scene_history(scene *s, double time_s, float speed);
+/* Draw everything into the current GL context's w x h viewport. */
+void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st, const view *v, int w, int h,
+                const hud_info *hud);
+/* Where a world point lands in the last frame, in pixels from the top-left; 0 if behind the eye. */
+int scene_project(const scene *s, coaster_vec3 p, float *x, float *y);
+#endif

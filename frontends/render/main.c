@@ -1,0 +1,243 @@
+/* coaster-render - the scene offscreen through OSMesa, to PNG. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <GL/osmesa.h>
+#include "camera.h"
+#include "cli.h"
+#include "png_write.h"
+#include "scene.h"
+#include "trackload.h"
+
+#define MAX_SIDE 16384
+
+typedef struct config {
+    cli_track_opts track;
+    cam_mode camera;
+    double time;
+    int w, h;
+    const char *out;
+    long frames;
+    double fps;
+    int print_car;
+    int no_hud;
+    int immediate;
+    int show_curve, show_controls;
+    long bench;
+} config;
+
+static const char usage_text[] =
+    "Usage: coaster-render [OPTION]...\n"
+    "Draw the coaster scene offscreen (OpenGL 1.x through OSMesa) to PNG.\n"
+    "\n" CLI_TRACK_HELP
+    "  --camera CAM          free | follow | ride (default follow)\n"
+    "  --time S              ride S seconds, then draw (default 10)\n"
+    "  --size WxH            image size (default 1280x720)\n"
+    "  --out FILE.png        output (default coaster.png); with --frames, one %d field (frame%04d.png)\n"
+    "  --frames N            a numbered sequence of N frames, 1/fps apart (default 1)\n"
+    "  --fps F               sequence frame rate (default 30)\n"
+    "  --curve               also draw the report's line strip of the 1000-step table\n"
+    "  --controls            show the control polygon and points\n"
+    "  --no-hud              leave the HUD out\n"
+    "  --print-car           print the car's pixel position in each frame (for scripts)\n"
+    "  --immediate           draw as the report did, every vertex every frame (benchmark)\n"
+    "  --bench N             draw N frames without writing them and print the frame rate\n"
+    "  --help, --version\n"
+    "\n"
+    "Examples:\n"
+    "  coaster-render --camera ride --time 16 --out drop.png\n"
+    "  coaster-render --frames 300 --fps 30 --out frames/%04d.png && ffmpeg -i frames/%04d.png ride.mp4\n"
+    "\n"
+    "Exit status: 0 done, 1 runtime failure (cannot write, no OSMesa), 2 bad usage or input.\n";
+
+/* The output name holds exactly one %d-style field (%d, %5d, %05d) when a sequence is asked for. */
+static int count_fields(const char *p)
+{
+    int n = 0;
+    for (; *p; p++) {
+        if (*p != '%') continue;
+        if (p[1] == '%') { p++; continue; }
+        p++;
+        while (*p >= '0' && *p <= '9') p++;
+        if (*p != 'd') return -1;
+        n++;
+    }
+    return n;
+}
+
+enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_IMM, O_CURVE, O_CONTROLS,
+       O_HELP, O_VERSION, O_BENCH };
+
+static void parse_args(config *c, int argc, char **argv)
+{
+    static const struct option opts[] = {
+        CLI_TRACK_LONGOPTS,
+        {"camera", required_argument, 0, O_CAMERA}, {"time", required_argument, 0, O_TIME},
+        {"size", required_argument, 0, O_SIZE},     {"out", required_argument, 0, O_OUT},
+        {"frames", required_argument, 0, O_FRAMES}, {"fps", required_argument, 0, O_FPS},
+        {"print-car", no_argument, 0, O_PRINT},     {"no-hud", no_argument, 0, O_NOHUD},
+        {"immediate", no_argument, 0, O_IMM},       {"curve", no_argument, 0, O_CURVE},
+        {"controls", no_argument, 0, O_CONTROLS},   {"help", no_argument, 0, O_HELP},
+        {"version", no_argument, 0, O_VERSION},     {"bench", required_argument, 0, O_BENCH},
+        {0, 0, 0, 0},
+    };
+    int opt, fields;
+    memset(c, 0, sizeof *c);
+    c->camera = CAM_FOLLOW;
+    c->time = 10;
+    c->w = 1280;
+    c->h = 720;
+    c->out = "coaster.png";
+    c->frames = 1;
+    c->fps = 30;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        if (cli_track_option(&c->track, opt, optarg)) continue;
+        switch (opt) {
+        case O_CAMERA:
+            if (camera_parse(optarg, &c->camera) != 0) cli_die(EXIT_USAGE, "--camera: '%s' is not free, follow or ride", optarg);
+            break;
+        case O_TIME: c->time = cli_double("--time", optarg, 0, 1e6); break;
+        case O_SIZE: cli_size("--size", optarg, MAX_SIDE, MAX_SIDE, &c->w, &c->h); break;
+        case O_OUT: c->out = optarg; break;
+        case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 1000000); break;
+        case O_FPS: c->fps = cli_double("--fps", optarg, 0.001, 10000); break;
+        case O_PRINT: c->print_car = 1; break;
+        case O_NOHUD: c->no_hud = 1; break;
+        case O_IMM: c->immediate = 1; break;
+        case O_CURVE: c->show_curve = 1; break;
+        case O_CONTROLS: c->show_controls = 1; break;
+        case O_BENCH: c->bench = cli_long("--bench", optarg, 1, 1000000); break;
+        case O_HELP: fputs(usage_text, stdout); exit(0);
+        case O_VERSION: printf("coaster-render %s (libcoaster %s, OSMesa)\n", COASTER_VERSION, coaster_version()); exit(0);
+        case ':': cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
+        default:
+            if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
+            cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+        }
+    }
+    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
+    if (c->track.random && c->track.ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
+    fields = count_fields(c->out);
+    if (fields < 0) cli_die(EXIT_USAGE, "--out: '%s' has a %% field other than %%d", c->out);
+    if (c->frames > 1 && fields != 1) cli_die(EXIT_USAGE, "--out: '%s' needs one %%d field for --frames %ld", c->out, c->frames);
+    if (c->frames == 1 && fields > 1) cli_die(EXIT_USAGE, "--out: '%s' has more than one %%d field", c->out);
+}
+
+static coaster_track track;
+static coaster_ride ride;
+static teapot pot;
+
+int main(int argc, char **argv)
+{
+    config c;
+    char err[512], name[4096];
+    OSMesaContext ctx;
+    unsigned char *buf;
+    GLint maxw = 0, maxh = 0;
+    camera cam;
+    scene sc;
+    coaster_ride_state st;
+    double dt;
+    long f;
+    int rc;
+
+    cli_prog = "coaster-render";
+    parse_args(&c, argc, argv);
+    rc = trackload_load(&track, &c.track, err, sizeof err);
+    if (rc) cli_die(rc, "%s", err);
+    if (teapot_load(&pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+    coaster_ride_init(&ride, &track, &c.track.desc);
+    dt = coaster_ride_tick_seconds(&ride);
+
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!ctx) cli_die(EXIT_RUNTIME, "OSMesa: cannot create a context");
+    {
+        static unsigned char probe[4 * 4];
+        if (!OSMesaMakeCurrent(ctx, probe, GL_UNSIGNED_BYTE, 1, 1)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a context current");
+        OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxw);
+        OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxh);
+        if (c.w > maxw || c.h > maxh)
+            cli_die(EXIT_USAGE, "--size: %dx%d is beyond what OSMesa can hold (%dx%d)", c.w, c.h, (int)maxw, (int)maxh);
+    }
+    buf = malloc((size_t)c.w * (size_t)c.h * 4);
+    if (!buf) cli_die(EXIT_RUNTIME, "--size %dx%d: out of memory for the framebuffer", c.w, c.h);
+    if (!OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, c.w, c.h)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a %dx%d context current", c.w, c.h);
+
+    camera_init(&cam, c.camera, &track);
+    scene_init(&sc, &pot);
+    sc.immediate = c.immediate;
+    sc.show_hud = !c.no_hud;
+    sc.show_curve = c.show_curve;
+    sc.show_controls = c.show_controls;
+    coaster_ride_query(&ride, &track, 0, &st);
+    camera_update(&cam, &st, 0);
+    if (c.bench) {
+        struct timespec t0, t1;
+        hud_info hud;
+        double secs;
+        memset(&hud, 0, sizeof hud);
+        hud.camera = camera_name(c.camera);
+        hud.fps = -1;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        for (f = 0; f < c.bench; f++) {
+            view v;
+            coaster_ride_advance(&ride, &track, 1.0 / c.fps, NULL);
+            coaster_ride_query(&ride, &track, 0, &st);
+            camera_update(&cam, &st, (float)(1.0 / c.fps));
+            camera_view(&cam, &st, &v);
+            scene_draw(&sc, &track, &st, &v, c.w, c.h, &hud);
+            glFinish();
+        }
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9;
+        printf("frames %ld seconds %.4f fps %.2f\n", c.bench, secs, (double)c.bench / secs);
+        return 0;
+    }
+    for (f = 0; f < c.frames; f++) {
+        double when = c.time + (double)f / c.fps;
+        hud_info hud;
+        view v;
+        /* ride tick by tick to the frame's time; the follow camera and the chart move with it */
+        while (st.time_s + 0.5 * dt <= when) {
+            coaster_ride_tick(&ride, &track);
+            coaster_ride_query(&ride, &track, 0, &st);
+            camera_update(&cam, &st, (float)dt);
+            scene_history(&sc, st.time_s, st.speed);
+        }
+        memset(&hud, 0, sizeof hud);
+        hud.camera = camera_name(c.camera);
+        hud.fps = -1;
+        hud.time_scale = 1;
+        camera_view(&cam, &st, &v);
+        scene_draw(&sc, &track, &st, &v, c.w, c.h, &hud);
+        glFinish();
+        if (c.frames > 1 || count_fields(c.out) == 1) {
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+            snprintf(name, sizeof name, c.out, (int)f); /* validated: exactly one %d field */
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+        } else {
+            snprintf(name, sizeof name, "%s", c.out);
+        }
+        if (png_write_rgba(name, buf, c.w, c.h, 1, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+        if (c.print_car) {
+            float x, y;
+            /* the teapot's body, above the rail point */
+            coaster_vec3 body = {st.pos.x + st.up.x * 0.9f, st.pos.y + st.up.y * 0.9f, st.pos.z + st.up.z * 0.9f};
+            int vis = scene_project(&sc, body, &x, &y);
+            printf("frame %ld time %.4f car %.1f %.1f %s\n", f, st.time_s, x, y, vis ? "front" : "behind");
+        }
+    }
+    scene_free(&sc);
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    return 0;
+}

@@ -1,0 +1,125 @@
+"""coaster-render: offscreen pictures of the scene, checked the way a person would look at them."""
+import os
+import shutil
+
+from harness import ROOT, main, one_line_error, prog, run, tmpdir
+from pngread import diff_count, read_png
+
+RENDER = prog("coaster-render")
+GOLDEN = os.path.join(ROOT, "tests", "golden", "follow-640x360.png")
+SIZE = ["--size", "640x360"]
+
+
+def render(out, *args):
+    r = run([RENDER, *SIZE, "--out", out, "--print-car", *args])
+    assert r.returncode == 0, r.stderr
+    car = r.stdout.split()
+    return read_png(out), (float(car[5]), float(car[6]), car[7])
+
+
+def is_teapot(p):
+    r, g, b = p
+    return r > 110 and r > g + 50 and g > b  # lit orange, darker in shadow
+
+
+def near_teapot(img, x, y, radius=3):
+    for dy in range(-radius, radius + 1):
+        for dx in range(-radius, radius + 1):
+            xx, yy = int(x) + dx, int(y) + dy
+            if 0 <= xx < img.w and 0 <= yy < img.h and is_teapot(img.px(xx, yy)):
+                return True
+    return False
+
+
+def is_sky(p):
+    return abs(p[0] - 140) < 12 and abs(p[1] - 184) < 12 and abs(p[2] - 235) < 12
+
+
+def test_help_and_version():
+    r = run([RENDER, "--help"])
+    assert r.returncode == 0 and "--camera" in r.stdout and "Examples:" in r.stdout
+    assert run([RENDER, "--version"]).stdout.startswith("coaster-render ")
+
+
+def test_each_camera():
+    d = tmpdir()
+    imgs = {}
+    for cam in ("follow", "free", "ride"):
+        img, (x, y, side) = render(os.path.join(d, cam + ".png"), "--camera", cam, "--time", "3")
+        assert (img.w, img.h) == (640, 360)
+        colours = set(img.px(x_, y_) for x_ in range(0, 640, 7) for y_ in range(0, 360, 7))
+        assert len(colours) > 50, f"{cam}: nearly blank"
+        assert is_sky(img.px(636, 3)), f"{cam}: top-right should be sky, is {img.px(636, 3)}"
+        if cam != "ride":  # the ride camera sits in the car
+            assert side == "front" and near_teapot(img, x, y), f"{cam}: no teapot at ({x}, {y}): {img.px(int(x), int(y))}"
+            assert not is_teapot(img.px(636, 3))
+        imgs[cam] = img
+    assert diff_count(imgs["follow"], imgs["free"]) > 20000
+    assert diff_count(imgs["follow"], imgs["ride"]) > 20000
+    assert diff_count(imgs["free"], imgs["ride"]) > 20000
+
+
+def test_car_moves_and_renders_are_deterministic():
+    d = tmpdir()
+    a, pa = render(os.path.join(d, "a.png"), "--camera", "free", "--time", "20")
+    b, pb = render(os.path.join(d, "b.png"), "--camera", "free", "--time", "24")
+    assert abs(pa[0] - pb[0]) + abs(pa[1] - pb[1]) > 10, (pa, pb)
+    assert near_teapot(a, pa[0], pa[1]) and near_teapot(b, pb[0], pb[1])
+    c, pc = render(os.path.join(d, "c.png"), "--camera", "free", "--time", "20")
+    assert pc == pa and diff_count(a, c) == 0
+
+
+def test_golden_image():
+    d = tmpdir()
+    img, _ = render(os.path.join(d, "g.png"), "--camera", "follow", "--time", "12")
+    gold = read_png(GOLDEN)
+    bad = diff_count(img, gold, tol=24)
+    assert bad <= img.w * img.h // 500, f"{bad} pixels differ from {GOLDEN} (make golden refreshes it on purpose)"
+
+
+def test_sequence():
+    d = tmpdir()
+    r = run([RENDER, "--size", "160x90", "--frames", "3", "--fps", "2", "--time", "16", "--out",
+             os.path.join(d, "f%03d.png"), "--print-car"])
+    assert r.returncode == 0, r.stderr
+    assert sorted(os.listdir(d)) == ["f000.png", "f001.png", "f002.png"]
+    times = [float(line.split()[3]) for line in r.stdout.splitlines()]
+    assert [round(t, 3) for t in times] == [16.0, 16.5, 17.0], times
+    a, b = read_png(os.path.join(d, "f000.png")), read_png(os.path.join(d, "f002.png"))
+    assert diff_count(a, b) > 100
+
+
+def test_bad_input():
+    d = tmpdir()
+    out = os.path.join(d, "keep.png")
+    with open(out, "w") as f:
+        f.write("precious")
+    for size in ("0x10", "1x999999", "abc", "10x", "-5x5"):
+        one_line_error(run([RENDER, "--size", size, "--out", out]), 2, "--size")
+    bad = os.path.join(d, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("0 0 0\n1 1 1\n2 2 two\n3 3 3\n")
+    one_line_error(run([RENDER, "--track", bad, "--out", out]), 2, "bad.txt:3:")
+    one_line_error(run([RENDER, "--camera", "drone", "--out", out]), 2, "--camera")
+    one_line_error(run([RENDER, "--frames", "3", "--out", out]), 2, "%d")
+    one_line_error(run([RENDER, "--out", os.path.join(d, "%s.png")]), 2, "--out")
+    one_line_error(run([RENDER, "--size", "64x36", "--out", os.path.join(d, "nodir", "x.png")]), 1, "x.png")
+    with open(out) as f:
+        assert f.read() == "precious"
+    assert sorted(os.listdir(d)) == ["bad.txt", "keep.png"]
+
+
+def refresh_golden():
+    d = tmpdir()
+    render(os.path.join(d, "g.png"), "--camera", "follow", "--time", "12")
+    os.makedirs(os.path.dirname(GOLDEN), exist_ok=True)
+    shutil.copy(os.path.join(d, "g.png"), GOLDEN)
+    print(f"refreshed {GOLDEN}")
+
+
+if __name__ == "__main__":
+    import sys
+    if sys.argv[1:] == ["--refresh-golden"]:
+        refresh_golden()
+    else:
+        main(globals())
