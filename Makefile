@@ -29,7 +29,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders bench FORCE
+.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -93,7 +93,20 @@ $(BUILD)/fe/render/main.o: frontends/render/main.c $(wildcard frontends/common/*
 $(BUILD)/coaster-render: $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A) $(OSMESA_LIBS) -lm
 
-PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render
+VIEW_SRC := frontends/view/main.c frontends/view/glut.c frontends/view/script.c
+VIEW_OBJ := $(VIEW_SRC:frontends/view/%.c=$(BUILD)/fe/view/%.o) $(SCENE_SRC:frontends/common/%.c=$(BUILD)/fe/view/%.o)
+GL_CFLAGS := $(shell $(PKG_CONFIG) --cflags glfw3 gl libpng 2>/dev/null)
+GL_LIBS := $(shell $(PKG_CONFIG) --libs glfw3 gl libpng 2>/dev/null)
+$(BUILD)/fe/view/%.o: frontends/common/%.c $(wildcard frontends/common/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) $(GL_CFLAGS) -c $< -o $@
+$(BUILD)/fe/view/%.o: frontends/view/%.c $(wildcard frontends/common/*.h frontends/view/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) $(GL_CFLAGS) -c $< -o $@
+$(BUILD)/coaster-view: $(VIEW_OBJ) $(COMMON_OBJ) $(LIB_A)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(COMMON_OBJ) $(LIB_A) $(GL_LIBS) -lm
+
+PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view
 programs: $(PROGRAMS)
 
 # ---- tests ------------------------------------------------------------------
@@ -187,6 +200,22 @@ check-install:
 	test -f $$st/usr/share/coaster/track-1.txt; \
 	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
 	echo "check-install: C and C++ programs built and ran against the installed tree"
+
+# Build and run the viewer; with no display, render a picture and a short log instead.
+run: deps
+	$(MAKE) --no-print-directory NO_DEPS=1 all
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then ./$(BUILD)/coaster-view; else \
+	    ./$(BUILD)/coaster-render --camera follow --time 16 --out $(BUILD)/coaster.png && \
+	    ./$(BUILD)/coaster-ride --seconds 60 --log $(BUILD)/ride.csv --quiet && \
+	    echo "run: no display (DISPLAY and WAYLAND_DISPLAY are unset), so the scene was drawn offscreen:" && \
+	    echo "run:   picture  $(CURDIR)/$(BUILD)/coaster.png" && \
+	    echo "run:   ride log $(CURDIR)/$(BUILD)/ride.csv (60 s of the default track)"; fi
+
+# Screenshots of the window for the README, through Xvfb.
+docs-screens: programs
+	@mkdir -p docs
+	for c in free follow ride; do xvfb-run -a -s "-screen 0 1400x900x24" ./$(BUILD)/coaster-view --camera $$c --frames 1200 \
+	    --frame-dt 0.0166667 --size 960x540 --screenshot docs/view-$$c.png; done
 
 # Refresh the golden image of the default scene, on purpose, after a deliberate change to the scene.
 golden: programs

@@ -269,19 +269,32 @@ static void draw_car(scene *s, const coaster_ride_state *st)
     glPopMatrix();
 }
 
+/* stb_easy_font needs ~270 bytes of quads per character: draw line by line. */
 static void text(float x, float y, float sc, const char *str, float r, float g, float b)
 {
-    static char buf[60000];
-    int quads = stb_easy_font_print(0, 0, (char *)str, NULL, buf, sizeof buf);
-    glPushMatrix();
-    glTranslatef(x, y, 0);
-    glScalef(sc, sc, 1);
+    static char buf[200000];
+    char line[512];
+    int row = 0;
     glColor3f(r, g, b);
     glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 16, buf);
-    glDrawArrays(GL_QUADS, 0, quads * 4);
+    while (*str) {
+        size_t n = strcspn(str, "\n");
+        int quads;
+        if (n >= sizeof line) n = sizeof line - 1;
+        memcpy(line, str, n);
+        line[n] = '\0';
+        quads = stb_easy_font_print(0, 0, line, NULL, buf, sizeof buf);
+        glPushMatrix();
+        glTranslatef(x, y + (float)row * 11.0f * sc, 0);
+        glScalef(sc, sc, 1);
+        glVertexPointer(2, GL_FLOAT, 16, buf);
+        glDrawArrays(GL_QUADS, 0, quads * 4);
+        glPopMatrix();
+        str += n;
+        if (*str == '\n') str++;
+        row++;
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
-    glPopMatrix();
 }
 
 static void panel(float x0, float y0, float x1, float y1)

@@ -1,0 +1,196 @@
+/* glut.c - see glut.h. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <GLFW/glfw3.h>
+#include "glut.h"
+
+static GLFWwindow *win;
+static glut_callbacks cbs;
+static int running, captured, fullscreen, saved_x, saved_y, saved_w, saved_h;
+static double last_cx, last_cy;
+static int have_last;
+
+static int map_key(int k)
+{
+    if (k >= GLFW_KEY_A && k <= GLFW_KEY_Z) return 'A' + (k - GLFW_KEY_A);
+    if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) return '0' + (k - GLFW_KEY_0);
+    switch (k) {
+    case GLFW_KEY_SPACE: return ' ';
+    case GLFW_KEY_LEFT_BRACKET: return '[';
+    case GLFW_KEY_RIGHT_BRACKET: return ']';
+    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: return '+';
+    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return '-';
+    case GLFW_KEY_ESCAPE: return GLUT_KEY_ESCAPE;
+    case GLFW_KEY_ENTER: return GLUT_KEY_ENTER;
+    case GLFW_KEY_TAB: return GLUT_KEY_TAB;
+    case GLFW_KEY_LEFT: return GLUT_KEY_LEFT;
+    case GLFW_KEY_RIGHT: return GLUT_KEY_RIGHT;
+    case GLFW_KEY_UP: return GLUT_KEY_UP;
+    case GLFW_KEY_DOWN: return GLUT_KEY_DOWN;
+    case GLFW_KEY_PAGE_UP: return GLUT_KEY_PAGE_UP;
+    case GLFW_KEY_PAGE_DOWN: return GLUT_KEY_PAGE_DOWN;
+    case GLFW_KEY_F1: return GLUT_KEY_F1;
+    case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: return GLUT_KEY_SHIFT;
+    }
+    return -1;
+}
+
+static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
+{
+    int k = map_key(key), m = 0;
+    (void)w; (void)scancode;
+    if (k < 0 || !cbs.keyboard) return;
+    if (mods & GLFW_MOD_SHIFT) m |= GLUT_MOD_SHIFT;
+    if (mods & GLFW_MOD_CONTROL) m |= GLUT_MOD_CTRL;
+    if (mods & GLFW_MOD_ALT) m |= GLUT_MOD_ALT;
+    cbs.keyboard(k, m, action != GLFW_RELEASE);
+}
+
+static void on_button(GLFWwindow *w, int button, int action, int mods)
+{
+    double x, y;
+    (void)mods;
+    glfwGetCursorPos(w, &x, &y);
+    if (cbs.mouse) cbs.mouse(button == GLFW_MOUSE_BUTTON_RIGHT ? GLUT_RIGHT_BUTTON : button == GLFW_MOUSE_BUTTON_MIDDLE ? GLUT_MIDDLE_BUTTON : GLUT_LEFT_BUTTON,
+                             action == GLFW_PRESS ? GLUT_DOWN : GLUT_UP, (int)x, (int)y);
+}
+
+static void on_cursor(GLFWwindow *w, double x, double y)
+{
+    (void)w;
+    if (captured) {
+        if (have_last && cbs.look) cbs.look(x - last_cx, y - last_cy);
+        last_cx = x;
+        last_cy = y;
+        have_last = 1;
+        return;
+    }
+    if (cbs.motion) cbs.motion((int)x, (int)y);
+}
+
+static void on_resize(GLFWwindow *w, int fw, int fh)
+{
+    (void)w;
+    if (cbs.reshape) cbs.reshape(fw, fh);
+}
+
+static char last_error[256];
+static int initialised;
+
+/* Before the window exists, keep GLFW's reason for the one-line error; after, report it. */
+static void on_error(int code, const char *msg)
+{
+    if (!initialised) snprintf(last_error, sizeof last_error, "%s", msg);
+    else fprintf(stderr, "coaster-view: GLFW error %d: %s\n", code, msg);
+}
+
+int glut_init(int w, int h, const char *title, int fs, char *err, unsigned long errlen)
+{
+    GLFWmonitor *mon = NULL;
+    glfwSetErrorCallback(on_error);
+    if (!glfwInit()) {
+        snprintf(err, errlen, "cannot open a window: no display? (DISPLAY='%s'; GLFW: %s)",
+                 getenv("DISPLAY") ? getenv("DISPLAY") : "", last_error);
+        return -1;
+    }
+    /* a compatibility context: fixed-function calls fail in a core profile */
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    if (fs) {
+        const GLFWvidmode *mode;
+        mon = glfwGetPrimaryMonitor();
+        mode = mon ? glfwGetVideoMode(mon) : NULL;
+        if (mode) { w = mode->width; h = mode->height; }
+    }
+    win = glfwCreateWindow(w, h, title, mon, NULL);
+    if (!win) {
+        snprintf(err, errlen, "cannot open a %dx%d OpenGL 2.1 compatibility window: %s", w, h, last_error);
+        glfwTerminate();
+        return -1;
+    }
+    fullscreen = mon != NULL;
+    initialised = 1;
+    glfwMakeContextCurrent(win);
+    glfwSwapInterval(1); /* vsync */
+    glfwSetKeyCallback(win, on_key);
+    glfwSetMouseButtonCallback(win, on_button);
+    glfwSetCursorPosCallback(win, on_cursor);
+    glfwSetFramebufferSizeCallback(win, on_resize);
+    return 0;
+}
+
+void glut_set_callbacks(const glut_callbacks *cb) { cbs = *cb; }
+
+void glut_main_loop(void)
+{
+    int fw, fh;
+    running = 1;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    if (cbs.reshape) cbs.reshape(fw, fh);
+    while (running && !glfwWindowShouldClose(win)) {
+        glfwPollEvents();
+        if (cbs.idle) cbs.idle();
+        if (!running) break;
+        if (cbs.display) cbs.display();
+    }
+}
+
+void glut_leave_main_loop(void) { running = 0; }
+void glut_swap_buffers(void) { glfwSwapBuffers(win); }
+double glut_time(void) { return glfwGetTime(); }
+void glut_framebuffer_size(int *w, int *h) { glfwGetFramebufferSize(win, w, h); }
+
+void glut_to_framebuffer(double x, double y, float *fx, float *fy)
+{
+    int ww, wh, fw, fh;
+    glfwGetWindowSize(win, &ww, &wh);
+    glfwGetFramebufferSize(win, &fw, &fh);
+    *fx = (float)(x * (ww > 0 ? (double)fw / ww : 1.0));
+    *fy = (float)(y * (wh > 0 ? (double)fh / wh : 1.0));
+}
+
+int glut_key_down(int key)
+{
+    int k;
+    if (key >= 'A' && key <= 'Z') k = GLFW_KEY_A + (key - 'A');
+    else if (key == GLUT_KEY_PAGE_UP) k = GLFW_KEY_PAGE_UP;
+    else if (key == GLUT_KEY_PAGE_DOWN) k = GLFW_KEY_PAGE_DOWN;
+    else return 0;
+    return glfwGetKey(win, k) == GLFW_PRESS;
+}
+
+void glut_capture_cursor(int on)
+{
+    captured = on;
+    have_last = 0;
+    glfwSetInputMode(win, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+}
+
+int glut_cursor_captured(void) { return captured; }
+
+void glut_toggle_fullscreen(void)
+{
+    GLFWmonitor *mon = glfwGetPrimaryMonitor();
+    if (!fullscreen && mon) {
+        const GLFWvidmode *mode = glfwGetVideoMode(mon);
+        glfwGetWindowPos(win, &saved_x, &saved_y);
+        glfwGetWindowSize(win, &saved_w, &saved_h);
+        glfwSetWindowMonitor(win, mon, 0, 0, mode->width, mode->height, mode->refreshRate);
+        fullscreen = 1;
+    } else if (fullscreen) {
+        glfwSetWindowMonitor(win, NULL, saved_x, saved_y, saved_w > 0 ? saved_w : 1280, saved_h > 0 ? saved_h : 720, 0);
+        fullscreen = 0;
+    }
+}
+
+void glut_set_title(const char *title) { glfwSetWindowTitle(win, title); }
+
+void glut_shutdown(void)
+{
+    if (win) glfwDestroyWindow(win);
+    win = NULL;
+    glfwTerminate();
+}

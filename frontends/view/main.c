@@ -1,0 +1,462 @@
+/* coaster-view - the classic OpenGL 1.x viewer in a window (GLFW), structured as a GLUT program. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <GL/gl.h>
+#include "camera.h"
+#include "cli.h"
+#include "glut.h"
+#include "outfile.h"
+#include "png_write.h"
+#include "scene.h"
+#include "script.h"
+#include "trackload.h"
+
+#define MORPH_SECONDS 2.0f
+#define PICK_RADIUS 15.0f
+
+static const char keys_text[] =
+    "C cycle camera   1 2 3 free / follow / ride\n"
+    "W A S D  fly (free camera), Q E down / up, Shift faster\n"
+    "Tab or right button  capture the mouse to look around\n"
+    "R new random track (morphs in)   T back to the start track\n"
+    "M cycle mode: physics, classic, constant\n"
+    "K show control points; click or [ ] to select, drag to move\n"
+    "arrows move the selected point, PageUp / PageDown height\n"
+    "Ctrl+S save the track   L the report's line strip\n"
+    "Space pause   + - time scale   P screenshot\n"
+    "F fullscreen   H this help   Esc quit";
+
+static const char usage_head[] =
+    "Usage: coaster-view [OPTION]...\n"
+    "Watch and edit the coaster in a window (OpenGL 1.x through GLFW).\n"
+    "\n" CLI_TRACK_HELP
+    "  --camera CAM          free | follow | ride (default follow)\n"
+    "  --size WxH            window size (default 1280x720)\n"
+    "  --fullscreen          start fullscreen\n"
+    "  --save FILE           where Ctrl+S saves the track (default coaster-track.txt)\n"
+    "  --frames N            quit after N frames (scripts, tests)\n"
+    "  --screenshot FILE     save the last frame as PNG\n"
+    "  --script FILE         key and mouse events at given frames (see the man page)\n"
+    "  --frame-dt S          advance S seconds per frame instead of the wall clock\n"
+    "  --print-controls      print each control point's pixel on the first frame\n"
+    "  --help, --version\n"
+    "\n"
+    "Keys:\n";
+
+typedef struct config {
+    cli_track_opts track;
+    cam_mode camera;
+    int w, h, fullscreen;
+    const char *save, *screenshot, *script;
+    long frames;
+    double frame_dt;
+    int print_controls;
+} config;
+
+static struct app {
+    config c;
+    coaster_track track, base, target;
+    coaster_morph morph;
+    coaster_ride ride;
+    camera cam;
+    scene sc;
+    teapot pot;
+    script scr;
+    view v;
+    int fb_w, fb_h;
+    int paused, show_help, held[512];
+    float time_scale, fps;
+    char message[1024];
+    double message_until, last, fps_t;
+    long frame, fps_n;
+    uint64_t next_seed;
+    int dragging;
+    float drag_x, drag_y;
+    char shot[4096];
+} app;
+
+static void say(const char *fmt, const char *arg)
+{
+    snprintf(app.message, sizeof app.message, fmt, arg);
+    app.message_until = glut_time() + 4.0;
+}
+
+static void track_edited(void) { scene_track_changed(&app.sc); }
+
+static void save_track(void)
+{
+    static char buf[65536];
+    char err[512];
+    size_t n;
+    outfile o;
+    if (coaster_track_format(&app.track, buf, sizeof buf, &n) != COASTER_OK) { say("cannot format the track%s", ""); return; }
+    if (outfile_open(&o, app.c.save, err, sizeof err) != 0) { say("%s", err); return; }
+    fwrite(buf, 1, n, o.f);
+    if (outfile_commit(&o, err, sizeof err) != 0) { say("%s", err); return; }
+    say("saved %s", app.c.save);
+}
+
+static void select_step(int dir)
+{
+    int n = app.track.count * 3, k; /* each segment's points 0..2; point 3 is the next one's 0 */
+    if (!app.sc.show_controls) app.sc.show_controls = 1;
+    k = app.sc.sel_seg < 0 ? (dir > 0 ? -1 : 0) : app.sc.sel_seg * 3 + app.sc.sel_pt;
+    k = ((k + dir) % n + n) % n;
+    app.sc.sel_seg = k / 3;
+    app.sc.sel_pt = k % 3;
+}
+
+static void move_selected(coaster_vec3 d)
+{
+    coaster_vec3 p;
+    coaster_status st;
+    if (app.sc.sel_seg < 0 || app.sc.sel_seg >= app.track.count) return;
+    app.morph.active = 0; /* an edit ends a morph where it stands */
+    p = app.track.cp[app.sc.sel_seg][app.sc.sel_pt];
+    p.x += d.x; p.y += d.y; p.z += d.z;
+    if (coaster_track_move_point(&app.track, app.sc.sel_seg, app.sc.sel_pt, p, &st) == COASTER_OK) track_edited();
+    else say("%s", st.message);
+}
+
+/* Camera-relative ground directions for the arrow keys. */
+static void ground_axes(coaster_vec3 *fwd, coaster_vec3 *right)
+{
+    float fx = app.v.target.x - app.v.eye.x, fz = app.v.target.z - app.v.eye.z, l = sqrtf(fx * fx + fz * fz);
+    if (l < 1e-6f) { fx = 0; fz = -1; l = 1; }
+    fwd->x = fx / l; fwd->y = 0; fwd->z = fz / l;
+    right->x = -fwd->z; right->y = 0; right->z = fwd->x;
+}
+
+static void screenshot(const char *path)
+{
+    static unsigned char *px;
+    static size_t cap;
+    char err[512];
+    size_t need = (size_t)app.fb_w * (size_t)app.fb_h * 4;
+    if (need > cap) {
+        free(px);
+        px = malloc(need);
+        cap = px ? need : 0;
+        if (!px) { say("screenshot: out of memory%s", ""); return; }
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, app.fb_w, app.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    if (png_write_rgba(path, px, app.fb_w, app.fb_h, 1, err, sizeof err) != 0) {
+        fprintf(stderr, "coaster-view: %s\n", err);
+        say("%s", err);
+        return;
+    }
+    say("screenshot %s", path);
+}
+
+static void keyboard(int key, int mods, int down)
+{
+    coaster_vec3 f, r, d = {0, 0, 0};
+    if (key >= 0 && key < 512) app.held[key] = down;
+    if (!down) return;
+    if ((mods & GLUT_MOD_CTRL) && key == 'S') { save_track(); return; }
+    switch (key) {
+    case GLUT_KEY_ESCAPE: glut_leave_main_loop(); return;
+    case 'C': app.cam.mode = (cam_mode)((app.cam.mode + 1) % CAM_COUNT); return;
+    case '1': app.cam.mode = CAM_FREE; return;
+    case '2': app.cam.mode = CAM_FOLLOW; return;
+    case '3': app.cam.mode = CAM_RIDE; return;
+    case GLUT_KEY_TAB: glut_capture_cursor(!glut_cursor_captured()); return;
+    case 'R':
+        if (coaster_track_random(&app.target, app.next_seed++, NULL) == COASTER_OK &&
+            coaster_morph_start(&app.morph, &app.track, &app.target, MORPH_SECONDS, NULL) == COASTER_OK)
+            say("random track %s morphing in", "");
+        return;
+    case 'T':
+        if (coaster_morph_start(&app.morph, &app.track, &app.base, MORPH_SECONDS, NULL) == COASTER_OK)
+            say("back to the start track%s", "");
+        return;
+    case 'M': {
+        coaster_mode m = app.ride.desc.mode == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
+                         : app.ride.desc.mode == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
+        coaster_ride_set_mode(&app.ride, &app.track, m);
+        say("mode %s", coaster_mode_name(m));
+        return;
+    }
+    case 'K':
+        app.sc.show_controls = !app.sc.show_controls;
+        if (!app.sc.show_controls) app.sc.sel_seg = app.sc.sel_pt = -1;
+        return;
+    case '[': select_step(-1); return;
+    case ']': select_step(1); return;
+    case 'L': app.sc.show_curve = !app.sc.show_curve; return;
+    case ' ': app.paused = !app.paused; return;
+    case '+': if (app.time_scale < 16) app.time_scale *= 2; return;
+    case '-': if (app.time_scale > 1.0f / 16) app.time_scale /= 2; return;
+    case 'H': case GLUT_KEY_F1: app.show_help = !app.show_help; return;
+    case 'F': glut_toggle_fullscreen(); return;
+    case 'P': {
+        char name[64];
+        time_t now = time(NULL);
+        strftime(name, sizeof name, "coaster-%Y%m%d-%H%M%S.png", localtime(&now));
+        snprintf(app.shot, sizeof app.shot, "%s", name); /* taken after this frame is drawn */
+        return;
+    }
+    }
+    ground_axes(&f, &r);
+    switch (key) {
+    case GLUT_KEY_LEFT: d.x = -r.x * 0.5f; d.z = -r.z * 0.5f; break;
+    case GLUT_KEY_RIGHT: d.x = r.x * 0.5f; d.z = r.z * 0.5f; break;
+    case GLUT_KEY_UP: d.x = f.x * 0.5f; d.z = f.z * 0.5f; break;
+    case GLUT_KEY_DOWN: d.x = -f.x * 0.5f; d.z = -f.z * 0.5f; break;
+    case GLUT_KEY_PAGE_UP: d.y = 0.5f; break;
+    case GLUT_KEY_PAGE_DOWN: d.y = -0.5f; break;
+    default: return;
+    }
+    move_selected(d);
+}
+
+static int pick(float x, float y)
+{
+    int s, i, best_s = -1, best_i = -1;
+    float best = PICK_RADIUS * PICK_RADIUS;
+    for (s = 0; s < app.track.count; s++)
+        for (i = 0; i < 3; i++) {
+            float px, py, d;
+            if (!scene_project(&app.sc, app.track.cp[s][i], &px, &py)) continue;
+            d = (px - x) * (px - x) + (py - y) * (py - y);
+            if (d < best) { best = d; best_s = s; best_i = i; }
+        }
+    if (best_s < 0) return 0;
+    app.sc.sel_seg = best_s;
+    app.sc.sel_pt = best_i;
+    return 1;
+}
+
+static void mouse(int button, int state, int x, int y)
+{
+    float fx, fy;
+    glut_to_framebuffer(x, y, &fx, &fy);
+    if (button == GLUT_RIGHT_BUTTON && state == GLUT_DOWN) {
+        glut_capture_cursor(!glut_cursor_captured());
+        return;
+    }
+    if (button != GLUT_LEFT_BUTTON) return;
+    if (state == GLUT_UP) { app.dragging = 0; return; }
+    if (app.sc.show_controls && pick(fx, fy)) {
+        app.dragging = 1;
+        app.drag_x = fx;
+        app.drag_y = fy;
+    }
+}
+
+/* Drag in the view plane at the point's depth: a pixel is as many metres as the view spans there. */
+static void motion(int x, int y)
+{
+    float fx, fy, dx, dy, dist, m;
+    coaster_vec3 p, f, r, u, d;
+    if (!app.dragging || app.sc.sel_seg < 0) return;
+    glut_to_framebuffer(x, y, &fx, &fy);
+    dx = fx - app.drag_x;
+    dy = fy - app.drag_y;
+    app.drag_x = fx;
+    app.drag_y = fy;
+    p = app.track.cp[app.sc.sel_seg][app.sc.sel_pt];
+    f.x = app.v.target.x - app.v.eye.x; f.y = app.v.target.y - app.v.eye.y; f.z = app.v.target.z - app.v.eye.z;
+    m = sqrtf(f.x * f.x + f.y * f.y + f.z * f.z);
+    f.x /= m; f.y /= m; f.z /= m;
+    r.x = f.y * app.v.up.z - f.z * app.v.up.y; r.y = f.z * app.v.up.x - f.x * app.v.up.z; r.z = f.x * app.v.up.y - f.y * app.v.up.x;
+    m = sqrtf(r.x * r.x + r.y * r.y + r.z * r.z);
+    r.x /= m; r.y /= m; r.z /= m;
+    u.x = r.y * f.z - r.z * f.y; u.y = r.z * f.x - r.x * f.z; u.z = r.x * f.y - r.y * f.x;
+    dist = (p.x - app.v.eye.x) * f.x + (p.y - app.v.eye.y) * f.y + (p.z - app.v.eye.z) * f.z;
+    if (dist < 0.5f) dist = 0.5f;
+    m = 2.0f * dist * tanf(30.0f * 3.14159265f / 180.0f) / (float)(app.fb_h > 0 ? app.fb_h : 1);
+    d.x = (r.x * dx - u.x * dy) * m;
+    d.y = (r.y * dx - u.y * dy) * m;
+    d.z = (r.z * dx - u.z * dy) * m;
+    move_selected(d);
+}
+
+static void look(double dx, double dy)
+{
+    if (app.cam.mode != CAM_FREE) return;
+    camera_look(&app.cam, (float)dx * 0.003f, (float)-dy * 0.003f);
+}
+
+static void reshape(int w, int h)
+{
+    app.fb_w = w > 0 ? w : 1;
+    app.fb_h = h > 0 ? h : 1;
+}
+
+static void fly(float dt)
+{
+    float sp = (app.held[GLUT_KEY_SHIFT] ? 60.0f : 20.0f) * dt, fw = 0, rt = 0, up = 0;
+    if (app.cam.mode != CAM_FREE) return;
+    if (app.held['W']) fw += sp;
+    if (app.held['S']) fw -= sp;
+    if (app.held['D']) rt += sp;
+    if (app.held['A']) rt -= sp;
+    if (app.held['E']) up += sp;
+    if (app.held['Q']) up -= sp;
+    if (fw != 0 || rt != 0 || up != 0) camera_move(&app.cam, fw, rt, up);
+}
+
+static void idle(void)
+{
+    double now = glut_time(), dt = app.c.frame_dt > 0 ? app.c.frame_dt : now - app.last;
+    float sim;
+    app.last = now;
+    if (dt > 0.25) dt = 0.25; /* after a stall, do not jump */
+    if (dt < 0) dt = 0;
+    app.frame++;
+    script_run(&app.scr, app.frame);
+    fly((float)dt);
+    sim = app.paused ? 0.0f : (float)dt * app.time_scale;
+    if (app.morph.active && sim > 0) {
+        int done = 0;
+        if (coaster_morph_advance(&app.morph, &app.track, sim, &done, NULL) == COASTER_OK) track_edited();
+    }
+    app.fps_n++;
+    if (now - app.fps_t >= 0.5) {
+        app.fps = (float)(app.fps_n / (now - app.fps_t));
+        app.fps_t = now;
+        app.fps_n = 0;
+    }
+    {
+        float alpha = 0;
+        coaster_ride_state st;
+        coaster_ride_advance(&app.ride, &app.track, sim, &alpha);
+        coaster_ride_query(&app.ride, &app.track, alpha, &st);
+        camera_update(&app.cam, &st, (float)dt);
+        scene_history(&app.sc, st.time_s, st.speed);
+    }
+}
+
+static void display(void)
+{
+    coaster_ride_state st;
+    hud_info hud;
+    float alpha = (float)(app.ride.fed / coaster_ride_tick_seconds(&app.ride) - (double)app.ride.ticks);
+    if (!(alpha >= 0 && alpha < 1)) alpha = 0;
+    coaster_ride_query(&app.ride, &app.track, alpha, &st);
+    camera_view(&app.cam, &st, &app.v);
+    memset(&hud, 0, sizeof hud);
+    hud.camera = camera_name(app.cam.mode);
+    hud.fps = app.fps;
+    hud.paused = app.paused;
+    hud.time_scale = app.time_scale;
+    hud.help = app.show_help ? keys_text : NULL;
+    hud.message = glut_time() < app.message_until || app.c.frame_dt > 0 ? app.message : NULL;
+    scene_draw(&app.sc, &app.track, &st, &app.v, app.fb_w, app.fb_h, &hud);
+    if (app.c.print_controls && app.frame == 1) {
+        int s, i;
+        for (s = 0; s < app.track.count; s++)
+            for (i = 0; i < 3; i++) {
+                float x, y;
+                if (scene_project(&app.sc, app.track.cp[s][i], &x, &y)) printf("control %d %d %.1f %.1f\n", s, i, x, y);
+            }
+        fflush(stdout);
+    }
+    if (app.shot[0]) { screenshot(app.shot); app.shot[0] = '\0'; }
+    if (app.c.frames > 0 && app.frame >= app.c.frames) {
+        if (app.c.screenshot) screenshot(app.c.screenshot);
+        glut_leave_main_loop();
+    }
+    glut_swap_buffers();
+}
+
+/* Script actions reach the program through the same callbacks as the window's events. */
+static void script_key(int key, int mods, int down) { keyboard(key, mods, down); }
+static void script_mouse(int button, int state, int x, int y) { mouse(button, state, x, y); }
+static void script_motion(int x, int y) { motion(x, y); }
+static void script_shot(const char *path) { snprintf(app.shot, sizeof app.shot, "%s", path); }
+static void script_quit(void) { glut_leave_main_loop(); }
+
+enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION };
+
+static void parse_args(config *c, int argc, char **argv)
+{
+    static const struct option opts[] = {
+        CLI_TRACK_LONGOPTS,
+        {"camera", required_argument, 0, O_CAMERA}, {"size", required_argument, 0, O_SIZE},
+        {"fullscreen", no_argument, 0, O_FULL},     {"save", required_argument, 0, O_SAVE},
+        {"frames", required_argument, 0, O_FRAMES}, {"screenshot", required_argument, 0, O_SHOT},
+        {"script", required_argument, 0, O_SCRIPT}, {"frame-dt", required_argument, 0, O_DT},
+        {"print-controls", no_argument, 0, O_PRINT}, {"help", no_argument, 0, O_HELP},
+        {"version", no_argument, 0, O_VERSION},     {0, 0, 0, 0},
+    };
+    int opt;
+    memset(c, 0, sizeof *c);
+    c->camera = CAM_FOLLOW;
+    c->w = 1280;
+    c->h = 720;
+    c->save = "coaster-track.txt";
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        if (cli_track_option(&c->track, opt, optarg)) continue;
+        switch (opt) {
+        case O_CAMERA:
+            if (camera_parse(optarg, &c->camera) != 0) cli_die(EXIT_USAGE, "--camera: '%s' is not free, follow or ride", optarg);
+            break;
+        case O_SIZE: cli_size("--size", optarg, 16384, 16384, &c->w, &c->h); break;
+        case O_FULL: c->fullscreen = 1; break;
+        case O_SAVE: c->save = optarg; break;
+        case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 100000000L); break;
+        case O_SHOT: c->screenshot = optarg; break;
+        case O_SCRIPT: c->script = optarg; break;
+        case O_DT: c->frame_dt = cli_double("--frame-dt", optarg, 1e-4, 1.0); break;
+        case O_PRINT: c->print_controls = 1; break;
+        case O_HELP: fputs(usage_head, stdout); puts(keys_text); exit(0);
+        case O_VERSION: printf("coaster-view %s (libcoaster %s, GLFW, OpenGL 1.x)\n", COASTER_VERSION, coaster_version()); exit(0);
+        case ':': cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
+        default:
+            if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
+            cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+        }
+    }
+    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
+    if (c->track.random && c->track.ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
+    if (c->screenshot && !c->frames) cli_die(EXIT_USAGE, "--screenshot needs --frames N (the last frame is saved)");
+}
+
+int main(int argc, char **argv)
+{
+    char err[512];
+    int rc;
+    glut_callbacks cb;
+    script_hooks hooks;
+    cli_prog = "coaster-view";
+    parse_args(&app.c, argc, argv);
+    rc = trackload_load(&app.base, &app.c.track, err, sizeof err);
+    if (rc) cli_die(rc, "%s", err);
+    app.track = app.base;
+    if (teapot_load(&app.pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+    hooks.key = script_key;
+    hooks.mouse = script_mouse;
+    hooks.motion = script_motion;
+    hooks.screenshot = script_shot;
+    hooks.quit = script_quit;
+    if (app.c.script && script_load(&app.scr, app.c.script, &hooks, err, sizeof err) != 0) cli_die(EXIT_USAGE, "%s", err);
+    coaster_ride_init(&app.ride, &app.track, &app.c.track.desc);
+    app.next_seed = app.c.track.random ? app.c.track.seed + 1 : 1;
+    app.time_scale = 1;
+    camera_init(&app.cam, app.c.camera, &app.track);
+    scene_init(&app.sc, &app.pot);
+    if (glut_init(app.c.w, app.c.h, "coaster", app.c.fullscreen, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+    memset(&cb, 0, sizeof cb);
+    cb.display = display;
+    cb.reshape = reshape;
+    cb.keyboard = keyboard;
+    cb.mouse = mouse;
+    cb.motion = motion;
+    cb.look = look;
+    cb.idle = idle;
+    glut_set_callbacks(&cb);
+    app.last = app.fps_t = glut_time();
+    glut_main_loop();
+    scene_free(&app.sc);
+    glut_shutdown();
+    return 0;
+}

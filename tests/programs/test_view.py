@@ -1,0 +1,153 @@
+"""coaster-view in a real X server (Xvfb): frames, screenshots, scripted keys and mouse drags."""
+import os
+import subprocess
+
+from harness import main, one_line_error, prog, run, tmpdir
+from pngread import diff_count, read_png
+from xvfb import Xvfb
+
+VIEW = prog("coaster-view")
+DT = ["--frame-dt", "0.0166667"]
+ENV = {}
+
+
+def view(*args, timeout=120):
+    env = dict(os.environ, **ENV)
+    return run([VIEW, *DT, *args], timeout=timeout, env=env)
+
+
+def shot(d, name, *args):
+    path = os.path.join(d, name)
+    r = view("--size", "640x360", "--screenshot", path, *args)
+    assert r.returncode == 0, r.stderr
+    return read_png(path), r
+
+
+def script(d, name, text):
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def test_each_camera_renders():
+    d = tmpdir()
+    imgs = []
+    for cam in ("free", "follow", "ride"):
+        img, _ = shot(d, cam + ".png", "--camera", cam, "--frames", "30")
+        assert (img.w, img.h) == (640, 360)
+        assert len(set(img.px(x, y) for x in range(0, 640, 9) for y in range(0, 360, 9))) > 50
+        imgs.append(img)
+    assert diff_count(imgs[0], imgs[1]) > 20000 and diff_count(imgs[1], imgs[2]) > 20000
+
+
+def test_key_r_changes_the_track():
+    d = tmpdir()
+    a, _ = shot(d, "a.png", "--camera", "free", "--frames", "160")
+    s = script(d, "r.txt", "1 key R   # a random track morphs in over 2 s\n")
+    b, _ = shot(d, "b.png", "--camera", "free", "--frames", "160", "--script", s)
+    assert diff_count(a, b, tol=10) > 5000
+
+
+def test_key_c_changes_the_view():
+    d = tmpdir()
+    a, _ = shot(d, "a.png", "--frames", "20")
+    s = script(d, "c.txt", "2 key c\n")
+    b, _ = shot(d, "b.png", "--frames", "20", "--script", s)
+    assert diff_count(a, b, tol=10) > 20000
+
+
+def controls(d):
+    r = view("--size", "640x360", "--camera", "free", "--frames", "1", "--print-controls")
+    assert r.returncode == 0, r.stderr
+    pts = {}
+    for line in r.stdout.splitlines():
+        _, s, i, x, y = line.split()
+        pts[(int(s), int(i))] = (float(x), float(y))
+    return pts
+
+
+def read_points(path):
+    pts = []
+    with open(path) as f:
+        for line in f:
+            line = line.split("#")[0].strip()
+            if line and not line.startswith("lift"):
+                pts.append(tuple(float(v) for v in line.replace(",", " ").split()))
+    return pts
+
+
+def test_drag_moves_a_point_and_saves():
+    d = tmpdir()
+    pts = controls(d)
+    x, y = pts[(1, 1)]
+    assert 0 < x < 640 and 0 < y < 360, pts
+    saved = os.path.join(d, "saved.txt")
+    s = script(d, "drag.txt", f"""1 key K
+3 press {x:.0f} {y:.0f}
+4 move {x + 20:.0f} {y:.0f}
+5 move {x + 60:.0f} {y - 15:.0f}
+6 release {x + 60:.0f} {y - 15:.0f}
+8 key ctrl+s
+""")
+    r = view("--size", "640x360", "--camera", "free", "--frames", "10", "--script", s, "--save", saved)
+    assert r.returncode == 0, r.stderr
+    back = read_points(saved)
+    base = []
+    for k in (1, 2, 3):
+        base += read_points(os.path.join(os.path.dirname(__file__), "..", "..", "data", f"track-{k}.txt"))
+    assert len(back) == len(base) == 12
+    moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-4]
+    assert moved == [5], moved  # segment 1, point 1: only that handle moved
+    assert max(abs(a - b) for a, b in zip(back[5], base[5])) > 1.0
+    # and the saved file is a track the other programs take
+    r = run([prog("coaster-ride"), "--track", saved, "--seconds", "5", "--quiet"])
+    assert r.returncode == 0, r.stderr
+
+
+def test_joint_drag_moves_both_segments():
+    d = tmpdir()
+    pts = controls(d)
+    x, y = pts[(1, 0)]  # the joint between segments 0 and 1
+    saved = os.path.join(d, "saved.txt")
+    s = script(d, "drag.txt", f"1 key K\n3 press {x:.0f} {y:.0f}\n4 move {x:.0f} {y - 30:.0f}\n"
+                               f"5 release {x:.0f} {y - 30:.0f}\n6 key pageup\n7 key ctrl+s\n")
+    r = view("--size", "640x360", "--camera", "free", "--frames", "8", "--script", s, "--save", saved)
+    assert r.returncode == 0, r.stderr
+    back = read_points(saved)
+    assert back[3] == back[4] and back[3] != (30.0, 19.0, 0.0), back[3:5]
+
+
+def test_links_glfw_and_libgl_not_osmesa():
+    def needed(path):
+        out = subprocess.run(["readelf", "-d", path], capture_output=True, text=True).stdout
+        return [line.split("[")[1].split("]")[0] for line in out.splitlines() if "(NEEDED)" in line]
+    v = needed(VIEW)
+    assert any(n.startswith("libglfw") for n in v) and any(n.startswith("libGL.") for n in v), v
+    assert not any("OSMesa" in n for n in v), v
+    r = needed(prog("coaster-render"))
+    assert any("OSMesa" in n for n in r) and not any(n.startswith("libGL.") for n in r), r
+
+
+def test_flags_and_help():
+    r = view("--help")
+    assert r.returncode == 0
+    for key in ("Ctrl+S", "PageUp", "Tab", "Esc", "Space", "[ ]"):
+        assert key in r.stdout, key
+    one_line_error(view("--camera", "drone"), 2, "--camera")
+    one_line_error(view("--screenshot", "x.png"), 2, "--frames")
+    d = tmpdir()
+    one_line_error(view("--frames", "2", "--script", script(d, "bad.txt", "1 key R\n2 jump 3\n")), 2, "bad.txt:2:")
+
+
+def test_no_display_is_a_clear_error():
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    r = run([VIEW, "--frames", "1"], env=env)
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    one_line_error(r, 1, "display")
+
+
+if __name__ == "__main__":
+    with Xvfb() as x:
+        ENV["DISPLAY"] = x.display
+        main(globals())
