@@ -29,7 +29,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench FORCE
+.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -200,6 +200,17 @@ check-install:
 	test -f $$st/usr/share/coaster/track-1.txt; \
 	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
 	echo "check-install: C and C++ programs built and ran against the installed tree"
+
+# ---- embedded and benchmarks ----------------------------------------------------------
+cross:
+	BUILD=$(BUILD) tools/cross
+
+$(BUILD)/bench/bench: tools/bench/bench.c $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -Ilib $< -o $@ $(LIB_A) -lm
+
+bench: $(BUILD)/bench/bench programs
+	BUILD=$(BUILD) tools/bench/run
 
 # Build and run the viewer; with no display, render a picture and a short log instead.
 run: deps

@@ -2,15 +2,6 @@
 #include <math.h>
 #include "internal.h"
 
-float coaster_priv_len(vec3 a) { return sqrtf(v_dot(a, a)); }
-
-vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
-{
-    float l = coaster_priv_len(a);
-    if (!(l > 1e-30f) || !f_finite(l)) return fallback;
-    return v_scale(a, 1.0f / l);
-}
-
 /* (1-t)a + t b rather than the report's a + (b-a)t: exact at both ends, so a
  * segment ends exactly where the next begins. */
 static vec3 lerp2(vec3 a, vec3 b, float t)

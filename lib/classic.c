@@ -20,7 +20,9 @@ const coaster_band *coaster_classic_bands(int *count)
 float coaster_classic_step(float step, float k, float mass, float gravity, float dt)
 {
     int i;
-    for (i = 0; i < (int)(sizeof bands / sizeof bands[0]); i++) {
+    /* the bands are disjoint, so any order gives the report's answer; from the flat end first,
+     * where most of a ride is */
+    for (i = (int)(sizeof bands / sizeof bands[0]) - 1; i >= 0; i--) {
         if (k > bands[i].lo && k < bands[i].hi) {
             float gain = (bands[i].kinetic ? 1.0f : 0.5f) * mass * gravity * 0.01f * dt;
             return step + (bands[i].target - step) * gain; /* lerp(step, target, gain) */
@@ -37,7 +39,12 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
     vec3 d1;
     /* k of the fixed-step table sample under the car */
     i = (int)(ride->t * (float)(COASTER_STEPS - 1));
-    coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
+    {
+        const float(*c)[4] = tr->coef[seg];
+        float ts = (float)i / (float)(COASTER_STEPS - 1);
+        d1 = v3(c[0][1] + ts * (2.0f * c[0][2] + 3.0f * ts * c[0][3]), c[1][1] + ts * (2.0f * c[1][2] + 3.0f * ts * c[1][3]),
+                c[2][1] + ts * (2.0f * c[2][2] + 3.0f * ts * c[2][3]));
+    }
     run = sqrtf(d1.x * d1.x + d1.z * d1.z);
     k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
     ride->step = coaster_classic_step(ride->step, k, ride->desc.mass, ride->desc.gravity, dt);

@@ -108,6 +108,8 @@ typedef struct coaster_track {
     float seg_start[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
     float length;                                /* whole loop, metres */
     coaster_vec3 up_key[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* RMF up at t = j/(KEYS-1) */
+    float twist;                                 /* RMF's leftover twist over the loop, radians;
+                                                    removed evenly (by distance) when a frame is read */
     coaster_vec3 bbox_min, bbox_max;
 } coaster_track;
 

@@ -26,29 +26,48 @@ static vec3 any_perpendicular(vec3 t)
     return orthonormal_up(a, t, v3(0, 0, 1));
 }
 
-static vec3 key_tangent(const coaster_track *tr, int s, int j, vec3 prev)
+/* up made perpendicular to t and unit; any perpendicular only if up was parallel to t */
+static vec3 ortho_or_any(vec3 up, vec3 t)
 {
-    vec3 t = coaster_priv_unit_tangent(tr, s, (float)j / (float)(KEYS - 1));
-    return v_dot(t, t) > 0.0f ? t : prev;
+    vec3 r = v_sub(up, v_scale(t, v_dot(up, t)));
+    float l2 = v_dot(r, r);
+    if (l2 > 1e-20f) return v_scale(r, 1.0f / sqrtf(l2));
+    return any_perpendicular(t);
 }
+
+/* Position and unit tangent at key j; the slow, careful tangent only where d1 vanishes. */
+static vec3 key_eval(const coaster_track *tr, int s, int j, vec3 prev, vec3 *pos)
+{
+    float t = (float)j / (float)(KEYS - 1), l2;
+    const float (*c)[4] = tr->coef[s];
+    vec3 d1;
+    /* position and first derivative straight from the coefficients (Horner) */
+    *pos = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])), c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
+              c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
+    d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]), c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
+            c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
+    l2 = v_dot(d1, d1);
+    if (l2 > 1e-20f) return v_scale(d1, 1.0f / sqrtf(l2));
+    d1 = coaster_priv_unit_tangent(tr, s, t);
+    return v_dot(d1, d1) > 0.0f ? d1 : prev;
+}
+
 
 coaster_result coaster_priv_build_frames(coaster_track *tr)
 {
     int s, j;
     vec3 x0, t0, r0, xp, tp, rp, r_end, t_first;
     float phi;
-    coaster_priv_eval_raw(tr, 0, 0.0f, &x0, NULL, NULL);
-    t0 = key_tangent(tr, 0, 0, v3(1, 0, 0));
+    t0 = key_eval(tr, 0, 0, v3(1, 0, 0), &x0);
     t_first = t0;
-    r0 = fabsf(t0.y) < 0.999f ? orthonormal_up(v3(0, 1, 0), t0, v3(0, 0, 1)) : any_perpendicular(t0);
+    r0 = fabsf(t0.y) < 0.999f ? ortho_or_any(v3(0, 1, 0), t0) : any_perpendicular(t0);
     xp = x0; tp = t0; rp = r0;
     for (s = 0; s < tr->count; s++) {
         for (j = 0; j < KEYS; j++) {
             vec3 x, t, r;
             float c1;
             if (s == 0 && j == 0) { tr->up_key[0][0] = r0; continue; }
-            coaster_priv_eval_raw(tr, s, (float)j / (float)(KEYS - 1), &x, NULL, NULL);
-            t = key_tangent(tr, s, j, tp);
+            t = key_eval(tr, s, j, tp, &x);
             {
                 vec3 v1 = v_sub(x, xp);
                 c1 = v_dot(v1, v1);
@@ -62,34 +81,20 @@ coaster_result coaster_priv_build_frames(coaster_track *tr)
                     r = rotate_between(rp, tp, t); /* joint or degenerate: no chord to reflect in */
                 }
             }
-            r = orthonormal_up(r, t, any_perpendicular(t));
+            r = ortho_or_any(r, t);
             tr->up_key[s][j] = r;
             xp = x; tp = t; rp = r;
         }
     }
-    /* carry the last frame across the seam and measure the twist left over */
+    /* carry the last frame across the seam and measure the twist left over; frame_up
+     * spreads it evenly by distance, so the loop's end meets its start */
     r_end = orthonormal_up(rotate_between(rp, tp, t_first), t_first, r0);
     phi = atan2f(v_dot(v_cross(r0, r_end), t_first), v_dot(r0, r_end));
-    if (phi != 0.0f && tr->length > 0.0f) {
-        tp = t_first;
-        for (s = 0; s < tr->count; s++)
-            for (j = 0; j < KEYS; j++) {
-                float d, a, ca, sa;
-                vec3 t, u;
-                coaster_track_distance_of(tr, s, (float)j / (float)(KEYS - 1), &d);
-                a = -phi * d / tr->length;
-                t = key_tangent(tr, s, j, tp);
-                tp = t;
-                u = tr->up_key[s][j];
-                ca = cosf(a);
-                sa = sinf(a);
-                tr->up_key[s][j] = orthonormal_up(v_add(v_scale(u, ca), v_scale(v_cross(t, u), sa)), t, u);
-            }
-    }
+    tr->twist = f_finite(phi) ? phi : 0.0f;
     return COASTER_OK;
 }
 
-vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent)
+vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance)
 {
     float f = t * (float)(KEYS - 1);
     int j = (int)f;
@@ -97,5 +102,10 @@ vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tange
     if (j >= KEYS - 1) j = KEYS - 2;
     if (j < 0) j = 0;
     up = v_lerp(tr->up_key[seg][j], tr->up_key[seg][j + 1], f - (float)j);
-    return orthonormal_up(up, tangent, orthonormal_up(tr->up_key[seg][j], tangent, any_perpendicular(tangent)));
+    up = ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key[seg][j], tangent);
+    if (tr->twist != 0.0f && tr->length > 0.0f) {
+        float a = -tr->twist * distance / tr->length, ca = cosf(a), sa = sinf(a);
+        up = orthonormal_up(v_add(v_scale(up, ca), v_scale(v_cross(tangent, up), sa)), tangent, up);
+    }
+    return up;
 }

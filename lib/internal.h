@@ -2,6 +2,7 @@
 #ifndef COASTER_INTERNAL_H
 #define COASTER_INTERNAL_H
 
+#include <math.h>
 #include "coaster.h"
 
 typedef coaster_vec3 vec3;
@@ -21,8 +22,13 @@ static inline vec3 v_lerp(vec3 a, vec3 b, float t)
 }
 static inline int f_finite(float f) { return f == f && f - f == 0.0f; }
 
-float coaster_priv_len(vec3 a);
-vec3 coaster_priv_normalize(vec3 a, vec3 fallback);
+static inline float coaster_priv_len(vec3 a) { return sqrtf(v_dot(a, a)); }
+static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
+{
+    float l2 = v_dot(a, a);
+    if (!(l2 > 1e-30f) || !(l2 < 1e30f)) return fallback;
+    return v_scale(a, 1.0f / sqrtf(l2));
+}
 
 /* Status helpers: set code and compose a one-line message without stdio. */
 coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
@@ -31,7 +37,7 @@ coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int li
 /* Power-basis evaluation of a built segment. */
 void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2);
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
-vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
+vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance);
 coaster_result coaster_priv_build_frames(coaster_track *tr);
 float coaster_priv_local_t(const coaster_track *tr, int seg, float local, int *hint);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out);

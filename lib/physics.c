@@ -2,37 +2,63 @@
 #include <math.h>
 #include "internal.h"
 
+
+/* Move the cursor to the car's distance: a step forward within the segment is
+ * the common case (a few samples per tick); anything else takes the general walk. */
+static inline void locate(coaster_ride *ride, const coaster_track *tr)
+{
+    int seg = ride->cursor.segment, i = ride->cursor.sample;
+    if (seg >= 0 && seg < tr->count && i >= 0 && i < COASTER_STEPS - 1) {
+        const float *arc = tr->arc[seg];
+        float local = ride->distance - tr->seg_start[seg];
+        if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
+            float span;
+            while (arc[i + 1] <= local) i++;
+            span = arc[i + 1] - arc[i];
+            ride->cursor.sample = i;
+            ride->segment = seg;
+            ride->t = ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
+            return;
+        }
+    }
+    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
+}
+
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
 {
     float dt = 1.0f / ride->desc.rate;
     ride->speed = ride->desc.speed;
     ride->distance = coaster_priv_wrap_add(ride, tr, ride->speed * dt);
-    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
+    locate(ride, tr);
 }
 
 /* Height, unit tangent and curvature vector at the car's (segment, t). */
-static float sense(coaster_ride *ride, const coaster_track *tr)
+static inline float sense(coaster_ride *ride, const coaster_track *tr)
 {
-    vec3 p, d1, d2;
-    float s2;
-    coaster_priv_eval_raw(tr, ride->segment, ride->t, &p, &d1, &d2);
+    const float(*c)[4] = tr->coef[ride->segment];
+    const float t = ride->t;
+    float y = c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])), s2;
+    vec3 d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]), c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
+                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
+    vec3 d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3], 2.0f * c[2][2] + 6.0f * t * c[2][3]);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
-        vec3 tan = v_scale(d1, 1.0f / sqrtf(s2));
-        vec3 k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), 1.0f / s2);
+        float inv = 1.0f / s2, il = sqrtf(inv);
+        vec3 tan = v_scale(d1, il);
+        vec3 k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), inv);
         float km = v_dot(k, k);
         if (km > 1e6f) k = v_scale(k, 1000.0f / sqrtf(km)); /* cusp: 1 mm radius at most */
         ride->tangent = tan;
         ride->curvature = k;
     } else {
-        ride->tangent = coaster_priv_unit_tangent(tr, ride->segment, ride->t);
+        ride->tangent = coaster_priv_unit_tangent(tr, ride->segment, t);
         ride->curvature = v3(0, 0, 0);
     }
-    return p.y;
+    return y;
 }
 
 /* Energy added by a chain lift or the speed floor, flagged. */
-static void floor_speed(coaster_ride *ride, const coaster_track *tr, float y, float v2)
+static inline void floor_speed(coaster_ride *ride, const coaster_track *tr, float y, float v2)
 {
     const float g = ride->desc.gravity;
     int seg = ride->segment;
@@ -68,7 +94,7 @@ void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr)
     loss = (ride->desc.friction * sqrtf(v_dot(n, n)) + ride->desc.drag / ride->desc.mass * v * v) * ds;
     ride->energy -= loss;
     ride->distance = coaster_priv_wrap_add(ride, tr, ds);
-    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
+    locate(ride, tr);
     y = sense(ride, tr);
     floor_speed(ride, tr, y, 2.0f * (ride->energy - g * y));
 }

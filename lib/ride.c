@@ -102,7 +102,7 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
 coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
 {
     if (!ready(ride, track)) return COASTER_EINVAL;
-    follow_track(ride, track);
+    if (ride->track_length != track->length) follow_track(ride, track);
     ride->prev_distance = ride->distance;
     ride->lift = 0;
     switch (ride->desc.mode) {
@@ -130,7 +130,12 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
 
 coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track, coaster_mode mode)
 {
-    if (!ready(ride, track) || mode < COASTER_MODE_DEFAULT || mode > COASTER_MODE_CONSTANT) return COASTER_EINVAL;
+    /* a switch, not range compares: enums may be unsigned or short on some ABIs */
+    switch (mode) {
+    case COASTER_MODE_DEFAULT: case COASTER_MODE_PHYSICS: case COASTER_MODE_CLASSIC: case COASTER_MODE_CONSTANT: break;
+    default: return COASTER_EINVAL;
+    }
+    if (!ready(ride, track)) return COASTER_EINVAL;
     if (mode == COASTER_MODE_DEFAULT) mode = COASTER_MODE_PHYSICS;
     follow_track(ride, track);
     /* restart the clock run at the current simulated time, in the new tick length */

@@ -49,10 +49,10 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_
         }
         if (v_dot(tan, tan) == 0.0f) tan = v3(1, 0, 0);
     }
-    up = coaster_priv_frame_up(tr, seg, t, tan);
     out->segment = seg;
     out->t = t;
     coaster_track_distance_of(tr, seg, t, &out->distance);
+    up = coaster_priv_frame_up(tr, seg, t, tan, out->distance);
     out->pos = p;
     out->tangent = tan;
     out->up = up;

@@ -75,6 +75,16 @@ static void build_coefficients(coaster_track *tr, int s)
     }
 }
 
+#define CHORDS_VEC (((COASTER_STEPS - 1) / 8) * 8)
+
+static inline float chord(float e[3][3], float t)
+{
+    float dx = e[0][0] + t * (e[0][1] + t * e[0][2]);
+    float dy = e[1][0] + t * (e[1][1] + t * e[1][2]);
+    float dz = e[2][0] + t * (e[2][1] + t * e[2][2]);
+    return sqrtf(dx * dx + dy * dy + dz * dz);
+}
+
 /* Segment-local cumulative chord length at the fixed samples. The chord
  * p(t+h) - p(t) is evaluated as its own quadratic in t, which is exact where
  * subtracting two nearby positions would cancel; the loop has no carried
@@ -92,13 +102,9 @@ static void build_arc(coaster_track *tr, int s)
         e[k][2] = h * 3.0f * c[3];
     }
     arc[0] = 0.0f;
-    for (i = 1; i < COASTER_STEPS; i++) {
-        float t = (float)(i - 1) * h;
-        float dx = e[0][0] + t * (e[0][1] + t * e[0][2]);
-        float dy = e[1][0] + t * (e[1][1] + t * e[1][2]);
-        float dz = e[2][0] + t * (e[2][1] + t * e[2][2]);
-        arc[i] = sqrtf(dx * dx + dy * dy + dz * dz);
-    }
+    /* a trip count that is a multiple of 8 lets even -O2's cheapest vectoriser take the loop */
+    for (i = 0; i < CHORDS_VEC; i++) arc[i + 1] = chord(e, (float)i * h);
+    for (i = CHORDS_VEC; i < COASTER_STEPS - 1; i++) arc[i + 1] = chord(e, (float)i * h);
     for (i = 1; i < COASTER_STEPS; i++) arc[i] += arc[i - 1];
 }
 

@@ -1,0 +1,191 @@
+/* bench.c - libcoaster against the report's own methods, in one binary with the same flags.
+ *   bench time              ratios of medians, runs alternated (baseline time over ours)
+ *   bench count-table N     N table builds   (run under callgrind, --toggle-collect=coaster_track_build)
+ *   bench count-physics N   N physics ticks  (--toggle-collect=coaster_ride_tick)
+ *   bench count-classic N   N classic ticks
+ *   bench accuracy          the table's largest position error against long double de Casteljau */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "coaster.h"
+
+#define SAMPLES 1000
+#define REPS 151
+#define INNER 20
+
+typedef struct { float x, y, z; } GLfloatPoint;
+
+static coaster_track track;
+static coaster_ride ride;
+static GLfloatPoint out_pts[3][SAMPLES];
+volatile float sink;
+
+/* ---- the report's methods, as printed ---------------------------------------- */
+static void Lerp(GLfloatPoint *dest, const GLfloatPoint *a, const GLfloatPoint *b, float t)
+{
+    dest->x = a->x + (b->x - a->x) * t;
+    dest->y = a->y + (b->y - a->y) * t;
+    dest->z = a->z + (b->z - a->z) * t;
+}
+
+static void ComputeBezier(GLfloatPoint *dest, const GLfloatPoint *a, const GLfloatPoint *b, const GLfloatPoint *c,
+                          const GLfloatPoint *d, float t)
+{
+    GLfloatPoint ab, bc, cd, abbc, bccd;
+    Lerp(&ab, a, b, t);
+    Lerp(&bc, b, c, t);
+    Lerp(&cd, c, d, t);
+    Lerp(&abbc, &ab, &bc, t);
+    Lerp(&bccd, &bc, &cd, t);
+    Lerp(dest, &abbc, &bccd, t);
+}
+
+static GLfloatPoint PointOnSpline(const GLfloatPoint *p, float t)
+{
+    float t0 = 1 - t, t1 = powf(t0, 3), t2 = powf(t, 3);
+    GLfloatPoint r;
+    r.x = t1 * p[0].x + 3 * t * t0 * t0 * p[1].x + 3 * t * t * t0 * p[2].x + t2 * p[3].x;
+    r.y = t1 * p[0].y + 3 * t * t0 * t0 * p[1].y + 3 * t * t * t0 * p[2].y + t2 * p[3].y;
+    r.z = t1 * p[0].z + 3 * t * t0 * t0 * p[1].z + 3 * t * t * t0 * p[2].z + t2 * p[3].z;
+    return r;
+}
+
+static void report_decasteljau(void)
+{
+    int s, i;
+    for (s = 0; s < 3; s++) {
+        const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
+        for (i = 0; i < SAMPLES; i++) ComputeBezier(&out_pts[s][i], &p[0], &p[1], &p[2], &p[3], (float)i / 999.0f);
+    }
+    sink = out_pts[2][SAMPLES - 1].x;
+}
+
+static void report_bernstein(void)
+{
+    int s, i;
+    for (s = 0; s < 3; s++) {
+        const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
+        for (i = 0; i < SAMPLES; i++) out_pts[s][i] = PointOnSpline(p, (float)i / 999.0f);
+    }
+    sink = out_pts[2][SAMPLES - 1].x;
+}
+
+static void ours(void)
+{
+    track.built = 0;
+    coaster_track_build(&track, NULL);
+    sink = track.length;
+}
+
+/* ---- setup ----------------------------------------------------------------------- */
+static void load_default(void)
+{
+    static char buf[4096];
+    char path[256];
+    int i;
+    const char *dir = getenv("COASTER_DATA") ? getenv("COASTER_DATA") : "data";
+    coaster_track_init(&track);
+    for (i = 1; i <= 3; i++) {
+        FILE *f;
+        size_t n;
+        snprintf(path, sizeof path, "%s/track-%d.txt", dir, i);
+        f = fopen(path, "rb");
+        if (!f) { perror(path); exit(1); }
+        n = fread(buf, 1, sizeof buf, f);
+        fclose(f);
+        if (coaster_track_parse(&track, path, buf, n, NULL) != COASTER_OK) { fprintf(stderr, "%s: bad track\n", path); exit(1); }
+    }
+    coaster_track_close(&track);
+    if (coaster_track_build(&track, NULL) != COASTER_OK) exit(1);
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double timed(void (*fn)(void))
+{
+    double t0 = now();
+    int k;
+    for (k = 0; k < INNER; k++) fn();
+    return now() - t0;
+}
+
+static void bench_time(void)
+{
+    static double a[REPS], b[REPS], c[REPS];
+    int r;
+    for (r = 0; r < 5; r++) { ours(); report_decasteljau(); report_bernstein(); } /* warm up */
+    for (r = 0; r < REPS; r++) { /* alternate the order so drift hits all three alike */
+        if (r & 1) { a[r] = timed(ours); b[r] = timed(report_decasteljau); c[r] = timed(report_bernstein); }
+        else { c[r] = timed(report_bernstein); b[r] = timed(report_decasteljau); a[r] = timed(ours); }
+    }
+    qsort(a, REPS, sizeof a[0], cmp);
+    qsort(b, REPS, sizeof b[0], cmp);
+    qsort(c, REPS, sizeof c[0], cmp);
+    printf("median_us table_build %.2f report_decasteljau %.2f report_bernstein_powf %.2f\n", a[REPS / 2] / INNER * 1e6,
+           b[REPS / 2] / INNER * 1e6, c[REPS / 2] / INNER * 1e6);
+    printf("ratio table_vs_report_decasteljau %.2f\n", b[REPS / 2] / a[REPS / 2]);
+    printf("ratio table_vs_report_bernstein_powf %.2f\n", c[REPS / 2] / a[REPS / 2]);
+}
+
+static long double ld_lerp(long double a, long double b, long double t) { return a + (b - a) * t; }
+
+static void bench_accuracy(void)
+{
+    int s, i, k;
+    double worst = 0, ext = 0;
+    for (k = 0; k < 3; k++) {
+        double lo = (&track.bbox_min.x)[k], hi = (&track.bbox_max.x)[k];
+        if (hi - lo > ext) ext = hi - lo;
+    }
+    for (s = 0; s < track.count; s++)
+        for (i = 0; i < COASTER_STEPS; i++) {
+            coaster_point p;
+            long double t = (long double)i / (COASTER_STEPS - 1), e[3];
+            coaster_track_sample(&track, s, i, &p);
+            for (k = 0; k < 3; k++) {
+                long double a = (&track.cp[s][0].x)[k], b = (&track.cp[s][1].x)[k], c = (&track.cp[s][2].x)[k],
+                            d = (&track.cp[s][3].x)[k];
+                long double ab = ld_lerp(a, b, t), bc = ld_lerp(b, c, t), cd = ld_lerp(c, d, t);
+                e[k] = ld_lerp(ld_lerp(ab, bc, t), ld_lerp(bc, cd, t), t);
+            }
+            {
+                double d = sqrt((double)((e[0] - p.pos.x) * (e[0] - p.pos.x) + (e[1] - p.pos.y) * (e[1] - p.pos.y) +
+                                         (e[2] - p.pos.z) * (e[2] - p.pos.z)));
+                if (d > worst) worst = d;
+            }
+        }
+    printf("accuracy max_position_error_m %.3g extent_m %.1f relative %.3g\n", worst, ext, worst / ext);
+}
+
+int main(int argc, char **argv)
+{
+    long n = argc > 2 ? atol(argv[2]) : 1000;
+    load_default();
+    if (argc > 1 && strcmp(argv[1], "time") == 0) bench_time();
+    else if (argc > 1 && strcmp(argv[1], "count-table") == 0) { long i; for (i = 0; i < n; i++) ours(); }
+    else if (argc > 1 && (strcmp(argv[1], "count-physics") == 0 || strcmp(argv[1], "count-classic") == 0)) {
+        coaster_ride_desc d;
+        long i;
+        memset(&d, 0, sizeof d);
+        d.mode = argv[1][6] == 'p' ? COASTER_MODE_PHYSICS : COASTER_MODE_CLASSIC;
+        coaster_ride_init(&ride, &track, &d);
+        for (i = 0; i < n; i++) coaster_ride_tick(&ride, &track);
+        sink = ride.distance;
+    } else if (argc > 1 && strcmp(argv[1], "accuracy") == 0) bench_accuracy();
+    else { fprintf(stderr, "usage: bench time|count-table N|count-physics N|count-classic N|accuracy\n"); return 2; }
+    return 0;
+}
