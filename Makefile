@@ -29,7 +29,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross FORCE
+.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -152,13 +152,48 @@ PROGRAM_TESTS := $(wildcard tests/programs/test_*.py)
 check-programs: programs
 	@set -e; for t in $(PROGRAM_TESTS); do echo "== $$t"; BUILD=$(BUILD) python3 $$t; done
 
+# Fuzz regressions and seeds replayed through both fuzz targets' bodies.
+FUZZ_FILES := $(wildcard data/track-*.txt tests/fuzz/seeds/* tests/fuzz/regressions/*)
+$(BUILD)/fuzz-regress: tests/fuzz/regress.c tests/fuzz/targets.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) -Ilib $< -o $@ $(LIB_A) -lm
+check-fuzz-regress: $(BUILD)/fuzz-regress
+	./$(BUILD)/fuzz-regress $(FUZZ_FILES)
+
+# libFuzzer (clang): the parser, and parse -> format -> parse. Crashes are kept in
+# $(BUILD)/fuzz/ and should be copied to tests/fuzz/regressions/ once fixed.
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib
+fuzz:
+	@mkdir -p $(BUILD)/fuzz
+	@set -e; for t in parse roundtrip; do \
+	    clang $(FUZZ_FLAGS) tests/fuzz/fuzz_$$t.c $(LIB_SRC) -o $(BUILD)/fuzz/fuzz_$$t -lm; \
+	    rm -rf $(BUILD)/fuzz/corpus-$$t; mkdir -p $(BUILD)/fuzz/corpus-$$t; \
+	    cp $(FUZZ_FILES) $(BUILD)/fuzz/corpus-$$t/; \
+	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	    ./$(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -rss_limit_mb=2048 \
+	        -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus-$$t 2>$(BUILD)/fuzz/$$t.log || \
+	        { tail -n 40 $(BUILD)/fuzz/$$t.log; echo "fuzz: $$t FAILED (artifacts in $(BUILD)/fuzz/)"; exit 1; }; \
+	    grep -E "^Done|stat::number_of_executed_units" $(BUILD)/fuzz/$$t.log | tail -n 1; \
+	done; echo "fuzz: no crash, leak, timeout or round-trip mismatch"
+
+# The library, the programs and every test with AddressSanitizer and UBSan; any report fails.
+SAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+SAN_ENV := ASAN_OPTIONS=exitcode=86:detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=halt_on_error=1:exitcode=87:print_stacktrace=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+	COASTER_VIEW_ASAN_OPTIONS=exitcode=86:detect_leaks=0
+check-sanitize:
+	$(MAKE) --no-print-directory NO_DEPS=1 BUILD=$(BUILD)/san CFLAGS="$(SAN_FLAGS)" LDFLAGS="-fsanitize=address,undefined" all tests
+	$(SAN_ENV) $(MAKE) --no-print-directory NO_DEPS=1 BUILD=$(BUILD)/san CFLAGS="$(SAN_FLAGS)" LDFLAGS="-fsanitize=address,undefined" run-tests check-programs check-fuzz-regress
+	@echo "check-sanitize: all passed"
+
 # Everything once more with clang, warnings as errors.
 check-clang:
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/clang CC=clang NO_DEPS=1 all tests run-tests
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-programs check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-fuzz-regress check-programs check-readme check-install check-clang
 	@echo "check: all passed"
 
 # ---- install ------------------------------------------------------------------

@@ -62,7 +62,8 @@ typedef struct coaster_status {
     coaster_result code;
     int line;           /* 1-based line in the parsed text, 0 if none */
     int segment;        /* segment concerned, -1 if none */
-    char message[120];  /* one line, no trailing newline */
+    int what;           /* offset in message where the description starts (after "name:line: ") */
+    char message[160];  /* one line, no trailing newline: "name:line: what" for parse errors */
 } coaster_status;
 
 COASTER_API const char *coaster_version(void);

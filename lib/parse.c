@@ -15,20 +15,26 @@ static int is_sep(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r
 static coaster_result fail(coaster_status *st, coaster_result code, const char *name, int line,
                            const char *what, long n, const char *tail)
 {
-    char pre[64];
-    size_t k = 0;
+    char pre[72];
+    size_t k = 0, len;
     const char *s = name ? name : "<track>";
-    while (*s && k < 40) pre[k++] = *s++;
-    if (*s) { pre[k++] = '.'; pre[k++] = '.'; pre[k++] = '.'; }
+    len = strlen(s);
+    if (len > 56) { /* keep the end of a long path: the file's own name matters most */
+        pre[k++] = '.'; pre[k++] = '.'; pre[k++] = '.';
+        s += len - 53;
+    }
+    while (*s && k < 60) pre[k++] = *s++;
     pre[k++] = ':';
     pre[k] = '\0';
     {
-        char msg[120];
+        char msg[sizeof st->message];
         coaster_status tmp;
-        /* name:line: what */
-        coaster_priv_fail(&tmp, code, line, -1, pre, 0, line, ": ");
+        int at;
+        coaster_priv_fail(&tmp, code, line, -1, pre, 0, line, ": "); /* name:line: */
+        at = (int)strlen(tmp.message);
         memcpy(msg, tmp.message, sizeof msg);
         coaster_priv_fail(&tmp, code, line, -1, msg, what, n, tail);
+        tmp.what = at;
         if (st) *st = tmp;
     }
     return code;

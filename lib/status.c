@@ -16,6 +16,7 @@ coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int li
         st->code = code;
         st->line = line;
         st->segment = segment;
+        st->what = 0;
         st->message[0] = '\0';
         at = put(st->message, at, cap, a);
         at = put(st->message, at, cap, b);

@@ -99,6 +99,18 @@ static void rejects_with_line(void **state)
     }
 }
 
+static void long_names_keep_their_end(void **state)
+{
+    static const char name[] = "/a/very/long/directory/name/that/goes/on/and/on/for/ever/and/ever/my-track.txt";
+    coaster_status st;
+    (void)state;
+    coaster_track_init(&tr);
+    assert_int_equal(coaster_track_parse(&tr, name, "1 2\n", 4, &st), COASTER_EPARSE);
+    assert_non_null(strstr(st.message, "my-track.txt:1: "));
+    assert_true(strncmp(st.message, "...", 3) == 0);
+    assert_string_equal(st.message + st.what, "expected 3 numbers (x y z), found 2 fields");
+}
+
 static void rejects_zero_length_track(void **state)
 {
     coaster_status st;
@@ -159,6 +171,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(accepts_variants),
         cmocka_unit_test(rejects_with_line),
+        cmocka_unit_test(long_names_keep_their_end),
         cmocka_unit_test(rejects_zero_length_track),
         cmocka_unit_test(round_trip_exact),
     };

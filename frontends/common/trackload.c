@@ -115,7 +115,8 @@ int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_
         if (trackload_read(files[i], buf, sizeof buf, &len, err, errlen) != 0) return EXIT_USAGE;
         first_seg[i] = staged.count;
         if (coaster_track_parse(&staged, files[i], buf, len, &st) != COASTER_OK) {
-            snprintf(err, errlen, "%s", st.message);
+            /* the full path here; the library's message may have shortened it */
+            snprintf(err, errlen, "%s:%d: %s", files[i], st.line, st.message + st.what);
             return EXIT_USAGE;
         }
     }
@@ -125,7 +126,7 @@ int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_
         int seg = st.segment < 0 ? 0 : st.segment, f = 0;
         for (i = 0; i < n; i++)
             if (first_seg[i] <= seg) f = i;
-        snprintf(err, errlen, "%s:%d: %s", files[f], st.line > 0 ? st.line : 1, st.message);
+        snprintf(err, errlen, "%s:%d: %s", files[f], st.line > 0 ? st.line : 1, st.message + st.what);
         return EXIT_USAGE;
     }
     memcpy(out, &staged, sizeof staged);

@@ -22,7 +22,7 @@ typedef struct script_hooks {
 typedef struct script_event {
     long frame;
     int verb, key, mods, x, y, button;
-    char path[256];
+    char path[300];
 } script_event;
 
 typedef struct script {

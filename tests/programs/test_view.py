@@ -13,6 +13,10 @@ ENV = {}
 
 def view(*args, timeout=120):
     env = dict(os.environ, **ENV)
+    # Under check-sanitize: Mesa's DRI driver leaks and is dlclose'd by glfwTerminate, so its
+    # frames cannot be symbolised or suppressed; leak checking is off for the window only.
+    if "COASTER_VIEW_ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env["COASTER_VIEW_ASAN_OPTIONS"]
     return run([VIEW, *DT, *args], timeout=timeout, env=env)
 
 

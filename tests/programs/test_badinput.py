@@ -1,0 +1,76 @@
+"""The bad-input matrix: every rejection class of the track format, through each of the
+three programs: exit 2, one line naming the file (and line), the existing output untouched."""
+import os
+
+from harness import main, one_line_error, prog, run, tmpdir
+
+PROGRAMS = {
+    "coaster-ride": lambda out: ["--log", out],
+    "coaster-render": lambda out: ["--out", out, "--size", "64x36"],
+    "coaster-view": lambda out: ["--frames", "1", "--screenshot", out],
+}
+
+CASES = [  # name, contents, the "file:line" the message must name (None: the file only), a word
+    ("not-a-number", "0 0 0\n1 x 1\n", 2, "not a number"),
+    ("nan", "0 0 nan\n", 1, "not a number"),
+    ("infinity", "inf 0 0\n", 1, "not a number"),
+    ("out-of-range", "0 0 2e6\n", 1, "beyond 1e6"),
+    ("two-numbers", "0 0\n", 1, "found 2"),
+    ("four-numbers", "0 0 0 0\n", 1, "found 4"),
+    ("five-points", "0 0 0\n1 1 1\n2 2 2\n3 3 3\n4 4 4\n", 5, "multiple of 4"),
+    ("empty", "", 1, "no control points"),
+    ("comments-only", "# nothing\n\n# here\n", 3, "no control points"),
+    ("nul-byte", "0 0 0\n0 \0 0\n", 2, "NUL"),
+    ("overlong-line", "0 0 0" + " " * 300 + "\n", 1, "longer than"),
+    ("too-many-segments", "1 2 3\n" * (4 * 33), 4 * 32 + 1, "more than 32"),
+    ("zero-length", "5 5 5\n5 5 5\n5 5 5\n5 5 5\n", 1, "zero length"),
+]
+
+
+def check(name, args, out, needle):
+    for p, outflag in PROGRAMS.items():
+        r = run([prog(p)] + args + outflag(out), timeout=30)
+        one_line_error(r, 2, *needle)
+        with open(out) as f:
+            assert f.read() == "precious", f"{p} {name}: the existing output changed"
+
+
+def test_every_rejection_class_in_every_program():
+    d = tmpdir()
+    out = os.path.join(d, "out.existing")
+    with open(out, "w") as f:
+        f.write("precious")
+    for name, text, line, word in CASES:
+        path = os.path.join(d, name + ".txt")
+        with open(path, "w", newline="") as f:
+            f.write(text)
+        check(name, ["--track", path], out, [f"{name}.txt:{line}:", word])
+    check("directory", ["--track", d], out, [d, "directory"])
+    check("missing", ["--track", os.path.join(d, "missing.txt")], out, ["missing.txt", "No such file"])
+    # unreadable: as root every file opens, but /proc/self/mem refuses the read itself
+    check("unreadable", ["--track", "/proc/self/mem"], out, ["/proc/self/mem"])
+    # a bad file after a good one still names the bad one
+    good = os.path.join(os.path.dirname(__file__), "..", "..", "data", "track-1.txt")
+    check("second-file", ["--track", good, "--track", os.path.join(d, "nan.txt")], out, ["nan.txt:1:"])
+    assert sorted(os.listdir(d)) == sorted([c[0] + ".txt" for c in CASES] + ["out.existing"]), os.listdir(d)
+
+
+def test_absurd_flags_exit_2_quickly():
+    matrix = {
+        "coaster-ride": [["--seconds", "-1"], ["--rate", "0"], ["--pwm-hz", "1e9"], ["--log-every", "-5"],
+                         ["--max-speed", "0"], ["--random", "abc"], ["--seconds", "1e99"], ["--speed", "nan"],
+                         ["--friction", "-0.1"], ["--gpio-lines", "99999"], ["--nope"], ["--log"]],
+        "coaster-render": [["--size", "1x999999"], ["--size", "0x0"], ["--time", "-1"], ["--fps", "0"],
+                           ["--frames", "0"], ["--rate", "0"], ["--size"], ["--camera", ""], ["-x"]],
+        "coaster-view": [["--size", "1x999999"], ["--frames", "-1"], ["--frame-dt", "0"], ["--rate", "0"],
+                         ["--script", "/nonexistent/script"], ["--frames"]],
+    }
+    for p, cases in matrix.items():
+        for args in cases:
+            r = run([prog(p)] + args + (["--frames", "1"] if p == "coaster-view" and "--frames" not in args else []),
+                    timeout=20)
+            one_line_error(r, 2)
+
+
+if __name__ == "__main__":
+    main(globals())
