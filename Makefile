@@ -29,7 +29,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress FORCE
+.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -71,7 +71,7 @@ $(BUILD)/fe/%.o: frontends/%.c $(wildcard frontends/common/*.h) lib/coaster.h
 GPIOD_VERSION := $(shell $(PKG_CONFIG) --modversion libgpiod 2>/dev/null)
 GPIO_BACKEND ?= $(if $(filter 1.%,$(GPIOD_VERSION)),v1,$(if $(filter 2.%,$(GPIOD_VERSION)),v2,none))
 GPIO_LIBS := $(if $(filter none,$(GPIO_BACKEND)),,$(shell $(PKG_CONFIG) --libs libgpiod))
-RIDE_SRC := frontends/ride/main.c frontends/ride/led.c frontends/ride/gpio_stub.c frontends/ride/gpio_$(GPIO_BACKEND).c
+RIDE_SRC := frontends/ride/main.c frontends/ride/led.c frontends/ride/gpio.c frontends/ride/gpio_stub.c frontends/ride/gpio_$(GPIO_BACKEND).c
 RIDE_OBJ := $(RIDE_SRC:frontends/%.c=$(BUILD)/fe/%.o)
 $(RIDE_OBJ): $(wildcard frontends/ride/*.h)
 
@@ -152,6 +152,11 @@ PROGRAM_TESTS := $(wildcard tests/programs/test_*.py)
 check-programs: programs
 	@set -e; for t in $(PROGRAM_TESTS); do echo "== $$t"; BUILD=$(BUILD) python3 $$t; done
 
+# The libgpiod v2 backend compiles here too, against the v2 declarations (Debian 12 ships 1.x).
+check-gpio-v2:
+	$(CC) $(FE_FLAGS) -Itests/compat/gpiod-v2 -fsyntax-only frontends/ride/gpio_v2.c
+	@echo "check-gpio-v2: the libgpiod v2 backend compiles"
+
 # Fuzz regressions and seeds replayed through both fuzz targets' bodies.
 FUZZ_FILES := $(wildcard data/track-*.txt tests/fuzz/seeds/* tests/fuzz/regressions/*)
 $(BUILD)/fuzz-regress: tests/fuzz/regress.c tests/fuzz/targets.h $(LIB_A)
@@ -193,7 +198,7 @@ check-clang:
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc run-tests check-fuzz-regress check-programs check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-gpio-v2 run-tests check-fuzz-regress check-programs check-readme check-install check-clang
 	@echo "check: all passed"
 
 # ---- install ------------------------------------------------------------------

@@ -1,5 +1,6 @@
 /* cli.c - see cli.h. */
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -104,4 +105,17 @@ int cli_track_option(cli_track_opts *o, int opt, const char *arg)
     case CLI_OPT_RATE: o->desc.rate = (float)cli_double("--rate", arg, 1, 100000); return 1;
     }
     return 0;
+}
+
+void cli_bad_option(int opt, char **argv)
+{
+    if (opt == ':') cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
+    if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
+    cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+}
+
+void cli_check_rest(const cli_track_opts *o, int argc, char **argv)
+{
+    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
+    if (o->random && o->ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
 }

@@ -32,6 +32,14 @@ typedef struct cli_track_opts {
     coaster_ride_desc desc;
 } cli_track_opts;
 
+/* getopt_long (optstring ":") returned ':' or '?': say which option and exit 2. */
+void cli_bad_option(int opt, char **argv)
+#ifdef __GNUC__
+    __attribute__((noreturn))
+#endif
+    ;
+/* After the option loop: no stray arguments, --random and --track not both. */
+void cli_check_rest(const cli_track_opts *o, int argc, char **argv);
 /* Handle --track/--random/--mode/--speed/--friction/--drag/--rate; returns 1 if the option was one of them. */
 int cli_track_option(cli_track_opts *o, int opt, const char *arg);
 #define CLI_OPT_TRACK 1000

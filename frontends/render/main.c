@@ -113,14 +113,10 @@ static void parse_args(config *c, int argc, char **argv)
         case O_BENCH: c->bench = cli_long("--bench", optarg, 1, 1000000); break;
         case O_HELP: fputs(usage_text, stdout); exit(0);
         case O_VERSION: printf("coaster-render %s (libcoaster %s, OSMesa)\n", COASTER_VERSION, coaster_version()); exit(0);
-        case ':': cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
-        default:
-            if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
-            cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+        default: cli_bad_option(opt, argv);
         }
     }
-    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
-    if (c->track.random && c->track.ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
+    cli_check_rest(&c->track, argc, argv);
     fields = count_fields(c->out);
     if (fields < 0) cli_die(EXIT_USAGE, "--out: '%s' has a %% field other than %%d", c->out);
     if (c->frames > 1 && fields != 1) cli_die(EXIT_USAGE, "--out: '%s' needs one %%d field for --frames %ld", c->out, c->frames);

@@ -56,14 +56,8 @@ int gpio_open_stub(gpio_dev *d, const char *trace, const unsigned *offsets, int 
 {
     stub *s = &the_stub;
     int i;
-    memset(d, 0, sizeof *d);
     memset(s, 0, sizeof *s);
-    snprintf(d->chip, sizeof d->chip, "stub");
-    d->ops = &stub_ops;
-    d->impl = s;
-    d->n = n;
-    d->active_low = active_low ? 1 : 0;
-    memcpy(d->offsets, offsets, sizeof(unsigned) * (size_t)n);
+    gpio_dev_setup(d, "stub", &stub_ops, s, offsets, n, active_low);
     if (faults) s->faults = *faults;
     else s->faults.busy_line = -1;
     for (i = 0; i < n; i++) {

@@ -77,14 +77,8 @@ int gpio_open_hw(gpio_dev *d, const char *chip, const unsigned *offsets, int n, 
     hw *h = &the_hw;
     char path[300];
     int i;
-    memset(d, 0, sizeof *d);
     memset(h, 0, sizeof *h);
-    snprintf(d->chip, sizeof d->chip, "%s", chip);
-    d->ops = &hw_ops;
-    d->impl = h;
-    d->n = n;
-    d->active_low = active_low ? 1 : 0;
-    memcpy(d->offsets, offsets, sizeof(unsigned) * (size_t)n);
+    gpio_dev_setup(d, chip, &hw_ops, h, offsets, n, active_low);
     snprintf(path, sizeof path, strchr(chip, '/') ? "%s" : "/dev/%s", chip);
     h->chip = gpiod_chip_open(path);
     if (!h->chip) {

@@ -161,14 +161,10 @@ static void parse_args(config *c, int argc, char **argv)
         case O_BUSY: c->faults.busy_line = cli_long("--stub-busy-line", optarg, 0, 1023); break;
         case O_HELP: fputs(usage_text, stdout); exit(0);
         case O_VERSION: printf("coaster-ride %s (libcoaster %s, GPIO: %s)\n", COASTER_VERSION, coaster_version(), gpio_hw_backend()); exit(0);
-        case ':': cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
-        default:
-            if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
-            cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+        default: cli_bad_option(opt, argv);
         }
     }
-    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
-    if (c->track.random && c->track.ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
+    cli_check_rest(&c->track, argc, argv);
     if (c->trace && !(c->chip && strcmp(c->chip, "stub") == 0)) cli_die(EXIT_USAGE, "--gpio-trace needs --gpio-chip stub");
     if (c->chip && strcmp(c->chip, "stub") != 0) c->realtime = 1;
 }

@@ -410,14 +410,10 @@ static void parse_args(config *c, int argc, char **argv)
         case O_PRINT: c->print_controls = 1; break;
         case O_HELP: fputs(usage_head, stdout); puts(keys_text); exit(0);
         case O_VERSION: printf("coaster-view %s (libcoaster %s, GLFW, OpenGL 1.x)\n", COASTER_VERSION, coaster_version()); exit(0);
-        case ':': cli_die(EXIT_USAGE, "%s needs a value (see --help)", argv[optind - 1]);
-        default:
-            if (optopt) cli_die(EXIT_USAGE, "unknown option '-%c' (see --help)", optopt);
-            cli_die(EXIT_USAGE, "unknown option '%s' (see --help)", argv[optind - 1]);
+        default: cli_bad_option(opt, argv);
         }
     }
-    if (optind < argc) cli_die(EXIT_USAGE, "unexpected argument '%s' (see --help)", argv[optind]);
-    if (c->track.random && c->track.ntracks) cli_die(EXIT_USAGE, "--random and --track exclude each other");
+    cli_check_rest(&c->track, argc, argv);
     if (c->screenshot && !c->frames) cli_die(EXIT_USAGE, "--screenshot needs --frames N (the last frame is saved)");
 }
 
