@@ -122,16 +122,17 @@ $(BUILD)/tests/%: tests/%.c tests/helpers.h $(LIB_A)
 
 tests: $(TEST_BIN)
 
-# The library must not allocate, print, touch files or exit.
-FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf puts fputs fopen fwrite fread exit abort rand srand
-check-noalloc: $(LIB_OBJ)
-	@bad=$$(nm -u $(LIB_OBJ) | awk '{print $$NF}' | sort -u | grep -x -E '$(shell echo $(FORBIDDEN) | tr ' ' '|')' || true); \
-	if [ -n "$$bad" ]; then echo "check-noalloc: libcoaster references forbidden symbols: $$bad"; exit 1; fi; \
-	mut=$$(nm $(LIB_OBJ) | awk '$$2 ~ /^[BbDdCcGgSs]$$/ {print $$3}'); \
-	if [ -n "$$mut" ]; then echo "check-noalloc: libcoaster has mutable globals: $$mut"; exit 1; fi; \
-	exp=$$(nm -D --defined-only $(LIB_SO) | awk '$$2 ~ /^[A-Z]$$/ {print $$3}' | grep -v '^coaster_' || true); \
-	if [ -n "$$exp" ]; then echo "check-noalloc: libcoaster.so exports non-coaster symbols: $$exp"; exit 1; fi; \
-	echo "check-noalloc: no allocation, stdio, exit or mutable globals in libcoaster; exports are coaster_* only"
+# The library must not allocate, print, touch files or exit; the check itself is tested
+# on a probe object that does allocate, so it cannot silently pass.
+check-noalloc: $(LIB_OBJ) $(LIB_SO)
+	tools/check-noalloc $(LIB_OBJ) -- $(LIB_SO)
+	@mkdir -p $(BUILD)/probe
+	@printf '#include <stdlib.h>\nstatic int counter;\nvoid *coaster_probe(void) { counter++; return malloc(4); }\n' > $(BUILD)/probe/alloc.c
+	@$(CC) -c $(BUILD)/probe/alloc.c -o $(BUILD)/probe/alloc.o
+	@if tools/check-noalloc $(LIB_OBJ) $(BUILD)/probe/alloc.o > $(BUILD)/probe/out.txt; then \
+	    echo "check-noalloc: the check passed a library that calls malloc"; exit 1; fi
+	@grep -q malloc $(BUILD)/probe/out.txt && grep -q counter $(BUILD)/probe/out.txt && \
+	    echo "check-noalloc: and it catches an added malloc and a mutable global"
 
 # The README's example is compiled and run, so it cannot rot.
 $(BUILD)/readme_example.c: README.md

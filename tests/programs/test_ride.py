@@ -259,5 +259,26 @@ def test_gpio_faults():
     one_line_error(r, 1, "line 17", "busy")
 
 
+def test_plot_ride_draws_and_overlays():
+    from pngread import read_png
+    d = tmpdir()
+    a, b, out = os.path.join(d, "physics.csv"), os.path.join(d, "classic.csv"), os.path.join(d, "cmp.png")
+    assert run([RIDE, "--seconds", "40", "--log-every", "6", "--log", a, "--quiet"]).returncode == 0
+    assert run([RIDE, "--mode", "classic", "--seconds", "40", "--log-every", "3", "--log", b, "--quiet"]).returncode == 0
+    plot = os.path.join(ROOT, "tools", "plot-ride")
+    r = run([plot, a, b, out])
+    assert r.returncode == 0, r.stderr
+    img = read_png(out)
+    assert (img.w, img.h) == (1400, 900)
+    assert len(set(img.px(x, y) for x in range(0, 1400, 5) for y in range(0, 900, 5))) > 20
+    one = os.path.join(d, "one.png")
+    assert run([plot, a, one]).returncode == 0 and read_png(one).w == 1400
+    with open(os.path.join(d, "junk.csv"), "w") as f:
+        f.write("a,b\n1,2\n")
+    r = run([plot, os.path.join(d, "junk.csv"), os.path.join(d, "x.png")])
+    assert r.returncode != 0 and not os.path.exists(os.path.join(d, "x.png"))
+    assert run([plot]).returncode == 2
+
+
 if __name__ == "__main__":
     main(globals())
