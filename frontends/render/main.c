@@ -197,7 +197,15 @@ int main(int argc, char **argv)
         double when = c.time + (double)f / c.fps;
         hud_info hud;
         view v;
-        /* ride tick by tick to the frame's time; the follow camera and the chart move with it */
+        /* far from the frame's time, ride without looking (the camera settles within a second
+         * and the chart shows 12 s), then tick by tick with the camera and the chart */
+        if (when - st.time_s > 20.0) {
+            uint64_t target = (uint64_t)((when - 15.0) / dt);
+            while (ride.time0 + (double)ride.ticks * dt < (double)target * dt) coaster_ride_tick(&ride, &track);
+            coaster_ride_query(&ride, &track, 0, &st);
+            cam.follow_valid = 0;
+            camera_update(&cam, &st, 0);
+        }
         while (st.time_s + 0.5 * dt <= when) {
             coaster_ride_tick(&ride, &track);
             coaster_ride_query(&ride, &track, 0, &st);
