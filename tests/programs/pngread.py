@@ -57,10 +57,12 @@ class Image:
                 yield self.px(x, y)
 
 
-def diff_count(a, b, tol=0):
+def diff_count(a, b, tol=0, rows=None):
+    """Pixels whose channels differ by more than tol (only rows y0 <= y < y1 if rows is given)."""
     assert (a.w, a.h) == (b.w, b.h)
     n = 0
-    for ra, rb in zip(a.rows, b.rows):
+    y0, y1 = rows or (0, a.h)
+    for ra, rb in zip(a.rows[y0:y1], b.rows[y0:y1]):
         if ra == rb:
             continue
         for i in range(0, len(ra), a.bpp):

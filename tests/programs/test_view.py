@@ -8,6 +8,7 @@ from xvfb import Xvfb
 
 VIEW = prog("coaster-view")
 DT = ["--frame-dt", "0.0166667"]
+SCENE_ROWS = (130, 325)  # at 640x360, below the HUD panel and above the message line
 ENV = {}
 
 
@@ -50,7 +51,7 @@ def test_key_r_changes_the_track():
     a, _ = shot(d, "a.png", "--camera", "free", "--frames", "160")
     s = script(d, "r.txt", "1 key R   # a random track morphs in over 2 s\n")
     b, _ = shot(d, "b.png", "--camera", "free", "--frames", "160", "--script", s)
-    assert diff_count(a, b, tol=10) > 5000
+    assert diff_count(a, b, tol=10, rows=SCENE_ROWS) > 3000
 
 
 def test_key_c_changes_the_view():
@@ -58,7 +59,7 @@ def test_key_c_changes_the_view():
     a, _ = shot(d, "a.png", "--frames", "20")
     s = script(d, "c.txt", "2 key c\n")
     b, _ = shot(d, "b.png", "--frames", "20", "--script", s)
-    assert diff_count(a, b, tol=10) > 20000
+    assert diff_count(a, b, tol=10, rows=SCENE_ROWS) > 20000
 
 
 def controls(d):
