@@ -23,6 +23,7 @@ static const char keys_text[] =
     "W A S D  fly (free camera), Q E down / up, Shift faster\n"
     "Tab or right button  capture the mouse to look around\n"
     "R new random track (morphs in)   T back to the start track\n"
+    "O reload the track files (a bad file keeps the running track)\n"
     "M cycle mode: physics, classic, constant\n"
     "K show control points; click or [ ] to select, drag to move\n"
     "arrows move the selected point, PageUp / PageDown height\n"
@@ -176,6 +177,20 @@ static void keyboard(int key, int mods, int down)
         if (coaster_morph_start(&app.morph, &app.track, &app.base, MORPH_SECONDS, NULL) == COASTER_OK)
             say("back to the start track%s", "");
         return;
+    case 'O': {
+        static coaster_track fresh;
+        char err[600];
+        if (trackload_load(&fresh, &app.c.track, err, sizeof err) != 0) {
+            /* the running track stays; the reason goes to the HUD and the terminal */
+            fprintf(stderr, "coaster-view: reload: %s\n", err);
+            say("reload failed: %s", err);
+            return;
+        }
+        app.base = fresh;
+        if (coaster_morph_start(&app.morph, &app.track, &app.base, MORPH_SECONDS, NULL) == COASTER_OK)
+            say("reloaded the track%s", "");
+        return;
+    }
     case 'M': {
         coaster_mode m = app.ride.desc.mode == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
                          : app.ride.desc.mode == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;

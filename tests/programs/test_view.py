@@ -123,6 +123,31 @@ def test_joint_drag_moves_both_segments():
     assert back[3] == back[4] and back[3] != (30.0, 19.0, 0.0), back[3:5]
 
 
+def test_failed_reload_keeps_the_running_track():
+    d = tmpdir()
+    track = os.path.join(d, "mine.txt")
+    base = os.path.join(os.path.dirname(__file__), "..", "..", "data")
+    with open(track, "w") as f:
+        for k in (1, 2, 3):
+            with open(os.path.join(base, f"track-{k}.txt")) as g:
+                f.write(g.read())
+    saved = os.path.join(d, "saved.txt")
+    s = script(d, "reload.txt", "300 key O\n310 key ctrl+s\n")
+    env = dict(os.environ, **ENV)
+    if "COASTER_VIEW_ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env["COASTER_VIEW_ASAN_OPTIONS"]
+    p = subprocess.Popen([VIEW, *DT, "--size", "320x180", "--track", track, "--frames", "320", "--script", s,
+                          "--save", saved, "--print-controls"], env=env, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    p.stdout.readline()  # the first frame is up: the track was read; now spoil the file
+    with open(track, "w") as f:
+        f.write("0 0 0\n1 1 oops\n")
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 0, err
+    assert "reload:" in err and "mine.txt:2:" in err, err
+    assert read_points(saved) == sum((read_points(os.path.join(base, f"track-{k}.txt")) for k in (1, 2, 3)), [])
+
+
 def test_links_glfw_and_libgl_not_osmesa():
     def needed(path):
         out = subprocess.run(["readelf", "-d", path], capture_output=True, text=True).stdout
