@@ -252,6 +252,7 @@ typedef struct coaster_ride {
     float u;                  /* classic: segment + t */
     float step;               /* classic: parameter advance per tick */
     float track_length;       /* length the distance refers to (rescaled on edits) */
+    int track_count;          /* segments the position refers to (a morph may split them) */
     int lift;                 /* energy added on the last tick */
     coaster_vec3 tangent, curvature; /* physics: at the car, for the next tick's load */
     coaster_cursor cursor;
@@ -282,8 +283,9 @@ COASTER_API coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_t
  * the same total time does not depend on how it was cut into frames. */
 COASTER_API coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track,
                                                 double seconds, float *alpha);
-/* The state, with the car drawn `alpha` of the way from the previous tick's
- * position to the current one (0 gives exactly the current tick). */
+/* The state of the current tick, with the car placed `alpha` (the fraction
+ * coaster_ride_advance returned) of a tick further along the last tick's motion,
+ * for drawing between ticks; 0 gives exactly the current tick. */
 COASTER_API coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track *track,
                                               float alpha, coaster_ride_state *out);
 /* Switch mode keeping the car where it is. */

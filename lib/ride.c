@@ -60,30 +60,25 @@ static void place(coaster_ride *ride, const coaster_track *tr)
     ride->u = (float)ride->segment + ride->t;
     if (ride->u >= (float)tr->count) ride->u = 0.0f;
     ride->track_length = tr->length;
+    ride->track_count = tr->count;
     if (ride->desc.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
 }
 
-/* The track changed length under the car (an edit or a morph): keep the
- * car's fraction of the loop (classic keeps its parameter position). */
+/* The track changed under the car (an edit or a morph): keep the car's fraction of
+ * the loop by arc length, in every mode (segment numbers may change in a morph). */
 static void follow_track(coaster_ride *ride, const coaster_track *tr)
 {
-    float f;
-    if (ride->track_length == tr->length) return;
-    if (ride->desc.mode == COASTER_MODE_CLASSIC) {
-        int seg;
-        if (ride->u >= (float)tr->count) ride->u = 0.0f;
-        seg = (int)ride->u;
-        coaster_track_distance_of(tr, seg, ride->u - (float)seg, &ride->distance);
-        ride->prev_distance = ride->distance;
-        ride->track_length = tr->length;
-        return;
-    }
-    f = ride->track_length > 0.0f ? tr->length / ride->track_length : 1.0f;
+    float f = ride->track_length > 0.0f ? tr->length / ride->track_length : 1.0f;
     ride->distance *= f;
     ride->prev_distance *= f;
     if (!(ride->distance < tr->length)) ride->distance = 0.0f;
     if (!(ride->prev_distance < tr->length)) ride->prev_distance = ride->distance;
     place(ride, tr);
+}
+
+static int track_changed(const coaster_ride *ride, const coaster_track *tr)
+{
+    return ride->track_length != tr->length || ride->track_count != tr->count;
 }
 
 coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
@@ -102,7 +97,7 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
 coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
 {
     if (!ready(ride, track)) return COASTER_EINVAL;
-    if (ride->track_length != track->length) follow_track(ride, track);
+    if (track_changed(ride, track)) follow_track(ride, track);
     ride->prev_distance = ride->distance;
     ride->lift = 0;
     switch (ride->desc.mode) {
@@ -137,7 +132,7 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
     }
     if (!ready(ride, track)) return COASTER_EINVAL;
     if (mode == COASTER_MODE_DEFAULT) mode = COASTER_MODE_PHYSICS;
-    follow_track(ride, track);
+    if (track_changed(ride, track)) follow_track(ride, track);
     /* restart the clock run at the current simulated time, in the new tick length */
     ride->time0 += (double)ride->ticks * coaster_ride_tick_seconds(ride);
     ride->fed = 0.0;
@@ -164,13 +159,14 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     vec3 a;
     if (!ready(ride, track) || !out || !(alpha >= 0.0f && alpha <= 1.0f)) return COASTER_EINVAL;
     scale = ride->track_length > 0.0f ? track->length / ride->track_length : 1.0f;
-    if (alpha == 0.0f && scale == 1.0f) {
+    if (alpha == 0.0f && !track_changed(ride, track)) {
         coaster_priv_fill_point(track, ride->segment, ride->t, &pt);
         pt.distance = ride->distance;
     } else {
+        /* alpha of a tick past the current one, along the last tick's motion: 0 is exactly now */
         float from = ride->prev_distance * scale, to = ride->distance * scale;
-        if (to < from) to += track->length; /* crossed the seam this tick */
-        d = from + (to - from) * alpha;
+        if (to < from) from -= track->length; /* crossed the seam this tick */
+        d = to + (to - from) * alpha;
         coaster_track_at_distance(track, d, &pt);
     }
     g = ride->desc.gravity;

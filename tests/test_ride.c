@@ -366,6 +366,36 @@ static void morph_storm_stays_finite_and_smooth(void **state)
     }
 }
 
+/* A morph may split segments, so segment numbers change under the car: every mode,
+ * classic included, must keep the car where it is along the loop. */
+static void morph_keeps_every_mode_in_place(void **state)
+{
+    int mode;
+    (void)state;
+    for (mode = COASTER_MODE_PHYSICS; mode <= COASTER_MODE_CONSTANT; mode++) {
+        coaster_ride_desc d = {0};
+        coaster_ride_state before, after;
+        int done = 0;
+        load_default(&tr);
+        d.mode = (coaster_mode)mode;
+        coaster_ride_init(&ride, &tr, &d);
+        coaster_ride_advance(&ride, &tr, 30.0, NULL);
+        coaster_ride_query(&ride, &tr, 0, &before);
+        assert_int_equal(coaster_track_random(&tr2, 5, NULL), COASTER_OK);
+        assert_true(tr2.count > tr.count);
+        coaster_morph_start(&morph, &tr, &tr2, 10.0f, NULL);
+        /* the first step splits the default track's segments but barely moves them */
+        coaster_morph_advance(&morph, &tr, 1e-4f, &done, NULL);
+        assert_int_equal(tr.count, tr2.count);
+        coaster_ride_query(&ride, &tr, 0, &after);
+        if (vlen(vsub(after.pos, before.pos)) > 0.05f)
+            fail_msg("mode %d: the car moved %.2f m when the segments were split", mode, vlen(vsub(after.pos, before.pos)));
+        coaster_ride_tick(&ride, &tr);
+        coaster_ride_query(&ride, &tr, 0, &after);
+        assert_true(vlen(vsub(after.pos, before.pos)) < 0.5f);
+    }
+}
+
 static void editing_while_riding(void **state)
 {
     coaster_ride_desc d = {0};
@@ -399,6 +429,7 @@ int main(void)
         cmocka_unit_test(vertical_loop_is_finite),
         cmocka_unit_test(random_tracks),
         cmocka_unit_test(morph_storm_stays_finite_and_smooth),
+        cmocka_unit_test(morph_keeps_every_mode_in_place),
         cmocka_unit_test(editing_while_riding),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
