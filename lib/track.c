@@ -156,7 +156,7 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
 coaster_result coaster_track_move_point(coaster_track *track, int segment, int index, coaster_vec3 pos,
                                         coaster_status *st)
 {
-    vec3 saved[COASTER_MAX_SEGMENTS > 0 ? 2 : 1][4];
+    vec3 saved[2][4]; /* the segment and the neighbour sharing the point */
     int n, prev, next, r;
     if (!track || !track->built || segment < 0 || segment >= track->count || index < 0 || index > 3)
         return coaster_priv_fail(st, COASTER_EINVAL, 0, segment, "no such control point", 0, -1, 0);
