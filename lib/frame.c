@@ -81,7 +81,8 @@ coaster_result coaster_priv_build_frames(coaster_track *tr)
                     r = rotate_between(rp, tp, t); /* joint or degenerate: no chord to reflect in */
                 }
             }
-            r = ortho_or_any(r, t);
+            /* reflections keep r unit and normal to t up to rounding: tidy it every 4th key */
+            if ((j & 3) == 0 || j == KEYS - 1 || c1 <= 1e-12f) r = ortho_or_any(r, t);
             tr->up_key[s][j] = r;
             xp = x; tp = t; rp = r;
         }
