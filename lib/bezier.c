@@ -2,22 +2,25 @@
 #include <math.h>
 #include "internal.h"
 
-/* (1-t)a + t b rather than the report's a + (b-a)t: exact at both ends, so a
- * segment ends exactly where the next begins. */
-static vec3 lerp2(vec3 a, vec3 b, float t)
+/* The report's ComputeBezier cascade, every level kept: l[0..2] = ab bc cd,
+ * l[3..4] = abbc bccd, l[5] = the point. Derivatives and splits read the levels. */
+static void levels(const vec3 cp[4], float t, vec3 l[6])
 {
-    float s = 1.0f - t;
-    return v3(s * a.x + t * b.x, s * a.y + t * b.y, s * a.z + t * b.z);
+    l[0] = v_lerp(cp[0], cp[1], t);
+    l[1] = v_lerp(cp[1], cp[2], t);
+    l[2] = v_lerp(cp[2], cp[3], t);
+    l[3] = v_lerp(l[0], l[1], t);
+    l[4] = v_lerp(l[1], l[2], t);
+    l[5] = v_lerp(l[3], l[4], t);
 }
 
-/* The report's ComputeBezier cascade; the derivatives fall out of its levels. */
 static void casteljau(const vec3 cp[4], float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
-    vec3 ab = lerp2(cp[0], cp[1], t), bc = lerp2(cp[1], cp[2], t), cd = lerp2(cp[2], cp[3], t);
-    vec3 abbc = lerp2(ab, bc, t), bccd = lerp2(bc, cd, t);
-    if (p) *p = lerp2(abbc, bccd, t);
-    if (d1) *d1 = v_scale(v_sub(bccd, abbc), 3.0f);
-    if (d2) *d2 = v_scale(v_add(v_sub(ab, v_scale(bc, 2.0f)), cd), 6.0f);
+    vec3 l[6];
+    levels(cp, t, l);
+    if (p) *p = l[5];
+    if (d1) *d1 = v_scale(v_sub(l[4], l[3]), 3.0f);
+    if (d2) *d2 = v_scale(v_add(v_sub(l[0], v_scale(l[1], 2.0f)), l[2]), 6.0f);
 }
 
 coaster_result coaster_bezier_eval(const coaster_vec3 cp[4], float t, coaster_vec3 *p,
@@ -31,18 +34,13 @@ coaster_result coaster_bezier_eval(const coaster_vec3 cp[4], float t, coaster_ve
 coaster_result coaster_bezier_split(const coaster_vec3 cp[4], float t, coaster_vec3 left[4],
                                     coaster_vec3 right[4])
 {
-    vec3 ab, bc, cd, abbc, bccd, mid, c0, c3;
+    vec3 l[6], c0, c3;
     if (!cp || !left || !right || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
-    c0 = cp[0];
+    c0 = cp[0]; /* cp may alias left or right */
     c3 = cp[3];
-    ab = lerp2(cp[0], cp[1], t);
-    bc = lerp2(cp[1], cp[2], t);
-    cd = lerp2(cp[2], cp[3], t);
-    abbc = lerp2(ab, bc, t);
-    bccd = lerp2(bc, cd, t);
-    mid = lerp2(abbc, bccd, t);
-    left[0] = c0; left[1] = ab; left[2] = abbc; left[3] = mid;
-    right[0] = mid; right[1] = bccd; right[2] = cd; right[3] = c3;
+    levels(cp, t, l);
+    left[0] = c0; left[1] = l[0]; left[2] = l[3]; left[3] = l[5];
+    right[0] = l[5]; right[1] = l[4]; right[2] = l[2]; right[3] = c3;
     return COASTER_OK;
 }
 

@@ -39,12 +39,7 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
     vec3 d1;
     /* k of the fixed-step table sample under the car */
     i = (int)(ride->t * (float)(COASTER_STEPS - 1));
-    {
-        const float(*c)[4] = tr->coef[seg];
-        float ts = (float)i / (float)(COASTER_STEPS - 1);
-        d1 = v3(c[0][1] + ts * (2.0f * c[0][2] + 3.0f * ts * c[0][3]), c[1][1] + ts * (2.0f * c[1][2] + 3.0f * ts * c[1][3]),
-                c[2][1] + ts * (2.0f * c[2][2] + 3.0f * ts * c[2][3]));
-    }
+    coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
     run = sqrtf(d1.x * d1.x + d1.z * d1.z);
     k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
     ride->step = coaster_classic_step(ride->step, k, ride->desc.mass, ride->desc.gravity, dt);

@@ -39,13 +39,8 @@ static vec3 ortho_or_any(vec3 up, vec3 t)
 static vec3 key_eval(const coaster_track *tr, int s, int j, vec3 prev, vec3 *pos)
 {
     float t = (float)j / (float)(KEYS - 1), l2;
-    const float (*c)[4] = tr->coef[s];
     vec3 d1;
-    /* position and first derivative straight from the coefficients (Horner) */
-    *pos = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])), c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
-              c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
-    d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]), c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
-            c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
+    coaster_priv_eval_raw(tr, s, t, pos, &d1, NULL);
     l2 = v_dot(d1, d1);
     if (l2 > 1e-20f) return v_scale(d1, 1.0f / sqrtf(l2));
     d1 = coaster_priv_unit_tangent(tr, s, t);

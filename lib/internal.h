@@ -16,9 +16,12 @@ static inline vec3 v_cross(vec3 a, vec3 b)
 {
     return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
+/* (1-t)a + t b rather than the report's a + (b-a)t: exact at both ends, so a
+ * segment ends exactly where the next begins and a morph lands on its target. */
 static inline vec3 v_lerp(vec3 a, vec3 b, float t)
 {
-    return v3(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t);
+    float s = 1.0f - t;
+    return v3(s * a.x + t * b.x, s * a.y + t * b.y, s * a.z + t * b.z);
 }
 static inline int f_finite(float f) { return f == f && f - f == 0.0f; }
 
@@ -34,8 +37,22 @@ static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
 coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
                                  const char *a, const char *b, long n, const char *c);
 
-/* Power-basis evaluation of a built segment. */
-void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2);
+/* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
+static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
+{
+    const float(*c)[4] = tr->coef[seg];
+    if (p)
+        *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
+                c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
+                c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
+    if (d1)
+        *d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]),
+                 c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
+                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
+    if (d2)
+        *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
+                 2.0f * c[2][2] + 6.0f * t * c[2][3]);
+}
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance);
 coaster_result coaster_priv_build_frames(coaster_track *tr);

@@ -61,10 +61,7 @@ static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coa
     int s, i;
     track->count = m->count;
     for (s = 0; s < m->count; s++) {
-        for (i = 0; i < 4; i++) { /* two-term lerp: exactly the target at e == 1 */
-            vec3 a = m->from[s][i], b = m->to[s][i];
-            track->cp[s][i] = v3((1.0f - e) * a.x + e * b.x, (1.0f - e) * a.y + e * b.y, (1.0f - e) * a.z + e * b.z);
-        }
+        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from[s][i], m->to[s][i], e);
         track->lift[s] = f < 0.5f ? m->lift_from[s] : m->lift_to[s];
         track->lift_speed[s] = f < 0.5f ? m->speed_from[s] : m->speed_to[s];
         track->src_line[s] = 0;

@@ -35,12 +35,10 @@ void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
 /* Height, unit tangent and curvature vector at the car's (segment, t). */
 static inline float sense(coaster_ride *ride, const coaster_track *tr)
 {
-    const float(*c)[4] = tr->coef[ride->segment];
     const float t = ride->t;
-    float y = c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])), s2;
-    vec3 d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]), c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
-                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
-    vec3 d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3], 2.0f * c[2][2] + 6.0f * t * c[2][3]);
+    float s2;
+    vec3 p, d1, d2;
+    coaster_priv_eval_raw(tr, ride->segment, t, &p, &d1, &d2);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
         float inv = 1.0f / s2, il = sqrtf(inv);
@@ -54,7 +52,7 @@ static inline float sense(coaster_ride *ride, const coaster_track *tr)
         ride->tangent = coaster_priv_unit_tangent(tr, ride->segment, t);
         ride->curvature = v3(0, 0, 0);
     }
-    return y;
+    return p.y;
 }
 
 /* Energy added by a chain lift or the speed floor, flagged. */

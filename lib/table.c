@@ -4,22 +4,6 @@
 
 #define LAST (COASTER_STEPS - 1)
 
-void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
-{
-    const float (*c)[4] = tr->coef[seg];
-    if (p)
-        *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
-                c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
-                c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
-    if (d1)
-        *d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]),
-                 c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
-                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
-    if (d2)
-        *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
-                 2.0f * c[2][2] + 6.0f * t * c[2][3]);
-}
-
 /* Unit direction of travel, defined even where the derivative vanishes
  * (coincident control points): the first non-zero higher derivative gives the
  * direction of the limit, with the sign that points forwards. */
