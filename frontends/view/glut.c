@@ -141,7 +141,6 @@ void glut_main_loop(void)
 void glut_leave_main_loop(void) { running = 0; }
 void glut_swap_buffers(void) { glfwSwapBuffers(win); }
 double glut_time(void) { return glfwGetTime(); }
-void glut_framebuffer_size(int *w, int *h) { glfwGetFramebufferSize(win, w, h); }
 
 void glut_to_framebuffer(double x, double y, float *fx, float *fy)
 {
@@ -150,16 +149,6 @@ void glut_to_framebuffer(double x, double y, float *fx, float *fy)
     glfwGetFramebufferSize(win, &fw, &fh);
     *fx = (float)(x * (ww > 0 ? (double)fw / ww : 1.0));
     *fy = (float)(y * (wh > 0 ? (double)fh / wh : 1.0));
-}
-
-int glut_key_down(int key)
-{
-    int k;
-    if (key >= 'A' && key <= 'Z') k = GLFW_KEY_A + (key - 'A');
-    else if (key == GLUT_KEY_PAGE_UP) k = GLFW_KEY_PAGE_UP;
-    else if (key == GLUT_KEY_PAGE_DOWN) k = GLFW_KEY_PAGE_DOWN;
-    else return 0;
-    return glfwGetKey(win, k) == GLFW_PRESS;
 }
 
 void glut_capture_cursor(int on)
@@ -186,7 +175,6 @@ void glut_toggle_fullscreen(void)
     }
 }
 
-void glut_set_title(const char *title) { glfwSetWindowTitle(win, title); }
 
 void glut_shutdown(void)
 {

@@ -29,13 +29,10 @@ void glut_main_loop(void);
 void glut_leave_main_loop(void);
 void glut_swap_buffers(void);
 double glut_time(void);
-void glut_framebuffer_size(int *w, int *h);
 /* Window coordinates to framebuffer pixels (high-DPI). */
 void glut_to_framebuffer(double x, double y, float *fx, float *fy);
-int glut_key_down(int key);
 void glut_capture_cursor(int on);
 int glut_cursor_captured(void);
 void glut_toggle_fullscreen(void);
-void glut_set_title(const char *title);
 void glut_shutdown(void);
 #endif

@@ -68,6 +68,7 @@ static struct app {
     teapot pot;
     script scr;
     view v;
+    coaster_ride_state st; /* this frame's state, from idle, drawn by display */
     int fb_w, fb_h;
     int paused, show_help, held[512];
     float time_scale, fps;
@@ -341,22 +342,18 @@ static void idle(void)
     }
     {
         float alpha = 0;
-        coaster_ride_state st;
         coaster_ride_advance(&app.ride, &app.track, sim, &alpha);
-        coaster_ride_query(&app.ride, &app.track, alpha, &st);
-        camera_update(&app.cam, &st, (float)dt);
-        scene_history(&app.sc, st.time_s, st.speed);
+        coaster_ride_query(&app.ride, &app.track, alpha, &app.st);
+        camera_update(&app.cam, &app.st, (float)dt);
+        scene_history(&app.sc, app.st.time_s, app.st.speed);
     }
 }
 
 static void display(void)
 {
-    coaster_ride_state st;
+    const coaster_ride_state *st = &app.st;
     hud_info hud;
-    float alpha = (float)(app.ride.fed / coaster_ride_tick_seconds(&app.ride) - (double)app.ride.ticks);
-    if (!(alpha >= 0 && alpha < 1)) alpha = 0;
-    coaster_ride_query(&app.ride, &app.track, alpha, &st);
-    camera_view(&app.cam, &st, &app.v);
+    camera_view(&app.cam, st, &app.v);
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(app.cam.mode);
     hud.fps = app.fps;
@@ -364,7 +361,7 @@ static void display(void)
     hud.time_scale = app.time_scale;
     hud.help = app.show_help ? keys_text : NULL;
     hud.message = glut_time() < app.message_until || app.c.frame_dt > 0 ? app.message : NULL;
-    scene_draw(&app.sc, &app.track, &st, &app.v, app.fb_w, app.fb_h, &hud);
+    scene_draw(&app.sc, &app.track, st, &app.v, app.fb_w, app.fb_h, &hud);
     if (app.c.print_controls && app.frame == 1) {
         int s, i;
         for (s = 0; s < app.track.count; s++)
