@@ -116,7 +116,7 @@ TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS)
 
-$(BUILD)/tests/%: tests/%.c tests/helpers.h $(LIB_A)
+$(BUILD)/tests/%: tests/%.c tests/helpers.h tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(TEST_FLAGS) $< -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
 
@@ -246,9 +246,9 @@ check-install:
 cross:
 	BUILD=$(BUILD) tools/cross
 
-$(BUILD)/bench/bench: tools/bench/bench.c $(LIB_A)
+$(BUILD)/bench/bench: tools/bench/bench.c tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -Ilib $< -o $@ $(LIB_A) -lm
+	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -Ilib -Itests $< -o $@ $(LIB_A) -lm
 
 bench: $(BUILD)/bench/bench programs
 	BUILD=$(BUILD) tools/bench/run

@@ -1,16 +1,6 @@
 /* test_bezier.c - de Casteljau against Bernstein, end points, derivatives, split, patches. */
 #include "helpers.h"
-
-/* The report's PointOnSpline (Bernstein form with powf), kept only as a cross-check. */
-static coaster_vec3 point_on_spline(const coaster_vec3 p[4], float t)
-{
-    float t0 = 1 - t, t1 = powf(t0, 3), t2 = powf(t, 3);
-    coaster_vec3 r;
-    r.x = t1 * p[0].x + 3 * t * t0 * t0 * p[1].x + 3 * t * t * t0 * p[2].x + t2 * p[3].x;
-    r.y = t1 * p[0].y + 3 * t * t0 * t0 * p[1].y + 3 * t * t * t0 * p[2].y + t2 * p[3].y;
-    r.z = t1 * p[0].z + 3 * t * t0 * t0 * p[1].z + 3 * t * t * t0 * p[2].z + t2 * p[3].z;
-    return r;
-}
+#include "report.h"
 
 static void random_cps(uint32_t *s, coaster_vec3 cp[4])
 {
@@ -30,9 +20,10 @@ static void casteljau_matches_bernstein(void **state)
         for (i = 0; i < 4; i++) ext = fmaxf(ext, vlen(cp[i]));
         for (i = 0; i <= 50; i++) {
             float t = (float)i / 50;
-            coaster_vec3 p, b = point_on_spline(cp, t);
+            coaster_vec3 p;
+            GLfloatPoint b = PointOnSpline((const GLfloatPoint *)cp, t);
             assert_int_equal(coaster_bezier_eval(cp, t, &p, NULL, NULL), COASTER_OK);
-            assert_true(vlen(vsub(p, b)) <= 1e-5f * ext);
+            assert_true(vlen(vsub(p, V(b.x, b.y, b.z))) <= 1e-5f * ext);
         }
     }
 }

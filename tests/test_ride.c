@@ -1,5 +1,6 @@
 /* test_ride.c - the three ride modes, g-forces, the clock, random tracks, morphing, editing. */
 #include "helpers.h"
+#include "report.h"
 
 static coaster_track tr, tr2;
 static coaster_ride ride;
@@ -170,30 +171,6 @@ static void g_forces(void **state)
         assert_float_equal(s.g_lat, 100.0 / 20.0 / 9.8, 0.510 * 0.03);
         assert_float_equal(s.g_vert, 1.0, 1e-4);
     }
-}
-
-/* The report's CheckSlope if-chain, transcribed literally (with m, g, dt as the ride uses). */
-static float report_check_slope(float step, float k, float dt)
-{
-    const float m = 50.0f;
-    float pe = (dt * (0.5f * m * 9.8f)) * 0.01f, ke = (dt * (m * 9.8f)) * 0.01f;
-#define L(g, t) (step + ((t) - step) * (g))
-    if (k > 2.5f) step = L(pe, 0.000001f);
-    else if (k > 2.3f && k < 2.5f) step = L(pe, 0.0000005f);
-    else if (k > 2.0f && k < 2.3f) step = L(pe, 0.0000003f);
-    else if (k > 1.8f && k < 2.0f) step = L(pe, 0.0000002f);
-    else if (k > 1.7f && k < 1.8f) step = L(pe, 0.00000015f);
-    else if (k > 1.6f && k < 1.7f) step = L(pe, 0.0000001f);
-    else if (k > 1.4f && k < 1.6f) step = L(pe, 0.00000009f);
-    else if (k > 1.2f && k < 1.4f) step = L(pe, 0.00000001f);
-    else if (k > 1.0f && k < 1.1f) step = L(ke, 0.0005f);
-    else if (k > 0.8f && k < 1.0f) step = L(ke, 0.0006f);
-    else if (k > 0.6f && k < 0.8f) step = L(ke, 0.0009f);
-    else if (k > 0.4f && k < 0.6f) step = L(ke, 0.0007f);
-    else if (k > 0.2f && k < 0.4f) step = L(ke, 0.002f);
-    else if (k < 0.2f) step = L(ke, 0.0007f);
-#undef L
-    return step;
 }
 
 static void classic_matches_report(void **state)

@@ -11,47 +11,17 @@
 #include <string.h>
 #include <time.h>
 #include "coaster.h"
+#include "report.h"
 
 #define SAMPLES 1000
 #define REPS 151
 #define INNER 20
 
-typedef struct { float x, y, z; } GLfloatPoint;
 
 static coaster_track track;
 static coaster_ride ride;
 static GLfloatPoint out_pts[3][SAMPLES];
 volatile float sink;
-
-/* ---- the report's methods, as printed ---------------------------------------- */
-static void Lerp(GLfloatPoint *dest, const GLfloatPoint *a, const GLfloatPoint *b, float t)
-{
-    dest->x = a->x + (b->x - a->x) * t;
-    dest->y = a->y + (b->y - a->y) * t;
-    dest->z = a->z + (b->z - a->z) * t;
-}
-
-static void ComputeBezier(GLfloatPoint *dest, const GLfloatPoint *a, const GLfloatPoint *b, const GLfloatPoint *c,
-                          const GLfloatPoint *d, float t)
-{
-    GLfloatPoint ab, bc, cd, abbc, bccd;
-    Lerp(&ab, a, b, t);
-    Lerp(&bc, b, c, t);
-    Lerp(&cd, c, d, t);
-    Lerp(&abbc, &ab, &bc, t);
-    Lerp(&bccd, &bc, &cd, t);
-    Lerp(dest, &abbc, &bccd, t);
-}
-
-static GLfloatPoint PointOnSpline(const GLfloatPoint *p, float t)
-{
-    float t0 = 1 - t, t1 = powf(t0, 3), t2 = powf(t, 3);
-    GLfloatPoint r;
-    r.x = t1 * p[0].x + 3 * t * t0 * t0 * p[1].x + 3 * t * t * t0 * p[2].x + t2 * p[3].x;
-    r.y = t1 * p[0].y + 3 * t * t0 * t0 * p[1].y + 3 * t * t * t0 * p[2].y + t2 * p[3].y;
-    r.z = t1 * p[0].z + 3 * t * t0 * t0 * p[1].z + 3 * t * t * t0 * p[2].z + t2 * p[3].z;
-    return r;
-}
 
 static void report_decasteljau(void)
 {
