@@ -43,12 +43,13 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
     run = sqrtf(d1.x * d1.x + d1.z * d1.z);
     k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
     ride->step = coaster_classic_step(ride->step, k, ride->desc.mass, ride->desc.gravity, dt);
-    ride->u += ride->step;
-    while (ride->u >= (float)tr->count) { ride->u -= (float)tr->count; ride->laps++; }
-    seg = (int)ride->u;
-    if (seg >= tr->count) seg = tr->count - 1;
+    /* the report's parameter position: segment and t, t carried over from one curve to the next */
+    ride->t += ride->step;
+    while (ride->t >= 1.0f) {
+        ride->t -= 1.0f;
+        if (++seg >= tr->count) { seg = 0; ride->laps++; }
+    }
     ride->segment = seg;
-    ride->t = ride->u - (float)seg;
     coaster_track_distance_of(tr, seg, ride->t, &ride->distance);
     moved = ride->distance - ride->prev_distance;
     if (moved < 0.0f) moved += tr->length;

@@ -244,12 +244,11 @@ typedef struct coaster_ride {
     double fed;               /* seconds fed to the clock since time0 */
     uint64_t ticks;           /* ticks run since time0 */
     uint64_t laps;
-    int segment;              /* where the car is after the last tick */
+    int segment;              /* where the car is after the last tick (classic: its state) */
     float t;
     float distance, prev_distance;
     float speed;
     float energy;             /* physics: per unit mass, J/kg */
-    float u;                  /* classic: segment + t */
     float step;               /* classic: parameter advance per tick */
     float track_length;       /* length the distance refers to (rescaled on edits) */
     int track_count;          /* segments the position refers to (a morph may split them) */

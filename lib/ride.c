@@ -57,8 +57,6 @@ static void place(coaster_ride *ride, const coaster_track *tr)
 {
     ride->cursor.segment = -1;
     coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
-    ride->u = (float)ride->segment + ride->t;
-    if (ride->u >= (float)tr->count) ride->u = 0.0f;
     ride->track_length = tr->length;
     ride->track_count = tr->count;
     if (ride->desc.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
