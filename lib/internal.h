@@ -56,7 +56,6 @@ static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance);
 coaster_result coaster_priv_build_frames(coaster_track *tr);
-float coaster_priv_local_t(const coaster_track *tr, int seg, float local, int *hint);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out);
 
 /* Number text <-> float (locale-independent). */

@@ -92,7 +92,7 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
 
 /* t for a segment-local arc length; *hint is a sample index to walk from
  * (-1: binary search). */
-float coaster_priv_local_t(const coaster_track *tr, int seg, float local, int *hint)
+static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 {
     const float *arc = tr->arc[seg];
     int i;
@@ -142,7 +142,7 @@ coaster_result coaster_track_at_distance(const coaster_track *track, float dista
     if (!track || !track->built || !out || !f_finite(distance)) return COASTER_EINVAL;
     d = wrap(track, distance);
     seg = find_segment(track, d);
-    t = coaster_priv_local_t(track, seg, d - track->seg_start[seg], NULL);
+    t = local_t(track, seg, d - track->seg_start[seg], NULL);
     coaster_priv_fill_point(track, seg, t, out);
     out->distance = d;
     return COASTER_OK;
@@ -167,7 +167,7 @@ coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *c
     if (seg != cur->segment) cur->sample = d >= track->seg_start[seg] + track->arc[seg][LAST] * 0.5f ? LAST - 1 : 0;
     cur->segment = seg;
     {
-        float tt = coaster_priv_local_t(track, seg, d - track->seg_start[seg], &cur->sample);
+        float tt = local_t(track, seg, d - track->seg_start[seg], &cur->sample);
         if (segment) *segment = seg;
         if (t) *t = tt;
     }

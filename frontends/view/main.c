@@ -380,9 +380,6 @@ static void display(void)
 }
 
 /* Script actions reach the program through the same callbacks as the window's events. */
-static void script_key(int key, int mods, int down) { keyboard(key, mods, down); }
-static void script_mouse(int button, int state, int x, int y) { mouse(button, state, x, y); }
-static void script_motion(int x, int y) { motion(x, y); }
 static void script_shot(const char *path) { snprintf(app.shot, sizeof app.shot, "%s", path); }
 static void script_quit(void) { glut_leave_main_loop(); }
 
@@ -441,9 +438,9 @@ int main(int argc, char **argv)
     if (rc) cli_die(rc, "%s", err);
     app.track = app.base;
     if (teapot_load(&app.pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
-    hooks.key = script_key;
-    hooks.mouse = script_mouse;
-    hooks.motion = script_motion;
+    hooks.key = keyboard;
+    hooks.mouse = mouse;
+    hooks.motion = motion;
     hooks.screenshot = script_shot;
     hooks.quit = script_quit;
     if (app.c.script && script_load(&app.scr, app.c.script, &hooks, err, sizeof err) != 0) cli_die(EXIT_USAGE, "%s", err);
