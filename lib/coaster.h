@@ -87,6 +87,39 @@ COASTER_API coaster_result coaster_patch_eval(const coaster_vec3 cp[16], float u
                                               coaster_vec3 *p, coaster_vec3 *du,
                                               coaster_vec3 *dv);
 
+/* ---- ride settings (used by the track's auto-bank and by the ride) ------------ */
+/* How the track rolls (interface spec, --bank). Both keep the track upright: level
+ * on straights, continuous through inversions. AUTO also rolls it into its turns by
+ * the heartline angle that cancels the lateral load at the ride's speed there. A
+ * segment's `bank` line fixes the roll at its start in either mode. */
+typedef enum coaster_bank { COASTER_BANK_AUTO = 0, COASTER_BANK_NONE = 1 } coaster_bank;
+COASTER_API const char *coaster_bank_name(coaster_bank mode);
+
+typedef enum coaster_mode {
+    COASTER_MODE_DEFAULT = 0, /* physics */
+    COASTER_MODE_PHYSICS,
+    COASTER_MODE_CLASSIC,
+    COASTER_MODE_CONSTANT
+} coaster_mode;
+
+#define COASTER_DISABLED (-1.0f) /* for friction / drag: none at all (0 means default) */
+
+/* Zero means default for every field (sokol-style). */
+typedef struct coaster_ride_desc {
+    coaster_mode mode;  /* physics */
+    float mass;         /* 50 kg */
+    float gravity;      /* 9.8 m/s^2 */
+    float rate;         /* 120 ticks/s for constant and physics; classic always 60 */
+    float speed;        /* constant mode: 10 m/s */
+    float friction;     /* rolling coefficient: 0.015; COASTER_DISABLED for none */
+    float drag;         /* F = drag * v^2, kg/m: 0.02; COASTER_DISABLED for none */
+    float min_speed;    /* physics floor: 1.5 m/s */
+    float lift_speed;   /* chain speed for `lift` segments without their own: 4 m/s */
+    float start_speed;  /* physics speed at the start: min_speed */
+    float start_distance; /* loop distance where the car starts: 0 */
+} coaster_ride_desc;
+
+/* The resolved values of a desc (zero replaced by defaults, disabled by 0). */
 /* ---- the track -------------------------------------------------------------- */
 /*
  * Storage choice (see README, Performance): per sample the table keeps only
@@ -102,15 +135,18 @@ typedef struct coaster_track {
     unsigned char lift[COASTER_MAX_SEGMENTS];    /* 1: chain lift segment */
     float lift_speed[COASTER_MAX_SEGMENTS];      /* m/s, 0: the ride's default */
     int src_line[COASTER_MAX_SEGMENTS];          /* line of the segment's first point */
+    unsigned char bank_fixed[COASTER_MAX_SEGMENTS]; /* 1: a `bank` line fixes the roll at the start */
+    float bank_deg[COASTER_MAX_SEGMENTS];        /* that roll, degrees, positive towards the right */
+    coaster_bank bank_mode;                      /* auto (0) or none; see coaster_track_set_bank */
+    coaster_ride_desc bank_ride;                 /* the ride auto-bank is computed for (zero: default) */
     /* derived by coaster_track_build(): */
     int built;
     float coef[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
     float arc[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
     float seg_start[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
     float length;                                /* whole loop, metres */
-    coaster_vec3 up_key[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* RMF up at t = j/(KEYS-1) */
-    float twist;                                 /* RMF's leftover twist over the loop, radians;
-                                                    removed evenly (by distance) when a frame is read */
+    coaster_vec3 up_key[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
+    float twist;                                 /* seam twist spread over near-vertical parts, radians */
     coaster_vec3 bbox_min, bbox_max;
 } coaster_track;
 
@@ -127,6 +163,34 @@ COASTER_API coaster_result coaster_track_close(coaster_track *track);
 COASTER_API coaster_result coaster_track_make_c1(coaster_track *track);
 /* Build coefficients, arc-length table, frames. Fails on an empty or zero-length track. */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
+/* How the track rolls: the bank mode and, for AUTO, the ride whose speed it banks
+ * for (NULL or zeroed: the default physics ride; a constant-mode desc banks for its
+ * speed). Kept in the track for every later build (edits, morphs); rebuilds the
+ * frames now if the track is built. The auto-bank's speed comes from an energy walk
+ * along the frame keys with the ride's gravity, friction, drag, lifts and floor
+ * speed (two laps from its start, so lifts and losses settle). The raw heartline
+ * angle is smoothed over COASTER_BANK_SMOOTH_M metres and its roll rate held to
+ * COASTER_ROLL_RATE_M degrees per metre and COASTER_ROLL_RATE_S degrees per second
+ * (at 120 Hz no tick rolls more than 0.92 deg); |bank| <= COASTER_BANK_MAX deg. */
+COASTER_API coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode,
+                                                  const coaster_ride_desc *ride);
+#define COASTER_BANK_SMOOTH_M 0.5f
+#define COASTER_ROLL_RATE_M 20.0f
+#define COASTER_ROLL_RATE_S 118.0f
+#define COASTER_BANK_MAX 80.0f
+/* Fix (fixed = 1) or free (0) the roll at the start of `segment` (a `bank` line);
+ * the roll is interpolated (smoothstep) to the next segment's fixed roll, or blended
+ * into the bank mode's roll over the segment when the next is free. Not built. */
+COASTER_API coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment, int fixed,
+                                                          float degrees);
+
+/* The joint where segment `joint` begins (after segment joint-1, cyclically):
+ * the angle between the incoming and outgoing tangents (a kink when > 1 degree),
+ * the jump in the curvature vector (1/m) and the line of the segment's first point. */
+typedef struct coaster_joint { float kink_deg, curvature_jump; int line; } coaster_joint;
+COASTER_API coaster_result coaster_track_joint(const coaster_track *track, int joint, coaster_joint *out);
+#define COASTER_KINK_DEG 1.0f
+
 /* Move control point `index` (0..3) of `segment`; a joint point moves both
  * segments that share it. Rebuilds; on failure the track is unchanged. */
 COASTER_API coaster_result coaster_track_move_point(coaster_track *track, int segment, int index,
@@ -210,31 +274,6 @@ COASTER_API coaster_result coaster_track_random(coaster_track *track, uint64_t s
  *    vertical drops alike. Lift segments pull the car at their speed, and
  *    a minimum speed keeps any track from stalling; both flag `lift`.
  */
-typedef enum coaster_mode {
-    COASTER_MODE_DEFAULT = 0, /* physics */
-    COASTER_MODE_PHYSICS,
-    COASTER_MODE_CLASSIC,
-    COASTER_MODE_CONSTANT
-} coaster_mode;
-
-#define COASTER_DISABLED (-1.0f) /* for friction / drag: none at all (0 means default) */
-
-/* Zero means default for every field (sokol-style). */
-typedef struct coaster_ride_desc {
-    coaster_mode mode;  /* physics */
-    float mass;         /* 50 kg */
-    float gravity;      /* 9.8 m/s^2 */
-    float rate;         /* 120 ticks/s for constant and physics; classic always 60 */
-    float speed;        /* constant mode: 10 m/s */
-    float friction;     /* rolling coefficient: 0.015; COASTER_DISABLED for none */
-    float drag;         /* F = drag * v^2, kg/m: 0.02; COASTER_DISABLED for none */
-    float min_speed;    /* physics floor: 1.5 m/s */
-    float lift_speed;   /* chain speed for `lift` segments without their own: 4 m/s */
-    float start_speed;  /* physics speed at the start: min_speed */
-    float start_distance; /* loop distance where the car starts: 0 */
-} coaster_ride_desc;
-
-/* The resolved values of a desc (zero replaced by defaults, disabled by 0). */
 COASTER_API coaster_ride_desc coaster_ride_desc_resolve(const coaster_ride_desc *desc);
 COASTER_API const char *coaster_mode_name(coaster_mode mode);
 
@@ -246,13 +285,13 @@ typedef struct coaster_ride {
     uint64_t laps;
     int segment;              /* where the car is after the last tick (classic: its state) */
     float t;
-    float distance, prev_distance;
+    double distance, prev_distance; /* double: a small step at a high --rate still adds */
     float speed;
-    float energy;             /* physics: per unit mass, J/kg */
+    double energy;            /* physics: per unit mass, J/kg */
     float step;               /* classic: parameter advance per tick */
     float track_length;       /* length the distance refers to (rescaled on edits) */
     int track_count;          /* segments the position refers to (a morph may split them) */
-    int lift;                 /* energy added on the last tick */
+    int lift;                 /* energy added on the last tick (classic: the floor carried the car) */
     coaster_vec3 tangent, curvature; /* physics: at the car, for the next tick's load */
     coaster_cursor cursor;
 } coaster_ride;
@@ -301,6 +340,32 @@ COASTER_API const coaster_band *coaster_classic_bands(int *count);
 /* One application of the band rule: the new step for slope k. */
 COASTER_API float coaster_classic_step(float step, float k, float mass, float gravity, float dt);
 
+/* ---- the force envelope (a designer's force report) ------------------------------- */
+/* Comfort limits (interface spec): vertical load in g within [vert_min, vert_max],
+ * |lateral| <= lat_max, an excursion counting only when held for hold_s seconds. */
+typedef struct coaster_limits { float vert_min, vert_max, lat_max, hold_s; } coaster_limits;
+COASTER_API coaster_limits coaster_limits_default(void); /* -1.0, +4.5, 0.5 g, 0.2 s */
+
+/* What a ride met, accumulated tick by tick with coaster_envelope_add. */
+typedef struct coaster_envelope {
+    coaster_limits limits;
+    double seconds, airtime;      /* time accumulated; time with vertical load < 0 */
+    float vert_min, vert_max;     /* g, extremes of any length */
+    float lat_max;                /* g, largest |lateral| */
+    float step_max;               /* g, largest change of a load between two ticks */
+    float step_at;                /* loop distance (m) where that step happened */
+    double held_max;              /* s, the longest stretch spent outside the limits */
+    int outside;                  /* 1: some excursion lasted hold_s or longer */
+    /* private: */
+    double run_;
+    float last_vert_, last_lat_;
+    int any_;
+} coaster_envelope;
+/* Start an envelope (limits NULL: the defaults). */
+COASTER_API void coaster_envelope_init(coaster_envelope *env, const coaster_limits *limits);
+/* Add one tick's state that lasted dt seconds. */
+COASTER_API void coaster_envelope_add(coaster_envelope *env, const coaster_ride_state *s, double dt);
+
 /* ---- morphing -------------------------------------------------------------------- */
 /* From one track to another by lerping control points with smoothstep easing,
  * as the report did. Tracks with different segment counts are matched by
@@ -310,6 +375,8 @@ typedef struct coaster_morph {
     coaster_vec3 from[COASTER_MAX_SEGMENTS][4], to[COASTER_MAX_SEGMENTS][4];
     unsigned char lift_from[COASTER_MAX_SEGMENTS], lift_to[COASTER_MAX_SEGMENTS];
     float speed_from[COASTER_MAX_SEGMENTS], speed_to[COASTER_MAX_SEGMENTS];
+    unsigned char bank_from[COASTER_MAX_SEGMENTS], bank_to[COASTER_MAX_SEGMENTS];
+    float deg_from[COASTER_MAX_SEGMENTS], deg_to[COASTER_MAX_SEGMENTS];
     float duration, elapsed;
     int active;
 } coaster_morph;

@@ -28,6 +28,7 @@ coaster_result coaster_track_format(const coaster_track *track, char *buf, size_
             if (track->lift_speed[s] > 0.0f) { puts_(&o, " "); putf(&o, track->lift_speed[s]); }
             puts_(&o, "\n");
         }
+        if (track->bank_fixed[s]) { puts_(&o, "bank "); putf(&o, track->bank_deg[s]); puts_(&o, "\n"); }
         for (i = 0; i < 4; i++) {
             putf(&o, track->cp[s][i].x); puts_(&o, " ");
             putf(&o, track->cp[s][i].y); puts_(&o, " ");

@@ -1,9 +1,16 @@
-/* frame.c - rotation-minimizing frames by double reflection (Wang et al. 2008),
- * closed at the loop's seam by spreading the leftover twist evenly. */
-#include <math.h>
+/* frame.c - the track's base frame, before any bank: upright (lateral axis level)
+ * wherever the track is not near vertical, and carried on by rotation-minimizing
+ * double reflection (Wang et al. 2008) where "upright" is undefined, so a loop
+ * inverts the rider with no flip or snap. Whatever twist is left at the seam is
+ * spread over the near-vertical (rotation-minimizing) stretches only, so straights
+ * stay level. bank.c then rolls these keys into the turns. */
 #include "internal.h"
 
 #define KEYS COASTER_FRAME_KEYS
+/* Horizontal run of the unit tangent (cos pitch) below which the frame is purely
+ * rotation-minimizing (pitch > 87 deg), and above which it is purely upright (< 75.5 deg). */
+#define RUN_RMF 0.05f
+#define RUN_UPRIGHT 0.25f
 
 /* Smallest rotation taking unit a to unit b, applied to v. */
 static vec3 rotate_between(vec3 v, vec3 a, vec3 b)
@@ -14,16 +21,10 @@ static vec3 rotate_between(vec3 v, vec3 a, vec3 b)
     return v_add(v_add(v_scale(v, c), v_cross(k, v)), v_scale(k, v_dot(k, v) / (1.0f + c)));
 }
 
-static vec3 orthonormal_up(vec3 up, vec3 t, vec3 fallback)
-{
-    vec3 r = v_sub(up, v_scale(t, v_dot(up, t)));
-    return coaster_priv_normalize(r, fallback);
-}
-
 static vec3 any_perpendicular(vec3 t)
 {
     vec3 a = fabsf(t.y) < 0.9f ? v3(0, 1, 0) : v3(1, 0, 0);
-    return orthonormal_up(a, t, v3(0, 0, 1));
+    return coaster_priv_normalize(v_sub(a, v_scale(t, v_dot(a, t))), v3(0, 0, 1));
 }
 
 /* up made perpendicular to t and unit; any perpendicular only if up was parallel to t */
@@ -33,6 +34,27 @@ static vec3 ortho_or_any(vec3 up, vec3 t)
     float l2 = v_dot(r, r);
     if (l2 > 1e-20f) return v_scale(r, 1.0f / sqrtf(l2));
     return any_perpendicular(t);
+}
+
+/* How far the frame is upright (1) rather than rotation-minimizing (0) at tangent t. */
+static float upright_weight(vec3 t)
+{
+    float run = sqrtf(t.x * t.x + t.z * t.z), w = (run - RUN_RMF) / (RUN_UPRIGHT - RUN_RMF);
+    if (!(w > 0.0f)) return 0.0f;
+    if (w >= 1.0f) return 1.0f;
+    return w * w * (3.0f - 2.0f * w);
+}
+
+/* The transported frame r pulled towards level by weight w, on the side it is on
+ * (an inverted rider stays inverted). */
+static vec3 pull_upright(vec3 r, vec3 t, float w)
+{
+    vec3 level;
+    if (w <= 0.0f) return r;
+    level = ortho_or_any(v3(0, 1, 0), t);
+    if (v_dot(level, r) < 0.0f) level = v_scale(level, -1.0f);
+    if (w >= 1.0f) return level;
+    return ortho_or_any(v_add(v_scale(r, 1.0f - w), v_scale(level, w)), t);
 }
 
 /* Position and unit tangent at key j; the slow, careful tangent only where d1 vanishes. */
@@ -47,50 +69,69 @@ static vec3 key_eval(const coaster_track *tr, int s, int j, vec3 prev, vec3 *pos
     return v_dot(d1, d1) > 0.0f ? d1 : prev;
 }
 
+/* One double-reflection step from (xp, tp, rp) to a key at (x, t). */
+static vec3 transport(vec3 xp, vec3 tp, vec3 rp, vec3 x, vec3 t)
+{
+    vec3 v1 = v_sub(x, xp), rl, tl, v2;
+    float c1 = v_dot(v1, v1), c2;
+    if (!(c1 > 1e-12f)) return ortho_or_any(rotate_between(rp, tp, t), t); /* joint: no chord */
+    rl = v_sub(rp, v_scale(v1, 2.0f * v_dot(v1, rp) / c1));
+    tl = v_sub(tp, v_scale(v1, 2.0f * v_dot(v1, tp) / c1));
+    v2 = v_sub(t, tl);
+    c2 = v_dot(v2, v2);
+    return ortho_or_any(c2 > 1e-20f ? v_sub(rl, v_scale(v2, 2.0f * v_dot(v2, rl) / c2)) : rl, t);
+}
+
+/* Rotate every key by -twist times its share of the loop's rotation-minimizing
+ * length (or of the whole length, if the loop has none), so the end meets the start. */
+static void spread_twist(coaster_track *tr, float twist)
+{
+    float total[2] = {0.0f, 0.0f}, done[2] = {0.0f, 0.0f};
+    int pass, s, j, by;
+    for (pass = 0; pass < 2; pass++) {
+        vec3 xp, tp = v3(1, 0, 0);
+        key_eval(tr, 0, 0, tp, &xp);
+        for (s = 0; s < tr->count; s++)
+            for (j = 0; j < KEYS; j++) {
+                vec3 x, t = key_eval(tr, s, j, tp, &x);
+                float ds = coaster_priv_len(v_sub(x, xp)), sn, cs;
+                vec3 *up = &tr->up_key[s][j];
+                xp = x; tp = t;
+                if (pass == 0) { total[0] += (1.0f - upright_weight(t)) * ds; total[1] += ds; continue; }
+                by = total[0] > 1e-3f ? 0 : 1;
+                done[by] += (by == 0 ? 1.0f - upright_weight(t) : 1.0f) * ds;
+                coaster_priv_sincos(-twist * done[by] / total[by], &sn, &cs);
+                *up = ortho_or_any(v_add(v_scale(*up, cs), v_scale(v_cross(t, *up), sn)), t);
+            }
+    }
+}
 
 coaster_result coaster_priv_build_frames(coaster_track *tr)
 {
     int s, j;
-    vec3 x0, t0, r0, xp, tp, rp, r_end, t_first;
+    vec3 x0, t0, r0, xp, tp, rp, r_end;
     float phi;
     t0 = key_eval(tr, 0, 0, v3(1, 0, 0), &x0);
-    t_first = t0;
-    r0 = fabsf(t0.y) < 0.999f ? ortho_or_any(v3(0, 1, 0), t0) : any_perpendicular(t0);
+    r0 = upright_weight(t0) > 0.0f ? ortho_or_any(v3(0, 1, 0), t0) : any_perpendicular(t0); /* right way up */
     xp = x0; tp = t0; rp = r0;
-    for (s = 0; s < tr->count; s++) {
+    for (s = 0; s < tr->count; s++)
         for (j = 0; j < KEYS; j++) {
             vec3 x, t, r;
-            float c1;
             if (s == 0 && j == 0) { tr->up_key[0][0] = r0; continue; }
             t = key_eval(tr, s, j, tp, &x);
-            {
-                vec3 v1 = v_sub(x, xp);
-                c1 = v_dot(v1, v1);
-                if (c1 > 1e-12f) {
-                    vec3 rl = v_sub(rp, v_scale(v1, 2.0f * v_dot(v1, rp) / c1));
-                    vec3 tl = v_sub(tp, v_scale(v1, 2.0f * v_dot(v1, tp) / c1));
-                    vec3 v2 = v_sub(t, tl);
-                    float c2 = v_dot(v2, v2);
-                    r = c2 > 1e-20f ? v_sub(rl, v_scale(v2, 2.0f * v_dot(v2, rl) / c2)) : rl;
-                } else {
-                    r = rotate_between(rp, tp, t); /* joint or degenerate: no chord to reflect in */
-                }
-            }
-            /* reflections keep r unit and normal to t up to rounding: tidy it every 4th key */
-            if ((j & 3) == 0 || j == KEYS - 1 || c1 <= 1e-12f) r = ortho_or_any(r, t);
+            r = pull_upright(transport(xp, tp, rp, x, t), t, upright_weight(t));
             tr->up_key[s][j] = r;
             xp = x; tp = t; rp = r;
         }
-    }
-    /* carry the last frame across the seam and measure the twist left over; frame_up
-     * spreads it evenly by distance, so the loop's end meets its start */
-    r_end = orthonormal_up(rotate_between(rp, tp, t_first), t_first, r0);
-    phi = atan2f(v_dot(v_cross(r0, r_end), t_first), v_dot(r0, r_end));
-    tr->twist = f_finite(phi) ? phi : 0.0f;
+    /* carry the last frame across the seam and measure what is left over */
+    r_end = pull_upright(ortho_or_any(rotate_between(rp, tp, t0), t0), t0, upright_weight(t0));
+    phi = coaster_priv_atan2(v_dot(v_cross(r0, r_end), t0), v_dot(r0, r_end));
+    tr->twist = phi;
+    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, phi);
     return COASTER_OK;
 }
 
-vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance)
+vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent)
 {
     float f = t * (float)(KEYS - 1);
     int j = (int)f;
@@ -98,10 +139,5 @@ vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tange
     if (j >= KEYS - 1) j = KEYS - 2;
     if (j < 0) j = 0;
     up = v_lerp(tr->up_key[seg][j], tr->up_key[seg][j + 1], f - (float)j);
-    up = ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key[seg][j], tangent);
-    if (tr->twist != 0.0f && tr->length > 0.0f) {
-        float a = -tr->twist * distance / tr->length, ca = cosf(a), sa = sinf(a);
-        up = orthonormal_up(v_add(v_scale(up, ca), v_scale(v_cross(tangent, up), sa)), tangent, up);
-    }
-    return up;
+    return ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key[seg][j], tangent);
 }

@@ -53,10 +53,47 @@ static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float
         *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
                  2.0f * c[2][2] + 6.0f * t * c[2][3]);
 }
+/* Curvature vector (towards the centre, 1/radius) from the derivatives and the unit
+ * tangent; a cusp is held to a 1 mm radius. */
+static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
+{
+    float s2 = v_dot(d1, d1), km;
+    vec3 k;
+    if (!(s2 > 1e-12f)) return v3(0, 0, 0);
+    k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), 1.0f / s2);
+    km = v_dot(k, k);
+    return km > 1e6f ? v_scale(k, 1000.0f / sqrtf(km)) : k;
+}
+
+/* Energy lost per metre, per unit mass: rolling friction on the normal load
+ * (centripetal plus gravity's part across the track) and quadratic air drag. */
+static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, vec3 t, vec3 k, float v)
+{
+    const float g = d->gravity;
+    vec3 n = v_add(v_scale(k, v * v), v3(-g * t.y * t.x, g - g * t.y * t.y, -g * t.y * t.z));
+    return d->friction * sqrtf(v_dot(n, n)) + d->drag / d->mass * v * v;
+}
+
+/* The least speed the physics ride allows on a segment: the floor, or its chain's speed. */
+static inline float coaster_priv_floor_speed(const coaster_track *tr, int seg, const coaster_ride_desc *d)
+{
+    float floor_v = d->min_speed;
+    if (tr->lift[seg]) {
+        float ls = tr->lift_speed[seg] > 0.0f ? tr->lift_speed[seg] : d->lift_speed;
+        if (ls > floor_v) floor_v = ls;
+    }
+    return floor_v;
+}
+
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
-vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent, float distance);
+vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
 coaster_result coaster_priv_build_frames(coaster_track *tr);
+void coaster_priv_apply_bank(coaster_track *tr);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out);
+
+/* Deterministic trigonometry (trig.c): + - * / only, identical on every IEEE-754 target. */
+void coaster_priv_sincos(float x, float *s, float *c);
+float coaster_priv_atan2(float y, float x);
 
 /* Number text <-> float (locale-independent). */
 int coaster_priv_parse_number(const char *s, size_t n, double *out);
@@ -68,7 +105,7 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr);
-float coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, float d);
+double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d);
 #define COASTER_CLASSIC_RATE 60.0f
 #define COASTER_CLASSIC_START_STEP 0.0007f
 

@@ -9,11 +9,15 @@ static float polygon_length(const vec3 cp[4])
 }
 
 /* Split the longest segment in two at its middle (the shape is unchanged). */
-static void split_longest(vec3 (*cp)[4], unsigned char *lift, float *speed, int *count)
+/* One side of a morph: control points and per-segment flags, split in step. */
+typedef struct side { vec3 (*cp)[4]; unsigned char *lift, *bank; float *speed, *deg; } side;
+
+static void split_longest(side m, int *count)
 {
     int i, best = 0;
     float bl = -1.0f;
     vec3 l[4], r[4];
+    vec3 (*cp)[4] = m.cp;
     for (i = 0; i < *count; i++) {
         float len = polygon_length(cp[i]);
         if (len > bl) { bl = len; best = i; }
@@ -21,13 +25,17 @@ static void split_longest(vec3 (*cp)[4], unsigned char *lift, float *speed, int 
     coaster_bezier_split(cp[best], 0.5f, l, r);
     for (i = *count; i > best + 1; i--) {
         memcpy(cp[i], cp[i - 1], sizeof cp[i]);
-        lift[i] = lift[i - 1];
-        speed[i] = speed[i - 1];
+        m.lift[i] = m.lift[i - 1];
+        m.speed[i] = m.speed[i - 1];
+        m.bank[i] = m.bank[i - 1];
+        m.deg[i] = m.deg[i - 1];
     }
     memcpy(cp[best], l, sizeof l);
     memcpy(cp[best + 1], r, sizeof r);
-    lift[best + 1] = lift[best];
-    speed[best + 1] = speed[best];
+    m.lift[best + 1] = m.lift[best];
+    m.speed[best + 1] = m.speed[best];
+    m.bank[best + 1] = 0; /* the new joint's roll is interpolated, as it was */
+    m.deg[best + 1] = 0.0f;
     (*count)++;
 }
 
@@ -47,8 +55,16 @@ coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *fr
     memcpy(morph->lift_to, to->lift, (size_t)nt);
     memcpy(morph->speed_from, from->lift_speed, sizeof(float) * (size_t)nf);
     memcpy(morph->speed_to, to->lift_speed, sizeof(float) * (size_t)nt);
-    while (nf < nt) split_longest(morph->from, morph->lift_from, morph->speed_from, &nf);
-    while (nt < nf) split_longest(morph->to, morph->lift_to, morph->speed_to, &nt);
+    memcpy(morph->bank_from, from->bank_fixed, (size_t)nf);
+    memcpy(morph->bank_to, to->bank_fixed, (size_t)nt);
+    memcpy(morph->deg_from, from->bank_deg, sizeof(float) * (size_t)nf);
+    memcpy(morph->deg_to, to->bank_deg, sizeof(float) * (size_t)nt);
+    {
+        side a = {morph->from, morph->lift_from, morph->bank_from, morph->speed_from, morph->deg_from};
+        side b = {morph->to, morph->lift_to, morph->bank_to, morph->speed_to, morph->deg_to};
+        while (nf < nt) split_longest(a, &nf);
+        while (nt < nf) split_longest(b, &nt);
+    }
     morph->count = nf;
     morph->duration = seconds;
     morph->active = 1;
@@ -65,6 +81,10 @@ static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coa
         track->lift[s] = f < 0.5f ? m->lift_from[s] : m->lift_to[s];
         track->lift_speed[s] = f < 0.5f ? m->speed_from[s] : m->speed_to[s];
         track->src_line[s] = 0;
+        /* a fixed roll on both sides is lerped; one fixed on one side only holds until halfway */
+        track->bank_fixed[s] = m->bank_from[s] && m->bank_to[s] ? 1 : f < 0.5f ? m->bank_from[s] : m->bank_to[s];
+        track->bank_deg[s] = m->bank_from[s] && m->bank_to[s] ? m->deg_from[s] + (m->deg_to[s] - m->deg_from[s]) * e
+                             : f < 0.5f ? m->deg_from[s] : m->deg_to[s];
     }
     return coaster_track_build(track, st);
 }

@@ -6,8 +6,8 @@
 
 typedef struct pending {
     vec3 pts[4];
-    int npts, lift, line;
-    float lift_speed;
+    int npts, lift, bank, line;
+    float lift_speed, bank_deg;
 } pending;
 
 static int is_sep(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f'; }
@@ -38,6 +38,37 @@ static coaster_result fail(coaster_status *st, coaster_result code, const char *
         if (st) *st = tmp;
     }
     return code;
+}
+
+/* A `lift [SPEED]` or `bank DEGREES` line, before a segment's first point. */
+static coaster_result directive(pending *pd, const char **tok, const size_t *toklen, int ntok, int line,
+                                const char *name, coaster_status *st)
+{
+    int is_lift = tok[0][0] == 'l';
+    double v = 0.0;
+    if (pd->npts != 0)
+        return fail(st, COASTER_EPARSE, name, line, is_lift ? "'lift' inside a segment (must precede its first point)"
+                                                             : "'bank' inside a segment (must precede its first point)", -1, "");
+    if (is_lift ? pd->lift : pd->bank)
+        return fail(st, COASTER_EPARSE, name, line, is_lift ? "second 'lift' for one segment" : "second 'bank' for one segment", -1, "");
+    if (ntok > 2)
+        return fail(st, COASTER_EPARSE, name, line, is_lift ? "'lift' takes at most one speed" : "'bank' takes one angle in degrees", -1, "");
+    if (!is_lift && ntok != 2) return fail(st, COASTER_EPARSE, name, line, "'bank' needs an angle in degrees", -1, "");
+    if (ntok == 2 && !coaster_priv_parse_number(tok[1], toklen[1], &v))
+        return fail(st, COASTER_EPARSE, name, line, is_lift ? "lift speed is not a number" : "bank angle is not a number", -1, "");
+    if (is_lift) {
+        if (ntok == 2 && !(v > 0.0 && v <= 100.0))
+            return fail(st, COASTER_ERANGE, name, line, "lift speed must be in (0, 100] m/s", -1, "");
+        pd->lift = 1;
+        pd->lift_speed = (float)v;
+    } else {
+        if (!(v >= -3600.0 && v <= 3600.0))
+            return fail(st, COASTER_ERANGE, name, line, "bank angle must be within +-3600 degrees", -1, "");
+        pd->bank = 1;
+        pd->bank_deg = (float)v;
+    }
+    if (!pd->line) pd->line = line;
+    return COASTER_OK;
 }
 
 /* One pass over the text. With track == NULL it only validates and counts. */
@@ -77,21 +108,9 @@ static coaster_result pass(coaster_track *track, int base, const char *name, con
             ntok++;
         }
         if (ntok == 0) continue;
-        if (toklen[0] == 4 && memcmp(tok[0], "lift", 4) == 0) {
-            double v = 0.0;
-            if (pd.npts != 0)
-                return fail(st, COASTER_EPARSE, name, line, "'lift' inside a segment (must precede its first point)", -1, "");
-            if (pd.lift) return fail(st, COASTER_EPARSE, name, line, "second 'lift' for one segment", -1, "");
-            if (ntok > 2) return fail(st, COASTER_EPARSE, name, line, "'lift' takes at most one speed", -1, "");
-            if (ntok == 2) {
-                if (!coaster_priv_parse_number(tok[1], toklen[1], &v))
-                    return fail(st, COASTER_EPARSE, name, line, "lift speed is not a number", -1, "");
-                if (!(v > 0.0 && v <= 100.0))
-                    return fail(st, COASTER_ERANGE, name, line, "lift speed must be in (0, 100] m/s", -1, "");
-            }
-            pd.lift = 1;
-            pd.lift_speed = (float)v;
-            pd.line = line;
+        if ((toklen[0] == 4 && memcmp(tok[0], "lift", 4) == 0) || (toklen[0] == 4 && memcmp(tok[0], "bank", 4) == 0)) {
+            coaster_result r = directive(&pd, tok, toklen, ntok, line, name, st);
+            if (r != COASTER_OK) return r;
             continue;
         }
         if (ntok != 3)
@@ -108,7 +127,7 @@ static coaster_result pass(coaster_track *track, int base, const char *name, con
                                                                    : "coordinate not finite in field ",
                                 k + 1, "");
             }
-            if (pd.npts == 0) pd.line = pd.lift ? pd.line : line;
+            if (pd.npts == 0 && !pd.line) pd.line = line;
             pd.pts[pd.npts++] = v3((float)c[0], (float)c[1], (float)c[2]);
             any_point = 1;
         }
@@ -122,6 +141,8 @@ static coaster_result pass(coaster_track *track, int base, const char *name, con
                 track->lift[s] = (unsigned char)pd.lift;
                 track->lift_speed[s] = pd.lift_speed;
                 track->src_line[s] = pd.line;
+                track->bank_fixed[s] = (unsigned char)pd.bank;
+                track->bank_deg[s] = pd.bank_deg;
             }
             nseg++;
             memset(&pd, 0, sizeof pd);
@@ -131,6 +152,7 @@ static coaster_result pass(coaster_track *track, int base, const char *name, con
         return fail(st, COASTER_EPARSE, name, pd.line, "segment has ", pd.npts,
                     " of 4 points (point count must be a multiple of 4)");
     if (pd.lift) return fail(st, COASTER_EPARSE, name, pd.line, "'lift' not followed by a segment", -1, "");
+    if (pd.bank) return fail(st, COASTER_EPARSE, name, pd.line, "'bank' not followed by a segment", -1, "");
     if (!any_point) return fail(st, COASTER_EEMPTY, name, line > 0 ? line : 1, "no control points", -1, "");
     *segments = nseg;
     return COASTER_OK;

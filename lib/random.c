@@ -1,4 +1,9 @@
-/* random.c - a caller-owned PRNG (PCG32) and random closed tracks from a seed. */
+/* random.c - a caller-owned PRNG (PCG32) and random closed tracks from a seed:
+ * a layout family drawn in plan, a height profile (station, lift, crest, drop,
+ * falling hills), a closed uniform cubic B-spline through them converted to
+ * Bezier segments (C2 at every joint by construction), then checked by riding
+ * it; a track that leaves the envelope is lowered, one that crowds itself is
+ * drawn again. Only + - * / sqrt and trig.c are used: same seed, same track. */
 #include <string.h>
 #include "internal.h"
 
@@ -25,77 +30,194 @@ uint32_t coaster_rng_next(coaster_rng *rng) { return rng ? pcg(rng) : 0u; }
 
 float coaster_rng_float(coaster_rng *rng) { return (float)(coaster_rng_next(rng) >> 8) * (1.0f / 16777216.0f); }
 
-#define BOX_XZ 90.0f
-#define BOX_YLO 1.0f
-#define MAXJ 8
 
-/* cos and sin of 2*pi/n for n = 5..8, as literals so no libm is involved. */
-static const float turn[4][2] = {
-    {0.309016994f, 0.951056516f}, {0.5f, 0.866025404f}, {0.623489802f, 0.781831482f}, {0.707106781f, 0.707106781f},
-};
+#define PI_F 3.14159265358979f
+#define BOX 85.0f          /* plan half-size; the control points stay inside |x|, |z| <= 90 */
+#define Y_LO 1.5f          /* lowest control point: the whole track stays above y = 1 */
+#define SPACING 24.0f      /* metres of plan length per control point */
+#define NMIN 12
+#define NMAX 30
+#define CLEARANCE 3.0f     /* centreline to any non-neighbouring part */
+#define ATTEMPTS 12
+#define LOWERINGS 4
 
-static float clampf(float v, float lo, float hi) { return v < lo ? lo : v > hi ? hi : v; }
+typedef enum family { F_RING, F_OUT_BACK, F_TWISTER, F_TERRAIN, F_FIGURE8, F_HELIX, F_COUNT } family;
 
-/* Largest s in (0,1] keeping p +- s*h inside the box. */
-static float fit(vec3 p, vec3 h, float ytop)
+typedef struct layout {
+    family fam;
+    int n, lift_pts, mirror;
+    float a, b, w, phase, top, station, valley;
+    int lobes;
+} layout;
+
+static float rnd(coaster_rng *r, float lo, float hi) { return lo + (hi - lo) * coaster_rng_float(r); }
+
+/* The plan curve at u in [0,1): crossings, where a family has them, at u = 0 and 0.5. */
+static void plan(const layout *L, float u, float *x, float *z)
 {
-    float s = 1.0f;
-    const float lo[3] = {-BOX_XZ, BOX_YLO, -BOX_XZ}, hi[3] = {BOX_XZ, ytop, BOX_XZ};
-    const float pp[3] = {p.x, p.y, p.z}, hh[3] = {h.x, h.y, h.z};
-    int k;
-    for (k = 0; k < 3; k++) {
-        float a = hh[k] < 0.0f ? -hh[k] : hh[k];
-        if (a <= 0.0f) continue;
-        if (pp[k] + a > hi[k]) s = clampf((hi[k] - pp[k]) / a, 0.0f, s);
-        if (pp[k] - a < lo[k]) s = clampf((pp[k] - lo[k]) / a, 0.0f, s);
+    float s, c, s2, c2, r;
+    coaster_priv_sincos(2.0f * PI_F * u, &s, &c);
+    switch (L->fam) {
+    case F_FIGURE8: *x = L->a * s; *z = L->b * s * c; break;
+    case F_HELIX: /* two turns, radius swinging between a(1-w) and a(1+w) */
+        coaster_priv_sincos(4.0f * PI_F * u + PI_F, &s2, &c2);
+        r = L->a * (1.0f - L->w * s); /* cos(phi/2) = -sin(2 pi u) */
+        *x = r * c2; *z = r * s2;
+        break;
+    case F_TWISTER:
+        coaster_priv_sincos((float)L->lobes * 2.0f * PI_F * u + L->phase, &s2, &c2);
+        r = 1.0f + L->w * c2;
+        *x = L->a * r * c; *z = L->b * r * s;
+        break;
+    default: *x = L->a * c; *z = L->b * s; break;
     }
-    return s;
+    if (L->mirror) *z = -*z;
+}
+
+static void draw_layout(layout *L, family fam, coaster_rng *r)
+{
+    float len;
+    memset(L, 0, sizeof *L);
+    L->fam = fam;
+    L->mirror = (int)(coaster_rng_next(r) & 1u);
+    L->top = rnd(r, 20.0f, 32.0f);
+    L->station = rnd(r, Y_LO, 2.5f);
+    L->valley = rnd(r, 2.0f, 4.0f);
+    switch (fam) {
+    case F_OUT_BACK: L->a = rnd(r, 75, BOX); L->b = L->a * rnd(r, 0.42f, 0.5f); len = 4.6f * L->a; break;
+    case F_TWISTER: L->a = rnd(r, 55, 70); L->b = rnd(r, 50, 65); L->w = rnd(r, 0.12f, 0.2f);
+        L->lobes = 3 + (int)(coaster_rng_next(r) % 2u); L->phase = rnd(r, 0, 6.28f); len = 7.0f * L->a; break;
+    case F_TERRAIN: L->a = rnd(r, 55, BOX); L->b = rnd(r, 40, 60); L->top = rnd(r, 12, 16);
+        L->valley = rnd(r, 1.8f, 2.5f); len = 5.5f * L->a; break;
+    case F_FIGURE8: L->a = rnd(r, 65, BOX); L->b = rnd(r, 55, 75); len = 6.0f * L->a; break;
+    case F_HELIX: L->a = rnd(r, 50, 56); L->w = rnd(r, 0.35f, 0.45f); len = 4.0f * PI_F * L->a; break;
+    default: L->a = rnd(r, 45, 75); L->b = L->a * rnd(r, 0.55f, 1.0f); len = 3.3f * (L->a + L->b); break;
+    }
+    L->n = (int)(len / SPACING);
+    if (L->n < NMIN) L->n = NMIN;
+    if (L->n > NMAX) L->n = NMAX;
+    if (L->n > COASTER_MAX_SEGMENTS) L->n = COASTER_MAX_SEGMENTS;
+    L->lift_pts = fam == F_TERRAIN ? 2 : 3;
+}
+
+/* Heights by control point: 0..2 the crest, a two-step drop, falling hills, a flat
+ * station, the lift back up. Crossing families keep u = 0.5 low (the crest is u = 0). */
+static void heights(const layout *L, coaster_rng *r, float scale, float *y)
+{
+    int n = L->n, k, lift0 = n - L->lift_pts, hill = 1;
+    float top = L->station + (L->top - L->station) * scale, v = L->valley;
+    for (k = 0; k < n; k++) {
+        float f = rnd(r, 0.3f, 0.65f) * (1.0f - 0.5f * (float)k / (float)n);
+        if (k <= 2) y[k] = top;
+        else if (k == 3) y[k] = 0.5f * (top + v);
+        else if (k >= lift0) y[k] = L->station + (top - L->station) * (float)(k - lift0 + 1) / (float)(L->lift_pts + 1);
+        else if (k >= lift0 - 2) y[k] = L->station;
+        else if ((L->fam == F_FIGURE8 || L->fam == F_HELIX) && k >= n / 2 - 1 && k <= n / 2 + 1) { y[k] = v; hill = 0; }
+        else if (L->fam == F_TERRAIN) y[k] = v + (hill ? rnd(r, 1.0f, 3.5f) : 0.0f);
+        else y[k] = hill ? v + (top - v) * f : v;
+        hill = !hill;
+        if (y[k] < Y_LO) y[k] = Y_LO;
+    }
+}
+
+/* Closed uniform cubic B-spline -> Bezier: segment i from knots i, i+1 (C2 joints).
+ * Written as point + differences so equal neighbours give exactly equal points. */
+static void to_bezier(coaster_track *tr, const vec3 *q, const layout *L)
+{
+    int n = L->n, i;
+    coaster_track_init(tr);
+    for (i = 0; i < n; i++) {
+        vec3 a = q[(i + n - 1) % n], b = q[i], c = q[(i + 1) % n], d = q[(i + 2) % n], cp[4];
+        cp[0] = v_add(b, v_scale(v_add(v_sub(a, b), v_sub(c, b)), 1.0f / 6.0f));
+        cp[1] = v_add(b, v_scale(v_sub(c, b), 1.0f / 3.0f));
+        cp[2] = v_sub(c, v_scale(v_sub(c, b), 1.0f / 3.0f));
+        cp[3] = v_add(c, v_scale(v_add(v_sub(b, c), v_sub(d, c)), 1.0f / 6.0f));
+        /* the lift: from the station up to the crest, ending with segment 0 */
+        coaster_track_add_segment(tr, cp, i == 0 || i >= n - L->lift_pts - 1, 0.0f, NULL);
+    }
+    coaster_track_close(tr);
+}
+
+/* No part of the centreline within CLEARANCE of another part more than 12 m along it. */
+static int crowded(const coaster_track *tr)
+{
+    vec3 p[800];
+    int m = (int)(tr->length / 1.0f), i, j;
+    float step;
+    if (m > 800) m = 800;
+    step = tr->length / (float)m;
+    for (i = 0; i < m; i++) {
+        coaster_point pt;
+        coaster_track_at_distance(tr, (float)i * step, &pt);
+        p[i] = pt.pos;
+    }
+    for (i = 0; i < m; i++)
+        for (j = i + 1; j < m; j++) {
+            float along = (float)(j - i) * step;
+            vec3 d;
+            if (along < 12.0f || tr->length - along < 12.0f) continue;
+            d = v_sub(p[i], p[j]);
+            if (v_dot(d, d) < CLEARANCE * CLEARANCE) return 1;
+        }
+    return 0;
+}
+
+/* Ride two laps in physics mode with the default bank: inside the envelope, no load
+ * step over 0.25 g between ticks at 120 Hz, each lap within 180 s. */
+static int rides_well(const coaster_track *tr)
+{
+    coaster_ride ride;
+    coaster_envelope env;
+    coaster_ride_state s;
+    long i, max = 2L * 180 * 120;
+    if (coaster_ride_init(&ride, tr, NULL) != COASTER_OK) return 0;
+    coaster_envelope_init(&env, NULL);
+    for (i = 0; i < max && ride.laps < 2; i++) {
+        coaster_ride_tick(&ride, tr);
+        coaster_ride_query(&ride, tr, 0.0f, &s);
+        coaster_envelope_add(&env, &s, 1.0 / 120.0);
+        if (env.outside || env.step_max > 0.25f) return 0;
+        if (ride.laps == 0 && i > 180L * 120) return 0;
+    }
+    return ride.laps >= 2;
+}
+
+static coaster_result attempt(coaster_track *tr, const layout *L, coaster_rng *r, float scale)
+{
+    vec3 q[NMAX];
+    float y[NMAX];
+    int k;
+    heights(L, r, scale, y);
+    for (k = 0; k < L->n; k++) {
+        float x, z;
+        plan(L, (float)k / (float)L->n, &x, &z);
+        q[k] = v3(x, y[k], z);
+    }
+    to_bezier(tr, q, L);
+    return coaster_track_build(tr, NULL);
 }
 
 coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st)
 {
     coaster_rng rng;
-    vec3 p[MAXJ], tan[MAXJ], dir;
-    float radius, aspect, top, c, s;
-    int n, j;
+    layout L;
+    family fam;
+    int a, k;
     if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (COASTER_MAX_SEGMENTS < NMIN)
+        return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "random tracks need COASTER_MAX_SEGMENTS >= ", 0, NMIN, "");
     coaster_rng_seed(&rng, seed);
-    n = 5 + (int)(coaster_rng_next(&rng) % 4u);
-    if (n > COASTER_MAX_SEGMENTS) n = COASTER_MAX_SEGMENTS;
-    if (n < 5) return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "random tracks need 5 segments", 0, -1, 0);
-    c = turn[n - 5][0];
-    s = turn[n - 5][1];
-    radius = 35.0f + 30.0f * coaster_rng_float(&rng);
-    aspect = 0.6f + 0.4f * coaster_rng_float(&rng);
-    top = 18.0f + 14.0f * coaster_rng_float(&rng);
-    dir = v3(1.0f, 0.0f, 0.0f);
-    for (j = 0; j < n; j++) {
-        float r = radius * (0.8f + 0.3f * coaster_rng_float(&rng));
-        float side = (coaster_rng_float(&rng) - 0.5f) * 0.25f * r;
-        float h;
-        if (j == 0) h = 1.5f + 1.5f * coaster_rng_float(&rng);          /* the station */
-        else if (j == 1) h = top;                                       /* the lift's crest */
-        else h = 2.0f + (0.72f * top - 2.0f) * coaster_rng_float(&rng) * (1.0f - 0.35f * (float)(j - 2) / (float)n);
-        p[j] = v3(clampf((r * dir.x - side * dir.z), -0.85f * BOX_XZ, 0.85f * BOX_XZ), h,
-                  clampf(aspect * (r * dir.z + side * dir.x), -0.85f * BOX_XZ, 0.85f * BOX_XZ));
-        /* rotate by 2*pi/n (clockwise seen from above, so the ride turns right) */
-        dir = v3(dir.x * c + dir.z * s, 0.0f, -dir.x * s + dir.z * c);
+    fam = (family)(coaster_rng_next(&rng) % (uint32_t)F_COUNT);
+    for (a = 0; a < ATTEMPTS; a++) {
+        /* every few failures, fall back to a plainer family: a ring always fits */
+        draw_layout(&L, a < ATTEMPTS - 2 ? fam : F_RING, &rng);
+        for (k = 0; k < LOWERINGS; k++) {
+            coaster_rng hills = rng; /* the same hills, lowered */
+            if (attempt(track, &L, &hills, 1.0f - 0.2f * (float)k) != COASTER_OK) break;
+            if (crowded(track)) break;
+            if (rides_well(track)) return COASTER_OK;
+        }
+        coaster_rng_next(&rng);
     }
-    for (j = 0; j < n; j++) { /* Catmull-Rom tangents; level at the station and the crest */
-        vec3 t = v_scale(v_sub(p[(j + 1) % n], p[(j + n - 1) % n]), 0.5f / 3.0f);
-        if (j <= 1) t.y = 0.0f;
-        tan[j] = v_scale(t, 0.999f * fit(p[j], t, top)); /* margin for rounding */
-    }
-    coaster_track_init(track);
-    for (j = 0; j < n; j++) {
-        vec3 cp[4];
-        int k = (j + 1) % n;
-        cp[0] = p[j];
-        cp[1] = v_add(p[j], tan[j]);
-        cp[2] = v_sub(p[k], tan[k]);
-        cp[3] = p[k];
-        coaster_track_add_segment(track, cp, j == 0, 0.0f, NULL);
-    }
-    coaster_track_close(track);
-    return coaster_track_build(track, st);
+    return coaster_priv_fail(st, COASTER_ERANGE, 0, -1, "no random track met the envelope", 0, -1, 0);
 }

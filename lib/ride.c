@@ -44,11 +44,11 @@ double coaster_ride_tick_seconds(const coaster_ride *ride)
 }
 
 /* Advance the loop distance by d >= 0, counting laps. */
-float coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, float d)
+double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d)
 {
-    float s = ride->distance + d;
-    while (s >= tr->length) { s -= tr->length; ride->laps++; }
-    if (s < 0.0f) s = 0.0f;
+    double s = ride->distance + d;
+    while (s >= (double)tr->length) { s -= (double)tr->length; ride->laps++; }
+    if (s < 0.0) s = 0.0;
     return s;
 }
 
@@ -66,10 +66,10 @@ static void place(coaster_ride *ride, const coaster_track *tr)
  * the loop by arc length, in every mode (segment numbers may change in a morph). */
 static void follow_track(coaster_ride *ride, const coaster_track *tr)
 {
-    float f = ride->track_length > 0.0f ? tr->length / ride->track_length : 1.0f;
+    double f = ride->track_length > 0.0f ? (double)tr->length / ride->track_length : 1.0;
     ride->distance *= f;
     ride->prev_distance *= f;
-    if (!(ride->distance < tr->length)) ride->distance = 0.0f;
+    if (!(ride->distance < tr->length)) ride->distance = 0.0;
     if (!(ride->prev_distance < tr->length)) ride->prev_distance = ride->distance;
     place(ride, tr);
 }
@@ -84,7 +84,7 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
     if (!ride || !ready(ride, track)) return COASTER_EINVAL;
     memset(ride, 0, sizeof *ride);
     ride->desc = coaster_ride_desc_resolve(desc);
-    ride->distance = fmodf(ride->desc.start_distance, track->length);
+    ride->distance = fmod((double)ride->desc.start_distance, (double)track->length);
     ride->prev_distance = ride->distance;
     ride->speed = ride->desc.mode == COASTER_MODE_CONSTANT ? ride->desc.speed : ride->desc.start_speed;
     ride->step = COASTER_CLASSIC_START_STEP;

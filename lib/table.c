@@ -22,7 +22,7 @@ vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t)
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out)
 {
     vec3 p, d1, d2, tan, up;
-    float run, speed2, kmag;
+    float run;
     coaster_priv_eval_raw(tr, seg, t, &p, &d1, &d2);
     tan = coaster_priv_unit_tangent(tr, seg, t);
     if (v_dot(tan, tan) == 0.0f) { /* a segment that is a single point: borrow a neighbour's */
@@ -36,23 +36,14 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_
     out->segment = seg;
     out->t = t;
     coaster_track_distance_of(tr, seg, t, &out->distance);
-    up = coaster_priv_frame_up(tr, seg, t, tan, out->distance);
+    up = coaster_priv_frame_up(tr, seg, t, tan);
     out->pos = p;
     out->tangent = tan;
     out->up = up;
     out->lateral = coaster_priv_normalize(v_cross(tan, up), v3(0, 0, 1));
-    /* curvature vector = normal part of the second derivative over |d1|^2 */
-    speed2 = v_dot(d1, d1);
-    if (speed2 > 1e-12f) {
-        vec3 kv = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), 1.0f / speed2);
-        kmag = coaster_priv_len(kv);
-        if (kmag > 1000.0f) kv = v_scale(kv, 1000.0f / kmag); /* cusp: 1 mm radius at most */
-        out->curvature = kv;
-    } else {
-        out->curvature = v3(0, 0, 0);
-    }
+    out->curvature = coaster_priv_curvature(d1, d2, tan);
     run = sqrtf(tan.x * tan.x + tan.z * tan.z);
-    out->pitch = atan2f(tan.y, run);
+    out->pitch = coaster_priv_atan2(tan.y, run);
     if (fabsf(tan.y) < run * 1e6f)
         out->slope_k = tan.y / run;
     else

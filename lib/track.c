@@ -33,6 +33,8 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
     track->lift[track->count] = (unsigned char)(lift != 0);
     track->lift_speed[track->count] = lift_speed;
     track->src_line[track->count] = 0;
+    track->bank_fixed[track->count] = 0;
+    track->bank_deg[track->count] = 0.0f;
     track->count++;
     track->built = 0;
     return COASTER_OK;
@@ -150,6 +152,7 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
     track->length = total;
     track->built = 1;
     coaster_priv_build_frames(track);
+    coaster_priv_apply_bank(track);
     return COASTER_OK;
 }
 
@@ -177,4 +180,24 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
         coaster_track_build(track, NULL);
     }
     return (coaster_result)r;
+}
+
+coaster_result coaster_track_joint(const coaster_track *track, int joint, coaster_joint *out)
+{
+    int prev;
+    vec3 ti, to, d1, d2, ki, ko;
+    float c;
+    if (!track || !track->built || !out || joint < 0 || joint >= track->count) return COASTER_EINVAL;
+    prev = (joint + track->count - 1) % track->count;
+    ti = coaster_priv_unit_tangent(track, prev, 1.0f);
+    to = coaster_priv_unit_tangent(track, joint, 0.0f);
+    coaster_priv_eval_raw(track, prev, 1.0f, NULL, &d1, &d2);
+    ki = coaster_priv_curvature(d1, d2, ti);
+    coaster_priv_eval_raw(track, joint, 0.0f, NULL, &d1, &d2);
+    ko = coaster_priv_curvature(d1, d2, to);
+    c = v_dot(ti, to);
+    out->kink_deg = coaster_priv_atan2(coaster_priv_len(v_cross(ti, to)), c) * (180.0f / 3.14159265358979f);
+    out->curvature_jump = coaster_priv_len(v_sub(ko, ki));
+    out->line = track->src_line[joint];
+    return COASTER_OK;
 }

@@ -45,6 +45,8 @@ static void flat_circle_keeps_world_up(void **state)
     float d;
     (void)state;
     make_circle(&tr, 20.0f, 3.0f);
+    /* the base frame: upright; auto-bank would roll it by the ride's heartline angle */
+    coaster_track_set_bank(&tr, COASTER_BANK_NONE, NULL);
     check_track(&tr, 0.01f);
     for (d = 0; d < tr.length; d += 0.5f) {
         coaster_point pt;

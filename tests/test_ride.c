@@ -123,7 +123,7 @@ static void constant_speed_is_constant(void **state)
     d.speed = 12.0f;
     coaster_ride_init(&ride, &tr, &d);
     coaster_ride_query(&ride, &tr, 0, &a);
-    for (i = 0; i < 120 * 60; i++) {
+    for (i = 0; i < 120 * 80; i++) { /* 80 s: three laps of the 267 m default track */
         float moved, dd;
         coaster_ride_tick(&ride, &tr);
         coaster_ride_query(&ride, &tr, 0, &b);
@@ -164,12 +164,26 @@ static void g_forces(void **state)
     make_circle(&tr, 20.0f, 2.0f);
     d.speed = 10.0f;
     d.start_distance = 0;
+    /* bank none: the unbanked turn, 0.510 g sideways as before the bank modes existed */
+    coaster_track_set_bank(&tr, COASTER_BANK_NONE, &d);
     coaster_ride_init(&ride, &tr, &d);
     for (i = 0; i < 1200; i++) {
         coaster_ride_tick(&ride, &tr);
         coaster_ride_query(&ride, &tr, 0, &s);
         assert_float_equal(s.g_lat, 100.0 / 20.0 / 9.8, 0.510 * 0.03);
         assert_float_equal(s.g_vert, 1.0, 1e-4);
+        assert_float_equal(s.lateral.y, 0.0, 1e-5); /* level */
+    }
+    /* auto-bank for this ride: the load goes through the seat, sqrt(1 + 0.51^2) g */
+    coaster_track_set_bank(&tr, COASTER_BANK_AUTO, &d);
+    coaster_ride_init(&ride, &tr, &d);
+    for (i = 0; i < 1200; i++) {
+        coaster_ride_tick(&ride, &tr);
+        coaster_ride_query(&ride, &tr, 0, &s);
+        assert_float_equal(s.g_lat, 0.0, 0.02);
+        assert_float_equal(s.g_vert, sqrt(1.0 + 0.5102 * 0.5102), 1.12 * 0.03);
+        /* rolled by ~27 deg into the (right-hand) turn: up leans towards the centre */
+        assert_true(s.up.y < 0.92f && s.up.x * s.pos.x + s.up.z * s.pos.z < 0.0f);
     }
 }
 
@@ -315,6 +329,16 @@ static void random_tracks(void **state)
     }
 }
 
+/* The farthest any control point moved between two shapes of a morph. */
+static float moved_most(const coaster_track *t, coaster_vec3 before[][4], int count)
+{
+    float most = 0;
+    int i, j;
+    for (i = 0; i < count; i++)
+        for (j = 0; j < 4; j++) most = fmaxf(most, vlen(vsub(t->cp[i][j], before[i][j])));
+    return most;
+}
+
 static void morph_storm_stays_finite_and_smooth(void **state)
 {
     coaster_ride_desc d = {0};
@@ -326,16 +350,23 @@ static void morph_storm_stays_finite_and_smooth(void **state)
     coaster_ride_advance(&ride, &tr, 5.0, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev);
     for (m = 0; m < 300; m++) {
+        coaster_vec3 before[COASTER_MAX_SEGMENTS][4];
         assert_int_equal(coaster_track_random(&tr2, (uint64_t)m * 7919u + 1u, NULL), COASTER_OK);
         assert_int_equal(coaster_morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
         assert_int_equal(morph.count, tr.count > tr2.count ? tr.count : tr2.count);
+        memcpy(before, morph.from, sizeof before);
         for (f = 0, done = 0; !done; f++) {
             assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 60, &done, NULL), COASTER_OK);
             coaster_ride_advance(&ride, &tr, 1.0 / 60, NULL);
             coaster_ride_query(&ride, &tr, 0, &s);
             assert_true(state_finite(&s));
-            /* no jump: the car moves by its ride plus the track's own motion, never across the map */
-            if (vlen(vsub(s.pos, prev.pos)) > 12.0f) fail_msg("morph %d frame %d: car jumped %.2f m", m, f, vlen(vsub(s.pos, prev.pos)));
+            /* no jump: the car moves by its ride plus the track's own motion (a point at fixed t moves
+             * no more than the farthest control point; keeping the fraction of the loop may slide it
+             * as far again), never across the map */
+            if (vlen(vsub(s.pos, prev.pos)) > 1.0f + 2.0f * moved_most(&tr, before, tr.count))
+                fail_msg("morph %d frame %d: car jumped %.2f m (track moved %.2f m)", m, f, vlen(vsub(s.pos, prev.pos)),
+                         moved_most(&tr, before, tr.count));
+            memcpy(before, tr.cp, sizeof before);
             prev = s;
             assert_true(f < 100);
         }

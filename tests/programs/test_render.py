@@ -45,7 +45,8 @@ def test_each_camera():
     d = tmpdir()
     imgs = {}
     for cam in ("follow", "free", "ride"):
-        img, (x, y, side) = render(os.path.join(d, cam + ".png"), "--camera", cam, "--time", "3")
+        # at 16 s the car is in the banked drop, with more of the scene in view than on the long straight lift
+        img, (x, y, side) = render(os.path.join(d, cam + ".png"), "--camera", cam, "--time", "16")
         assert (img.w, img.h) == (640, 360)
         colours = set(img.px(x_, y_) for x_ in range(0, 640, 7) for y_ in range(0, 360, 7))
         assert len(colours) > 50, f"{cam}: nearly blank"

@@ -1,0 +1,167 @@
+/* bank.c - the track's roll: the heartline angle that cancels the lateral load at
+ * the ride's speed (auto), smoothed and rate-limited, and the designer's fixed
+ * rolls from `bank` lines, applied to the upright base frames of frame.c. */
+#include <string.h>
+#include "internal.h"
+
+#define KEYS COASTER_FRAME_KEYS
+#define NKEYS (COASTER_MAX_SEGMENTS * KEYS)
+#define DEG (3.14159265358979f / 180.0f)
+
+const char *coaster_bank_name(coaster_bank mode)
+{
+    return mode == COASTER_BANK_NONE ? "none" : "auto";
+}
+
+coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, const coaster_ride_desc *ride)
+{
+    if (!track || (mode != COASTER_BANK_AUTO && mode != COASTER_BANK_NONE)) return COASTER_EINVAL;
+    track->bank_mode = mode;
+    if (ride) track->bank_ride = *ride; else memset(&track->bank_ride, 0, sizeof track->bank_ride);
+    if (track->built) {
+        coaster_priv_build_frames(track);
+        coaster_priv_apply_bank(track);
+    }
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment, int fixed, float degrees)
+{
+    if (!track || segment < 0 || segment >= track->count) return COASTER_EINVAL;
+    if (fixed && !(degrees >= -3600.0f && degrees <= 3600.0f)) return COASTER_ERANGE;
+    track->bank_fixed[segment] = (unsigned char)(fixed != 0);
+    track->bank_deg[segment] = fixed ? degrees : 0.0f;
+    track->built = 0;
+    return COASTER_OK;
+}
+
+static float key_t(int j) { return (float)j / (float)(KEYS - 1); }
+
+static float key_distance(const coaster_track *tr, int k)
+{
+    float d = 0.0f;
+    coaster_track_distance_of(tr, k / KEYS, key_t(k % KEYS), &d);
+    return d;
+}
+
+/* Metres from key k to the next key round the loop. */
+static float key_step(const coaster_track *tr, int k, int n)
+{
+    float a = key_distance(tr, k), b = key_distance(tr, (k + 1) % n);
+    if (k == n - 1) b += tr->length; /* across the seam */
+    return b > a ? b - a : 0.0f;     /* a joint's two keys may round a hair apart */
+}
+
+/* Height, unit tangent and curvature vector at key k. */
+static float key_sense(const coaster_track *tr, int k, vec3 *tan, vec3 *curv)
+{
+    vec3 p, d1, d2;
+    coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), &p, &d1, &d2);
+    *tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+    *curv = coaster_priv_curvature(d1, d2, *tan);
+    return p.y;
+}
+
+/* The ride's speed at every key: constant mode's speed, or the physics ride's energy
+ * walked key to key for two laps from the ride's start (the second lap is kept). */
+static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int n, float *v)
+{
+    int k0 = 0, i;
+    double e = 0.0;
+    if (d->mode == COASTER_MODE_CONSTANT) {
+        for (i = 0; i < n; i++) v[i] = d->speed;
+        return;
+    }
+    while (k0 < n - 1 && key_distance(tr, k0) < d->start_distance) k0++;
+    for (i = 0; i <= 2 * n; i++) {
+        int k = (k0 + i) % n;
+        vec3 tan, curv;
+        float y = key_sense(tr, k, &tan, &curv), fl = coaster_priv_floor_speed(tr, k / KEYS, d), sp;
+        double v2 = i == 0 ? (double)d->start_speed * d->start_speed : 2.0 * (e - (double)d->gravity * y);
+        if (!(v2 >= (double)fl * fl)) v2 = (double)fl * fl;
+        e = 0.5 * v2 + (double)d->gravity * y;
+        sp = (float)sqrt(v2);
+        v[k] = sp;
+        e -= (double)coaster_priv_loss_per_m(d, tan, curv, sp) * key_step(tr, k, n);
+    }
+}
+
+/* Roll (radians) that puts the felt load a = v^2 kappa + g up through the seat. */
+static float heartline(const coaster_track *tr, int k, float v, float g)
+{
+    vec3 tan, curv, up = tr->up_key[k / KEYS][k % KEYS], a;
+    float aup, alat, lim = COASTER_BANK_MAX * DEG, phi;
+    key_sense(tr, k, &tan, &curv);
+    a = v_add(v_scale(curv, v * v), v3(0.0f, g, 0.0f));
+    aup = v_dot(a, up);
+    alat = v_dot(a, v_cross(tan, up));
+    /* near weightless the angle is ill-defined: bank for at least a fifth of a g */
+    phi = coaster_priv_atan2(alat, aup > 0.2f * g ? aup : 0.2f * g);
+    return phi > lim ? lim : phi < -lim ? -lim : phi;
+}
+
+/* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop). */
+static void smooth(const coaster_track *tr, int n, float *phi)
+{
+    int dir, i;
+    for (dir = 0; dir < 2; dir++) {
+        float y = phi[dir ? 0 : n - 1];
+        for (i = 0; i < 2 * n; i++) {
+            int k = dir ? (2 * n - 1 - i) % n : i % n, nb = dir ? (k + 1) % n : (k + n - 1) % n;
+            float ds = key_step(tr, dir ? k : nb, n), a = ds / (COASTER_BANK_SMOOTH_M + ds);
+            y += (phi[k] - y) * a;
+            if (i >= n) phi[k] = y;
+        }
+    }
+}
+
+/* Hold the roll rate to the per-metre and per-second limits at the ride's speed. */
+static void limit_rate(const coaster_track *tr, int n, float *phi, const float *v)
+{
+    int dir, i;
+    for (dir = 0; dir < 2; dir++)
+        for (i = 0; i < 2 * n; i++) {
+            int k = dir ? (2 * n - 1 - i) % n : i % n, nb = dir ? (k + 1) % n : (k + n - 1) % n;
+            float vmax = v[k] > v[nb] ? v[k] : v[nb], rate = COASTER_ROLL_RATE_M * DEG;
+            float ds = key_step(tr, dir ? k : nb, n), lim;
+            if (vmax > 0.0f && COASTER_ROLL_RATE_S * DEG / vmax < rate) rate = COASTER_ROLL_RATE_S * DEG / vmax;
+            lim = rate * ds;
+            if (phi[k] > phi[nb] + lim) phi[k] = phi[nb] + lim;
+            if (phi[k] < phi[nb] - lim) phi[k] = phi[nb] - lim;
+        }
+}
+
+/* The roll at key k with the segments' fixed rolls blended in (smoothstep over a segment). */
+static float with_fixed(const coaster_track *tr, int k, float automatic)
+{
+    int s = k / KEYS, next = (s + 1) % tr->count;
+    float u = key_t(k % KEYS), w = u * u * (3.0f - 2.0f * u);
+    float a = tr->bank_fixed[s] ? tr->bank_deg[s] * DEG : automatic;
+    float b = tr->bank_fixed[next] ? tr->bank_deg[next] * DEG : automatic;
+    return a + (b - a) * w;
+}
+
+void coaster_priv_apply_bank(coaster_track *tr)
+{
+    float phi[NKEYS], v[NKEYS];
+    coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride);
+    int n = tr->count * KEYS, k, any_fixed = 0;
+    for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
+    if (tr->bank_mode == COASTER_BANK_NONE && !any_fixed) return;
+    if (tr->bank_mode == COASTER_BANK_AUTO) {
+        key_speeds(tr, &d, n, v);
+        for (k = 0; k < n; k++) phi[k] = heartline(tr, k, v[k], d.gravity);
+        smooth(tr, n, phi);
+        limit_rate(tr, n, phi, v);
+    } else {
+        memset(phi, 0, sizeof(float) * (size_t)n);
+    }
+    for (k = 0; k < n; k++) {
+        vec3 *up = &tr->up_key[k / KEYS][k % KEYS], tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+        float a = any_fixed ? with_fixed(tr, k, phi[k]) : phi[k], sn, cs;
+        if (a == 0.0f) continue;
+        coaster_priv_sincos(a, &sn, &cs);
+        /* positive rolls up towards the rider's right (tangent x up) */
+        *up = coaster_priv_normalize(v_add(v_scale(*up, cs), v_scale(v_cross(tan, *up), sn)), *up);
+    }
+}
