@@ -103,6 +103,12 @@ int cli_track_option(cli_track_opts *o, int opt, const char *arg)
         o->desc.drag = v == 0 ? COASTER_DISABLED : (float)v;
         return 1;
     case CLI_OPT_RATE: o->desc.rate = (float)cli_double("--rate", arg, 1, 100000); return 1;
+    case CLI_OPT_START_SPEED: o->desc.start_speed = (float)cli_double("--start-speed", arg, 0.01, 100); return 1;
+    case CLI_OPT_BANK:
+        if (strcmp(arg, "auto") == 0) o->bank = COASTER_BANK_AUTO;
+        else if (strcmp(arg, "none") == 0) o->bank = COASTER_BANK_NONE;
+        else cli_die(EXIT_USAGE, "--bank: '%s' is not auto or none", arg);
+        return 1;
     }
     return 0;
 }

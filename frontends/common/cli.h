@@ -30,6 +30,7 @@ typedef struct cli_track_opts {
     int random;
     uint64_t seed;
     coaster_ride_desc desc;
+    coaster_bank bank;
 } cli_track_opts;
 
 /* getopt_long (optstring ":") returned ':' or '?': say which option and exit 2. */
@@ -40,7 +41,8 @@ void cli_bad_option(int opt, char **argv)
     ;
 /* After the option loop: no stray arguments, --random and --track not both. */
 void cli_check_rest(const cli_track_opts *o, int argc, char **argv);
-/* Handle --track/--random/--mode/--speed/--friction/--drag/--rate; returns 1 if the option was one of them. */
+/* Handle --track/--random/--mode/--speed/--friction/--drag/--rate/--bank/--start-speed;
+ * returns 1 if the option was one of them. */
 int cli_track_option(cli_track_opts *o, int opt, const char *arg);
 #define CLI_OPT_TRACK 1000
 #define CLI_OPT_RANDOM 1001
@@ -49,11 +51,14 @@ int cli_track_option(cli_track_opts *o, int opt, const char *arg);
 #define CLI_OPT_FRICTION 1004
 #define CLI_OPT_DRAG 1005
 #define CLI_OPT_RATE 1006
+#define CLI_OPT_BANK 1007
+#define CLI_OPT_START_SPEED 1008
 #define CLI_TRACK_LONGOPTS                                                                                      \
     {"track", required_argument, 0, CLI_OPT_TRACK}, {"random", required_argument, 0, CLI_OPT_RANDOM},           \
     {"mode", required_argument, 0, CLI_OPT_MODE}, {"speed", required_argument, 0, CLI_OPT_SPEED},               \
     {"friction", required_argument, 0, CLI_OPT_FRICTION}, {"drag", required_argument, 0, CLI_OPT_DRAG},         \
-    {"rate", required_argument, 0, CLI_OPT_RATE}
+    {"rate", required_argument, 0, CLI_OPT_RATE}, {"bank", required_argument, 0, CLI_OPT_BANK},                \
+    {"start-speed", required_argument, 0, CLI_OPT_START_SPEED}
 #define CLI_TRACK_HELP                                                                                          \
     "  --track FILE          track file (repeatable, in order; default: the default track)\n"                 \
     "  --random SEED         a random closed track (same seed, same track)\n"                                 \
@@ -61,5 +66,7 @@ int cli_track_option(cli_track_opts *o, int opt, const char *arg);
     "  --speed MPS           constant mode's speed (default 10)\n"                                            \
     "  --friction MU         rolling friction coefficient (default 0.015; 0 turns it off)\n"                  \
     "  --drag K              quadratic air drag, N per (m/s)^2 (default 0.02; 0 turns it off)\n"              \
-    "  --rate HZ             ticks per second for constant and physics (default 120)\n"
+    "  --rate HZ             ticks per second for constant and physics (default 120)\n"                        \
+    "  --bank auto|none      roll the upright track into its turns (default auto) or not\n"                   \
+    "  --start-speed MPS     the car's speed at the start, physics (default 1.5)\n"
 #endif

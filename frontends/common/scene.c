@@ -321,10 +321,12 @@ static void draw_hud(const scene *s, const coaster_ride_state *st, int w, int h,
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     panel(x - 6, y - 6, x + 300 * sc, y + lh * 5 + 50 * sc + 8);
-    snprintf(line, sizeof line, "mode %s   camera %s%s", coaster_mode_name(st->mode), hud->camera,
-             hud->paused ? "   PAUSED" : "");
+    snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
+             hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
     text(x, y, sc, line, 1, 1, 1);
-    snprintf(line, sizeof line, "speed %5.1f m/s  %5.1f km/h", st->speed, st->speed * 3.6f);
+    /* lift: a chain or the floor speed adds energy; in classic, the report's constant velocity */
+    snprintf(line, sizeof line, "speed %5.1f m/s  %5.1f km/h%s", st->speed, st->speed * 3.6f,
+             !st->lift ? "" : st->mode == COASTER_MODE_CLASSIC ? "  constant v" : "  lift");
     text(x, y + lh, sc, line, 1, 0.9f, 0.5f);
     snprintf(line, sizeof line, "height %5.1f m   lap %llu", st->height, (unsigned long long)st->lap);
     text(x, y + 2 * lh, sc, line, 1, 1, 1);

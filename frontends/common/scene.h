@@ -12,6 +12,7 @@
 
 typedef struct hud_info {
     const char *camera;
+    const char *bank;           /* the track's bank mode */
     float fps;                  /* < 0: not shown */
     const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
     const char *help;           /* the help overlay's text, or NULL */

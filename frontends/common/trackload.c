@@ -80,24 +80,12 @@ int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *e
     return 0;
 }
 
-int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_t errlen)
+/* The files the options name, in order (the default track's three if none). */
+static int track_files(const cli_track_opts *o, const char **files)
 {
-    static coaster_track staged;
-    static char buf[MAX_TRACK_FILE + 1];
     static char defaults[3][PATH_MAX + 128];
-    const char *files[CLI_MAX_TRACKS];
-    int first_seg[CLI_MAX_TRACKS];
-    int n = o->ntracks, i;
-    coaster_status st;
-    if (o->random) {
-        if (coaster_track_random(&staged, o->seed, &st) != COASTER_OK) {
-            snprintf(err, errlen, "--random %llu: %s", (unsigned long long)o->seed, st.message);
-            return EXIT_USAGE;
-        }
-        memcpy(out, &staged, sizeof staged);
-        return 0;
-    }
-    if (n == 0) {
+    int i;
+    if (o->ntracks == 0) {
         for (i = 0; i < 3; i++) {
             char name[32];
             snprintf(name, sizeof name, "track-%d.txt", i + 1);
@@ -105,30 +93,83 @@ int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_
                 defaults[i][0] = '\0';
             files[i] = defaults[i];
         }
-        n = 3;
-    } else {
-        for (i = 0; i < n; i++) files[i] = o->tracks[i];
+        return 3;
     }
-    coaster_track_init(&staged);
+    for (i = 0; i < o->ntracks; i++) files[i] = o->tracks[i];
+    return o->ntracks;
+}
+
+/* Parse the files into `staged`, recording where each file's segments begin. */
+static int parse_files(coaster_track *staged, const char **files, int n, int *first_seg, char *err, size_t errlen)
+{
+    static char buf[MAX_TRACK_FILE + 1];
+    coaster_status st;
+    int i;
+    coaster_track_init(staged);
     for (i = 0; i < n; i++) {
         size_t len;
         if (trackload_read(files[i], buf, sizeof buf, &len, err, errlen) != 0) return EXIT_USAGE;
-        first_seg[i] = staged.count;
-        if (coaster_track_parse(&staged, files[i], buf, len, &st) != COASTER_OK) {
+        first_seg[i] = staged->count;
+        if (coaster_track_parse(staged, files[i], buf, len, &st) != COASTER_OK) {
             /* the full path here; the library's message may have shortened it */
             snprintf(err, errlen, "%s:%d: %s", files[i], st.line, st.message + st.what);
             return EXIT_USAGE;
         }
     }
-    coaster_track_close(&staged);
-    if (coaster_track_build(&staged, &st) != COASTER_OK) {
-        /* name the file holding the segment the library points at */
-        int seg = st.segment < 0 ? 0 : st.segment, f = 0;
-        for (i = 0; i < n; i++)
-            if (first_seg[i] <= seg) f = i;
-        snprintf(err, errlen, "%s:%d: %s", files[f], st.line > 0 ? st.line : 1, st.message + st.what);
-        return EXIT_USAGE;
+    return 0;
+}
+
+static int file_of_segment(const int *first_seg, int n, int seg)
+{
+    int i, f = 0;
+    for (i = 0; i < n; i++)
+        if (first_seg[i] <= seg) f = i;
+    return f;
+}
+
+/* A warning (not a rejection) for every joint whose tangent turns by more than
+ * COASTER_KINK_DEG: the car would feel it as a jolt. */
+static void warn_kinks(const coaster_track *tr, const cli_track_opts *o, const char **files, const int *first_seg, int n)
+{
+    int j;
+    for (j = 0; j < tr->count; j++) {
+        coaster_joint jt;
+        if (coaster_track_joint(tr, j, &jt) != COASTER_OK || !(jt.kink_deg > COASTER_KINK_DEG)) continue;
+        if (o->random)
+            fprintf(stderr, "%s: warning: --random %llu: the track kinks by %.1f degrees where segment %d begins\n",
+                    cli_prog, (unsigned long long)o->seed, jt.kink_deg, j);
+        else
+            fprintf(stderr, "%s:%d: warning: the track kinks by %.1f degrees where this segment begins\n",
+                    files[file_of_segment(first_seg, n, j)], jt.line > 0 ? jt.line : 1, jt.kink_deg);
     }
+}
+
+int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_t errlen)
+{
+    static coaster_track staged;
+    const char *files[CLI_MAX_TRACKS];
+    int first_seg[CLI_MAX_TRACKS];
+    int n = 0, rc;
+    coaster_status st;
+    if (o->random) {
+        if (coaster_track_random(&staged, o->seed, &st) != COASTER_OK) {
+            snprintf(err, errlen, "--random %llu: %s", (unsigned long long)o->seed, st.message);
+            return EXIT_USAGE;
+        }
+    } else {
+        n = track_files(o, files);
+        if ((rc = parse_files(&staged, files, n, first_seg, err, errlen)) != 0) return rc;
+        coaster_track_close(&staged);
+        if (coaster_track_build(&staged, &st) != COASTER_OK) {
+            /* name the file holding the segment the library points at */
+            int f = file_of_segment(first_seg, n, st.segment < 0 ? 0 : st.segment);
+            snprintf(err, errlen, "%s:%d: %s", files[f], st.line > 0 ? st.line : 1, st.message + st.what);
+            return EXIT_USAGE;
+        }
+    }
+    coaster_track_set_bank(&staged, o->bank, &o->desc); /* roll it for this ride */
+    warn_kinks(&staged, o, files, first_seg, n);
     memcpy(out, &staged, sizeof staged);
     return 0;
 }
+

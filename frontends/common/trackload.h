@@ -12,6 +12,9 @@ const char *trackload_data_path(const char *name);
 int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *err, size_t errlen);
 /* Build `out` from the options: files in order, or a random seed, or the default track.
  * Returns 0, or EXIT_USAGE with a one-line "file:line: what" message in err.
- * `out` is written only on success (a failed reload keeps the running track). */
+ * `out` is written only on success (a failed reload keeps the running track). The track is
+ * banked for the options' ride (--bank), and each joint that kinks by more than
+ * COASTER_KINK_DEG gets a warning line on stderr, "file:line: warning: ...". */
 int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_t errlen);
+
 #endif

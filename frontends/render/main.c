@@ -177,6 +177,7 @@ int main(int argc, char **argv)
         double secs;
         memset(&hud, 0, sizeof hud);
         hud.camera = camera_name(c.camera);
+        hud.bank = coaster_bank_name(track.bank_mode);
         hud.fps = -1;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         for (f = 0; f < c.bench; f++) {
@@ -214,6 +215,7 @@ int main(int argc, char **argv)
         }
         memset(&hud, 0, sizeof hud);
         hud.camera = camera_name(c.camera);
+        hud.bank = coaster_bank_name(track.bank_mode);
         hud.fps = -1;
         hud.time_scale = 1;
         camera_view(&cam, &st, &v);

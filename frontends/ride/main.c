@@ -26,7 +26,7 @@ typedef struct config {
     led_mode led;
     int active_low;
     double max_speed, pwm_hz, blink_hz;
-    int quiet;
+    int quiet, check;
     gpio_stub_faults faults;
 } config;
 
@@ -44,7 +44,9 @@ static const char usage_text[] =
     "  --log FILE            CSV log ('-' for stdout); written beside FILE, renamed at the end\n"
     "  --log-every N         log every Nth tick (default 1)\n"
     "  --realtime            pace ticks to the wall clock (implied by a real --gpio-chip)\n"
-    "  --quiet               no summary line\n"
+    "  --quiet               no summary or force report on stderr\n"
+    "  --check               exit 3 if the ride leaves the comfort envelope (vertical -1.0..+4.5 g,\n"
+    "                        |lateral| <= 0.5 g, an excursion counting when held 0.2 s)\n"
     "\n"
     "LED (libgpiod):\n"
     "  --gpio-chip CHIP      gpiochip0, /dev/gpiochip0, ... or 'stub' (drives nothing, records)\n"
@@ -66,7 +68,11 @@ static const char usage_text[] =
     "  coaster-ride --gpio-chip gpiochip0 --gpio-lines 17 --seconds 600\n"
     "      an LED on GPIO17 (pin 11 of a Raspberry Pi) glowing with the speed, in real time\n"
     "\n"
-    "Exit status: 0 done (also on SIGINT/SIGTERM), 1 runtime failure (GPIO, writing), 2 bad usage or input.\n";
+    "After the ride a summary and the force report go to stderr: vertical and lateral load, airtime,\n"
+    "the largest load step between ticks and the largest kink and curvature jump at a joint.\n"
+    "\n"
+    "Exit status: 0 done (also on SIGINT/SIGTERM), 1 runtime failure (GPIO, writing), 2 bad usage or input,\n"
+    "3 (--check) the ride left the force envelope.\n";
 
 static void parse_lines(config *c, const char *arg)
 {
@@ -95,7 +101,8 @@ static void parse_lines(config *c, const char *arg)
 }
 
 enum { O_SECONDS = 2000, O_LOG, O_LOG_EVERY, O_REALTIME, O_CHIP, O_LINES, O_TRACE, O_LED, O_ACTIVE_LOW,
-       O_MAX_SPEED, O_PWM_HZ, O_BLINK_HZ, O_QUIET, O_HELP, O_VERSION, O_FAIL_WRITE, O_BUSY };
+       O_MAX_SPEED, O_PWM_HZ, O_BLINK_HZ, O_QUIET, O_CHECK, O_HELP, O_VERSION, O_FAIL_WRITE, O_BUSY };
+#define EXIT_ENVELOPE 3
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -114,6 +121,7 @@ static void parse_args(config *c, int argc, char **argv)
         {"pwm-hz", required_argument, 0, O_PWM_HZ},
         {"blink-hz", required_argument, 0, O_BLINK_HZ},
         {"quiet", no_argument, 0, O_QUIET},
+        {"check", no_argument, 0, O_CHECK},
         {"help", no_argument, 0, O_HELP},
         {"version", no_argument, 0, O_VERSION},
         /* test doubles' fault injection (documented in the man page) */
@@ -157,6 +165,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_PWM_HZ: c->pwm_hz = cli_double("--pwm-hz", optarg, 1, 10000); break;
         case O_BLINK_HZ: c->blink_hz = cli_double("--blink-hz", optarg, 0.1, 1000); break;
         case O_QUIET: c->quiet = 1; break;
+        case O_CHECK: c->check = 1; break;
         case O_FAIL_WRITE: c->faults.fail_write = cli_long("--stub-fail-write", optarg, 1, 2000000000L); break;
         case O_BUSY: c->faults.busy_line = cli_long("--stub-busy-line", optarg, 0, 1023); break;
         case O_HELP: fputs(usage_text, stdout); exit(0);
@@ -202,6 +211,34 @@ static void sleep_until(double when)
 static coaster_track track;
 static coaster_ride ride;
 
+/* The largest kink and curvature jump over the track's joints. */
+static void worst_joint(const coaster_track *tr, coaster_joint *w)
+{
+    int j;
+    memset(w, 0, sizeof *w);
+    for (j = 0; j < tr->count; j++) {
+        coaster_joint jt;
+        if (coaster_track_joint(tr, j, &jt) != COASTER_OK) continue;
+        if (jt.kink_deg > w->kink_deg) w->kink_deg = jt.kink_deg;
+        if (jt.curvature_jump > w->curvature_jump) w->curvature_jump = jt.curvature_jump;
+    }
+}
+
+/* The force report a designer reads after a ride (stderr). */
+static void report_forces(const coaster_envelope *e, const coaster_track *tr)
+{
+    coaster_joint w;
+    const coaster_limits *l = &e->limits;
+    worst_joint(tr, &w);
+    fprintf(stderr, "coaster-ride: forces: vertical %+.2f..%+.2f g, lateral %.2f g max, airtime %.2f s, "
+            "load step %.3f g between ticks (at %.1f m)\n", e->vert_min, e->vert_max, e->lat_max, e->airtime,
+            e->step_max, e->step_at);
+    fprintf(stderr, "coaster-ride: joints: largest kink %.2f deg, curvature jump %.4f 1/m\n", w.kink_deg, w.curvature_jump);
+    fprintf(stderr, "coaster-ride: %s the envelope (vertical %+.1f..%+.1f g, |lateral| <= %.1f g, held %.1f s); "
+            "longest outside %.2f s\n", e->outside ? "OUTSIDE" : "inside", l->vert_min, l->vert_max, l->lat_max,
+            l->hold_s, e->held_max);
+}
+
 int main(int argc, char **argv)
 {
     config c;
@@ -213,6 +250,7 @@ int main(int argc, char **argv)
     uint64_t total, tick = 0;
     double dt, t_now = 0.0, wall0 = 0.0, top = 0.0;
     coaster_ride_state s;
+    coaster_envelope env;
     struct sigaction sa;
 
     cli_prog = "coaster-ride";
@@ -246,6 +284,7 @@ int main(int argc, char **argv)
         led_init(&led, c.led, c.nlines, c.max_speed, c.pwm_hz, c.blink_hz);
     }
 
+    coaster_envelope_init(&env, NULL);
     coaster_ride_query(&ride, &track, 0.0f, &s);
     if (have_log) log_row(log.f, &s);
     if (have_gpio) led_set_speed(&led, s.speed, 0.0);
@@ -268,8 +307,9 @@ int main(int argc, char **argv)
         if (is_tick) {
             coaster_ride_tick(&ride, &track);
             tick++;
+            coaster_ride_query(&ride, &track, 0.0f, &s);
+            coaster_envelope_add(&env, &s, dt);
             if (have_log && tick % (uint64_t)c.log_every == 0) {
-                coaster_ride_query(&ride, &track, 0.0f, &s);
                 log_row(log.f, &s);
                 if (log.is_stdout && c.realtime) fflush(stdout);
             }
@@ -294,9 +334,16 @@ int main(int argc, char **argv)
         else if (outfile_commit(&log, e2, sizeof e2) != 0) cli_die(EXIT_RUNTIME, "%s", e2);
     }
     if (failed) cli_die(EXIT_RUNTIME, "%s", err);
-    if (!c.quiet && !(have_log && log.is_stdout))
-        printf("coaster-ride: %.1f s simulated (%s), %llu laps, top speed %.1f m/s%s%s%s\n", (double)tick * dt,
-               coaster_mode_name(ride.desc.mode), (unsigned long long)ride.laps, top, have_log ? ", log " : "",
-               have_log ? c.log : "", stop_signal ? " (stopped by signal)" : "");
+    if (!c.quiet) {
+        fprintf(stderr, "coaster-ride: %.1f s simulated (%s, bank %s), %llu laps, top speed %.1f m/s%s%s%s\n",
+                (double)tick * dt, coaster_mode_name(ride.desc.mode), coaster_bank_name(track.bank_mode),
+                (unsigned long long)ride.laps, top, have_log ? ", log " : "", have_log ? c.log : "",
+                stop_signal ? " (stopped by signal)" : "");
+        report_forces(&env, &track);
+    }
+    if (c.check && env.outside) {
+        if (c.quiet) fprintf(stderr, "coaster-ride: the ride left the force envelope (held %.2f s)\n", env.held_max);
+        return EXIT_ENVELOPE;
+    }
     return 0;
 }

@@ -24,7 +24,7 @@ static const char keys_text[] =
     "Tab or right button  capture the mouse to look around\n"
     "R new random track (morphs in)   T back to the start track\n"
     "O reload the track files (a bad file keeps the running track)\n"
-    "M cycle mode: physics, classic, constant\n"
+    "M cycle mode: physics, classic, constant   B bank: auto / none\n"
     "K show control points; click or [ ] to select, drag to move\n"
     "arrows move the selected point, PageUp / PageDown height\n"
     "Ctrl+S save the track   L the report's line strip\n"
@@ -88,6 +88,15 @@ static void say(const char *fmt, const char *arg)
 }
 
 static void track_edited(void) { scene_track_changed(&app.sc); }
+
+/* Roll the running track (and the tracks a morph or reload brings) for the ride now. */
+static void rebank(coaster_bank mode)
+{
+    app.c.track.bank = mode;
+    coaster_track_set_bank(&app.track, mode, &app.ride.desc);
+    coaster_track_set_bank(&app.base, mode, &app.ride.desc);
+    track_edited();
+}
 
 static void save_track(void)
 {
@@ -196,9 +205,15 @@ static void keyboard(int key, int mods, int down)
         coaster_mode m = app.ride.desc.mode == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
                          : app.ride.desc.mode == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
         coaster_ride_set_mode(&app.ride, &app.track, m);
+        app.c.track.desc.mode = m;
+        rebank(app.c.track.bank); /* auto-bank follows the ride's speed: constant mode banks for --speed */
         say("mode %s", coaster_mode_name(m));
         return;
     }
+    case 'B':
+        rebank(app.c.track.bank == COASTER_BANK_AUTO ? COASTER_BANK_NONE : COASTER_BANK_AUTO);
+        say("bank %s", coaster_bank_name(app.c.track.bank));
+        return;
     case 'K':
         app.sc.show_controls = !app.sc.show_controls;
         if (!app.sc.show_controls) app.sc.sel_seg = app.sc.sel_pt = -1;
@@ -356,6 +371,7 @@ static void display(void)
     camera_view(&app.cam, st, &app.v);
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(app.cam.mode);
+    hud.bank = coaster_bank_name(app.track.bank_mode);
     hud.fps = app.fps;
     hud.paused = app.paused;
     hud.time_scale = app.time_scale;

@@ -48,9 +48,11 @@ def test_each_camera_renders():
 
 def test_key_r_changes_the_track():
     d = tmpdir()
-    a, _ = shot(d, "a.png", "--camera", "free", "--frames", "160")
-    s = script(d, "r.txt", "1 key R   # a random track morphs in over 2 s\n")
-    b, _ = shot(d, "b.png", "--camera", "free", "--frames", "160", "--script", s)
+    a, _ = shot(d, "a.png", "--camera", "free", "--frames", "320")
+    # a random track morphs in over 2 s, then the next one (seed 1 alone is a low terrain
+    # hugger whose thin rails cover few pixels of this view)
+    s = script(d, "r.txt", "1 key R\n150 key R\n")
+    b, _ = shot(d, "b.png", "--camera", "free", "--frames", "320", "--script", s)
     assert diff_count(a, b, tol=10, rows=SCENE_ROWS) > 3000
 
 
