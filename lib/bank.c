@@ -95,39 +95,71 @@ static float heartline(const coaster_track *tr, int k, float v, float g)
     a = v_add(v_scale(curv, v * v), v3(0.0f, g, 0.0f));
     aup = v_dot(a, up);
     alat = v_dot(a, v_cross(tan, up));
-    /* near weightless the angle is ill-defined: bank for at least a fifth of a g */
-    phi = coaster_priv_atan2(alat, aup > 0.2f * g ? aup : 0.2f * g);
+    /* near weightless the angle is ill-defined: bank as for at least half a g */
+    phi = coaster_priv_atan2(alat, aup > 0.5f * g ? aup : 0.5f * g);
     return phi > lim ? lim : phi < -lim ? -lim : phi;
 }
 
-/* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop). */
-static void smooth(const coaster_track *tr, int n, float *phi)
+/* How far the base frame itself rolls from key k-1 to key k (radians, about the
+ * tangent, against carrying the previous up along without twist): the smoothing
+ * and the rate limit work on the rider's whole roll, base and bank together. */
+static void base_roll(const coaster_track *tr, int n, float *delta)
 {
-    int dir, i;
+    int k;
+    for (k = 0; k < n; k++) {
+        int p = (k + n - 1) % n;
+        vec3 tp, tk, cp, ck, up = tr->up_key[p / KEYS][p % KEYS], uk = tr->up_key[k / KEYS][k % KEYS], carried;
+        key_sense(tr, p, &tp, &cp);
+        key_sense(tr, k, &tk, &ck);
+        carried = coaster_priv_rotate_between(up, tp, tk);
+        delta[k] = coaster_priv_atan2(v_dot(v_cross(carried, uk), tk), v_dot(carried, uk));
+    }
+}
+
+/* Step i of a walk twice round the loop, forwards (dir 0) or backwards: key k, the key
+ * nb before it in the walk, the metres between them, and the shift that re-expresses
+ * a roll at nb against k's base frame. */
+static int walk_step(const coaster_track *tr, int n, const float *delta, int dir, int i, int *nb, float *shift,
+                     float *ds)
+{
+    int k = dir ? (2 * n - 1 - i) % n : i % n;
+    *nb = dir ? (k + 1) % n : (k + n - 1) % n;
+    *shift = dir ? delta[*nb] : -delta[k];
+    *ds = key_step(tr, dir ? k : *nb, n);
+    return k;
+}
+
+/* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop). */
+static void smooth(const coaster_track *tr, int n, float *phi, const float *delta)
+{
+    int dir, i, k, nb;
+    float shift, ds;
     for (dir = 0; dir < 2; dir++) {
         float y = phi[dir ? 0 : n - 1];
         for (i = 0; i < 2 * n; i++) {
-            int k = dir ? (2 * n - 1 - i) % n : i % n, nb = dir ? (k + 1) % n : (k + n - 1) % n;
-            float ds = key_step(tr, dir ? k : nb, n), a = ds / (COASTER_BANK_SMOOTH_M + ds);
-            y += (phi[k] - y) * a;
+            k = walk_step(tr, n, delta, dir, i, &nb, &shift, &ds);
+            y += shift;
+            y += (phi[k] - y) * (ds / (COASTER_BANK_SMOOTH_M + ds));
             if (i >= n) phi[k] = y;
         }
     }
 }
 
-/* Hold the roll rate to the per-metre and per-second limits at the ride's speed. */
-static void limit_rate(const coaster_track *tr, int n, float *phi, const float *v)
+/* Hold the rider's roll rate to the per-metre and per-second limits at the ride's speed. */
+static void limit_rate(const coaster_track *tr, int n, float *phi, const float *v, const float *delta)
 {
-    int dir, i;
+    int dir, i, k, nb;
+    float shift, ds;
     for (dir = 0; dir < 2; dir++)
         for (i = 0; i < 2 * n; i++) {
-            int k = dir ? (2 * n - 1 - i) % n : i % n, nb = dir ? (k + 1) % n : (k + n - 1) % n;
-            float vmax = v[k] > v[nb] ? v[k] : v[nb], rate = COASTER_ROLL_RATE_M * DEG;
-            float ds = key_step(tr, dir ? k : nb, n), lim;
+            float vmax, rate = COASTER_ROLL_RATE_M * DEG, lim, from;
+            k = walk_step(tr, n, delta, dir, i, &nb, &shift, &ds);
+            vmax = v[k] > v[nb] ? v[k] : v[nb];
             if (vmax > 0.0f && COASTER_ROLL_RATE_S * DEG / vmax < rate) rate = COASTER_ROLL_RATE_S * DEG / vmax;
             lim = rate * ds;
-            if (phi[k] > phi[nb] + lim) phi[k] = phi[nb] + lim;
-            if (phi[k] < phi[nb] - lim) phi[k] = phi[nb] - lim;
+            from = phi[nb] + shift;
+            if (phi[k] > from + lim) phi[k] = from + lim;
+            if (phi[k] < from - lim) phi[k] = from - lim;
         }
 }
 
@@ -143,7 +175,7 @@ static float with_fixed(const coaster_track *tr, int k, float automatic)
 
 void coaster_priv_apply_bank(coaster_track *tr)
 {
-    float phi[NKEYS], v[NKEYS];
+    float phi[NKEYS], v[NKEYS], delta[NKEYS];
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride);
     int n = tr->count * KEYS, k, any_fixed = 0;
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
@@ -151,8 +183,9 @@ void coaster_priv_apply_bank(coaster_track *tr)
     if (tr->bank_mode == COASTER_BANK_AUTO) {
         key_speeds(tr, &d, n, v);
         for (k = 0; k < n; k++) phi[k] = heartline(tr, k, v[k], d.gravity);
-        smooth(tr, n, phi);
-        limit_rate(tr, n, phi, v);
+        base_roll(tr, n, delta);
+        smooth(tr, n, phi, delta);
+        limit_rate(tr, n, phi, v, delta);
     } else {
         memset(phi, 0, sizeof(float) * (size_t)n);
     }

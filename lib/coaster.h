@@ -176,7 +176,7 @@ COASTER_API coaster_result coaster_track_set_bank(coaster_track *track, coaster_
                                                   const coaster_ride_desc *ride);
 #define COASTER_BANK_SMOOTH_M 0.5f
 #define COASTER_ROLL_RATE_M 20.0f
-#define COASTER_ROLL_RATE_S 118.0f
+#define COASTER_ROLL_RATE_S 110.0f
 #define COASTER_BANK_MAX 80.0f
 /* Fix (fixed = 1) or free (0) the roll at the start of `segment` (a `bank` line);
  * the roll is interpolated (smoothstep) to the next segment's fixed roll, or blended

@@ -8,18 +8,13 @@
 
 #define KEYS COASTER_FRAME_KEYS
 /* Horizontal run of the unit tangent (cos pitch) below which the frame is purely
- * rotation-minimizing (pitch > 87 deg), and above which it is purely upright (< 75.5 deg). */
-#define RUN_RMF 0.05f
-#define RUN_UPRIGHT 0.25f
+ * rotation-minimizing (pitch > 75.5 deg), and above which it is purely upright (< 60 deg):
+ * a wide blend, so a loop a little out of plane, whose level direction swings round near
+ * vertical, is carried through by the rotation-minimizing frame instead. */
+#define RUN_RMF 0.25f
+#define RUN_UPRIGHT 0.5f
 
-/* Smallest rotation taking unit a to unit b, applied to v. */
-static vec3 rotate_between(vec3 v, vec3 a, vec3 b)
-{
-    vec3 k = v_cross(a, b);
-    float c = v_dot(a, b);
-    if (c < -0.9999f) return v_sub(v, v_scale(a, 2.0f * v_dot(v, a))); /* reversal: mirror */
-    return v_add(v_add(v_scale(v, c), v_cross(k, v)), v_scale(k, v_dot(k, v) / (1.0f + c)));
-}
+#define rotate_between coaster_priv_rotate_between
 
 static vec3 any_perpendicular(vec3 t)
 {

@@ -53,6 +53,15 @@ static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float
         *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
                  2.0f * c[2][2] + 6.0f * t * c[2][3]);
 }
+/* Smallest rotation taking unit a to unit b, applied to v. */
+static inline vec3 coaster_priv_rotate_between(vec3 v, vec3 a, vec3 b)
+{
+    vec3 k = v_cross(a, b);
+    float c = v_dot(a, b);
+    if (c < -0.9999f) return v_sub(v, v_scale(a, 2.0f * v_dot(v, a))); /* reversal: mirror */
+    return v_add(v_add(v_scale(v, c), v_cross(k, v)), v_scale(k, v_dot(k, v) / (1.0f + c)));
+}
+
 /* Curvature vector (towards the centre, 1/radius) from the derivatives and the unit
  * tangent; a cusp is held to a 1 mm radius. */
 static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
