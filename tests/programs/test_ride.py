@@ -259,6 +259,60 @@ def test_gpio_faults():
     one_line_error(r, 1, "line 17", "busy")
 
 
+def test_force_report_and_check():
+    r = run([RIDE, "--seconds", "60"])
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == ""  # the summary and force report go to stderr
+    assert "bank auto" in r.stderr and "forces: vertical" in r.stderr and "airtime" in r.stderr
+    assert "largest kink" in r.stderr and "inside the envelope" in r.stderr
+    assert run([RIDE, "--seconds", "60", "--check", "--quiet"]).returncode == 0
+    # unbanked, the default ride is 1.8 g sideways: outside, and --check says so with exit 3
+    r = run([RIDE, "--seconds", "60", "--bank", "none", "--check"])
+    assert r.returncode == 3 and "OUTSIDE the envelope" in r.stderr, r.stderr
+    r = run([RIDE, "--seconds", "60", "--bank", "none", "--check", "--quiet"])
+    assert r.returncode == 3 and "left the force envelope" in r.stderr and r.stderr.count("\n") == 1
+    one_line_error(run([RIDE, "--bank", "sideways"]), 2)
+
+
+def test_bank_modes_in_the_log():
+    d = tmpdir()
+    rows = {}
+    for bank in ("auto", "none"):
+        path = os.path.join(d, bank + ".csv")
+        r = run([RIDE, "--seconds", "40", "--bank", bank, "--log", path, "--quiet"])
+        assert r.returncode == 0, r.stderr
+        rows[bank] = read_csv(path)[1]
+    lat = {b: max(abs(float(x[13])) for x in rows[b]) for b in rows}
+    assert lat["none"] > 1.2 and lat["auto"] < 0.5, lat
+
+
+def test_start_speed_and_classic_never_sticks():
+    r = run([RIDE, "--start-speed", "9", "--seconds", "0.1", "--log", "-", "--quiet"])
+    assert r.returncode == 0 and abs(float(r.stdout.splitlines()[1].split(",")[8]) - 9) < 0.05, r.stdout[:300]
+    r = run([RIDE, "--random", "1", "--mode", "classic", "--seconds", "600", "--log", "-", "--log-every", "60"])
+    rows = [x.split(",") for x in r.stdout.strip().splitlines()[1:]]
+    assert r.returncode == 0 and int(rows[-1][1]) >= 1, rows[-1]  # laps done, never stuck
+    assert any(x[16] == "1" for x in rows)  # the constant-velocity fallback is flagged in the lift column
+
+
+def test_kinked_joint_is_a_warning_with_file_and_line():
+    d = tmpdir()
+    path = os.path.join(d, "kink.txt")
+    with open(path, "w") as f:
+        f.write("# a loop of kinks: 63 degrees at line 3 (where it closes), 37 at line 7, 45 at line 11\n\n"
+                "0 1 0\n10 1 0\n20 1 0\n30 1 0\n"
+                "30 1 0\n38 1 6\n40 1 30\n40 1 40\n"
+                "40 1 40\n20 1 60\n-20 1 40\n0 1 0\n")
+    r = run([RIDE, "--track", path, "--seconds", "1", "--quiet"])
+    assert r.returncode == 0, r.stderr
+    warn = [x for x in r.stderr.splitlines() if "warning" in x]
+    assert len(warn) == 3, r.stderr
+    assert warn[0].startswith(path + ":3: warning: the track kinks by 63.4 degrees"), r.stderr
+    assert warn[1].startswith(path + ":7: warning: the track kinks by 36.9 degrees"), r.stderr
+    assert warn[2].startswith(path + ":11: warning: the track kinks by 45.0 degrees"), r.stderr
+    assert run([RIDE, "--seconds", "1", "--quiet"]).stderr == ""  # the default track has no kink
+
+
 def test_plot_ride_draws_and_overlays():
     from pngread import read_png
     d = tmpdir()
