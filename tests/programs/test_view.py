@@ -56,6 +56,23 @@ def test_key_r_changes_the_track():
     assert diff_count(a, b, tol=10, rows=SCENE_ROWS) > 3000
 
 
+CIRCLE = ("# a flat circle, radius 20 m\n"
+          "20 2 0\n20 2 11.05\n11.05 2 20\n0 2 20\n0 2 20\n-11.05 2 20\n-20 2 11.05\n-20 2 0\n"
+          "-20 2 0\n-20 2 -11.05\n-11.05 2 -20\n0 2 -20\n0 2 -20\n11.05 2 -20\n20 2 -11.05\n20 2 0\n")
+
+
+def test_key_b_toggles_the_bank():
+    d = tmpdir()
+    track = script(d, "circle.txt", CIRCLE)
+    ride = ("--track", track, "--mode", "constant", "--speed", "20", "--camera", "ride", "--frames", "30", *DT)
+    banked, _ = shot(d, "auto.png", *ride)                    # 20 m/s on R 20 m: banked 64 degrees
+    flat, _ = shot(d, "none.png", *ride, "--bank", "none")
+    s = script(d, "b.txt", "1 key B\n")
+    toggled, _ = shot(d, "toggled.png", *ride, "--script", s)
+    assert diff_count(banked, flat, tol=10, rows=SCENE_ROWS) > 20000
+    assert diff_count(toggled, flat, tol=10, rows=SCENE_ROWS) < 500
+
+
 def test_key_c_changes_the_view():
     d = tmpdir()
     a, _ = shot(d, "a.png", "--frames", "20")
