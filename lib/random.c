@@ -219,5 +219,10 @@ coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster
         }
         coaster_rng_next(&rng);
     }
+    /* last resort (never needed for seeds 1..3000): a wide ring with low hills */
+    draw_layout(&L, F_RING, &rng);
+    L.a = 70.0f;
+    L.b = 55.0f;
+    if (attempt(track, &L, &rng, 0.25f) == COASTER_OK && !crowded(track) && rides_well(track)) return COASTER_OK;
     return coaster_priv_fail(st, COASTER_ERANGE, 0, -1, "no random track met the envelope", 0, -1, 0);
 }

@@ -43,14 +43,17 @@ static void default_lift_is_level(void **state)
 /* Longest stretch (s) with |g_lat| above lim over the second lap. */
 static double lateral_held_above(coaster_bank bank, float lim, float *most)
 {
-    coaster_ride_state s;
-    double run = 0, worst = 0;
+    coaster_ride_state s, prev;
+    double run = 0, worst = 0, roll_step = 0;
     load_default(&tr);
     coaster_track_set_bank(&tr, bank, NULL);
     coaster_ride_init(&ride, &tr, NULL);
+    coaster_ride_query(&ride, &tr, 0, &prev);
     *most = 0;
     while (ride.laps < 2) {
         step(&s);
+        roll_step = fmax(roll_step, fabs(roll_of(&s) - roll_of(&prev)));
+        prev = s;
         if (ride.laps != 1) continue;
         *most = fmaxf(*most, fabsf(s.g_lat));
         run = fabsf(s.g_lat) > lim ? run + 1.0 / 120 : 0;
@@ -58,6 +61,7 @@ static double lateral_held_above(coaster_bank bank, float lim, float *most)
         /* level everywhere (no slope is vertical), within the lift's 0.5 deg */
         if (bank == COASTER_BANK_NONE) assert_float_equal(s.lateral.y, 0, 0.0087);
     }
+    assert_true(roll_step <= 1.0); /* no tick at 120 Hz rolls the rider by more than 1 degree */
     return worst;
 }
 

@@ -320,7 +320,7 @@ static void draw_hud(const scene *s, const coaster_ride_state *st, int w, int h,
     glDisable(GL_FOG);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    panel(x - 6, y - 6, x + 300 * sc, y + lh * 5 + 50 * sc + 8);
+    panel(x - 6, y - 6, x + 300 * sc, y + lh * (hud->envelope ? 6 : 5) + 50 * sc + 8);
     snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
              hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
     text(x, y, sc, line, 1, 1, 1);
@@ -352,6 +352,12 @@ static void draw_hud(const scene *s, const coaster_ride_state *st, int w, int h,
         glEnd();
         snprintf(line, sizeof line, "%.0f m/s", top);
         text(cx + cw + 4, cy, 1, line, 1, 0.85f, 0.3f);
+    }
+    if (hud->envelope && hud->envelope->seconds > 0) {
+        const coaster_envelope *e = hud->envelope;
+        snprintf(line, sizeof line, "g %+.1f..%+.1f  lat %.2f  air %.1fs %s", e->vert_min, e->vert_max, e->lat_max,
+                 e->airtime, e->outside ? "OUTSIDE" : "ok");
+        text(x, y + 5 * lh + 50 * sc + 2, sc, line, e->outside ? 1.0f : 0.7f, e->outside ? 0.5f : 1.0f, 0.7f);
     }
     if (hud->message && *hud->message) {
         panel(x - 6, (float)h - lh - 16, x + (float)strlen(hud->message) * 6 * sc + 6, (float)h - 4);

@@ -13,6 +13,7 @@
 typedef struct hud_info {
     const char *camera;
     const char *bank;           /* the track's bank mode */
+    const coaster_envelope *envelope; /* loads met so far, shown under the chart, or NULL */
     float fps;                  /* < 0: not shown */
     const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
     const char *help;           /* the help overlay's text, or NULL */

@@ -79,6 +79,7 @@ static struct app {
     int dragging;
     float drag_x, drag_y;
     char shot[4096];
+    coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
 } app;
 
 static void say(const char *fmt, const char *arg)
@@ -87,7 +88,12 @@ static void say(const char *fmt, const char *arg)
     app.message_until = glut_time() + 4.0;
 }
 
-static void track_edited(void) { scene_track_changed(&app.sc); }
+/* The track changed: redraw it, and start the force envelope afresh. */
+static void track_edited(void)
+{
+    scene_track_changed(&app.sc);
+    coaster_envelope_init(&app.env, NULL);
+}
 
 /* Roll the running track (and the tracks a morph or reload brings) for the ride now. */
 static void rebank(coaster_bank mode)
@@ -206,7 +212,7 @@ static void keyboard(int key, int mods, int down)
                          : app.ride.desc.mode == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
         coaster_ride_set_mode(&app.ride, &app.track, m);
         app.c.track.desc.mode = m;
-        rebank(app.c.track.bank); /* auto-bank follows the ride's speed: constant mode banks for --speed */
+        rebank(app.c.track.bank); /* also restarts the envelope */ /* auto-bank follows the ride's speed: constant mode banks for --speed */
         say("mode %s", coaster_mode_name(m));
         return;
     }
@@ -359,6 +365,7 @@ static void idle(void)
         float alpha = 0;
         coaster_ride_advance(&app.ride, &app.track, sim, &alpha);
         coaster_ride_query(&app.ride, &app.track, alpha, &app.st);
+        if (sim > 0) coaster_envelope_add(&app.env, &app.st, sim); /* sampled per frame */
         camera_update(&app.cam, &app.st, (float)dt);
         scene_history(&app.sc, app.st.time_s, app.st.speed);
     }
@@ -372,6 +379,7 @@ static void display(void)
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(app.cam.mode);
     hud.bank = coaster_bank_name(app.track.bank_mode);
+    hud.envelope = &app.env;
     hud.fps = app.fps;
     hud.paused = app.paused;
     hud.time_scale = app.time_scale;
@@ -461,6 +469,7 @@ int main(int argc, char **argv)
     hooks.quit = script_quit;
     if (app.c.script && script_load(&app.scr, app.c.script, &hooks, err, sizeof err) != 0) cli_die(EXIT_USAGE, "%s", err);
     coaster_ride_init(&app.ride, &app.track, &app.c.track.desc);
+    coaster_envelope_init(&app.env, NULL);
     app.next_seed = app.c.track.random ? app.c.track.seed + 1 : 1;
     app.time_scale = 1;
     camera_init(&app.cam, app.c.camera, &app.track);
