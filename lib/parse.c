@@ -71,6 +71,95 @@ static coaster_result directive(pending *pd, const char **tok, const size_t *tok
     return COASTER_OK;
 }
 
+/* The line starting at *at: its end (without the newline or a CR before it), the next
+ * line's start in *at. A NUL byte or an overlong line is an error. */
+static coaster_result next_line(const char *text, size_t len, size_t *at, size_t *end, int line, const char *name,
+                                coaster_status *st)
+{
+    size_t start = *at;
+    while (*at < len && text[*at] != '\n') {
+        if (text[*at] == '\0') return fail(st, COASTER_EPARSE, name, line, "NUL byte in text", -1, "");
+        (*at)++;
+    }
+    *end = *at;
+    if (*at < len) (*at)++; /* the newline */
+    if (*end > start && text[*end - 1] == '\r') (*end)--; /* CRLF counts like LF */
+    if (*end - start > COASTER_MAX_LINE)
+        return fail(st, COASTER_EPARSE, name, line, "line longer than ", COASTER_MAX_LINE, " bytes");
+    return COASTER_OK;
+}
+
+/* Split [start, end) (comment removed) into fields: blanks separate, and so does one
+ * comma among them; two commas in a row, or one at either end, leave an empty field. */
+static coaster_result split(const char *text, size_t start, size_t end, const char **tok, size_t *toklen,
+                            int *ntok, int line, const char *name, coaster_status *st)
+{
+    size_t i;
+    int commas = 0;
+    *ntok = 0;
+    for (i = start; i < end; i++)
+        if (text[i] == '#') { end = i; break; }
+    for (i = start; i < end;) {
+        size_t b;
+        for (; i < end && is_sep(text[i]); i++) commas += text[i] == ',';
+        if (commas > (*ntok > 0) || (i >= end && commas > 0))
+            return fail(st, COASTER_EPARSE, name, line, "empty field (a comma with no number before or after it)", -1, "");
+        if (i >= end) break;
+        b = i;
+        while (i < end && !is_sep(text[i])) i++;
+        if (*ntok < 4) { tok[*ntok] = text + b; toklen[*ntok] = i - b; }
+        (*ntok)++;
+        commas = 0;
+    }
+    return COASTER_OK;
+}
+
+/* A line of three coordinates, added to the pending segment. */
+static coaster_result point(pending *pd, const char **tok, const size_t *toklen, int ntok, int line, const char *name,
+                            coaster_status *st)
+{
+    double c[3];
+    int k;
+    if (ntok != 3) return fail(st, COASTER_EPARSE, name, line, "expected 3 numbers (x y z), found ", ntok, " fields");
+    for (k = 0; k < 3; k++) {
+        size_t j;
+        int word = 0; /* inf or nan spelled out: not finite; digits that overflow: out of range */
+        if (!coaster_priv_parse_number(tok[k], toklen[k], &c[k]))
+            return fail(st, COASTER_EPARSE, name, line, "not a number in field ", k + 1, "");
+        for (j = 0; j < toklen[k]; j++) word |= tok[k][j] == 'n' || tok[k][j] == 'N';
+        if (!(fabs(c[k]) <= (double)COASTER_MAX_COORD))
+            return fail(st, COASTER_ERANGE, name, line,
+                        word ? "coordinate not finite in field " : "coordinate out of range (beyond 1e6) in field ",
+                        k + 1, "");
+    }
+    if (pd->npts == 0 && !pd->line) pd->line = line;
+    pd->pts[pd->npts++] = v3((float)c[0], (float)c[1], (float)c[2]);
+    return COASTER_OK;
+}
+
+/* A whole pending segment goes into the track (when given) at index s. */
+static void store(coaster_track *track, int s, const pending *pd)
+{
+    memcpy(track->cp[s], pd->pts, sizeof pd->pts);
+    track->lift[s] = (unsigned char)pd->lift;
+    track->lift_speed[s] = pd->lift_speed;
+    track->src_line[s] = pd->line;
+    track->bank_fixed[s] = (unsigned char)pd->bank;
+    track->bank_deg[s] = pd->bank_deg;
+}
+
+/* What is left over at the end of the text. */
+static coaster_result finish(const pending *pd, int any_point, int line, const char *name, coaster_status *st)
+{
+    if (pd->npts != 0)
+        return fail(st, COASTER_EPARSE, name, pd->line, "segment has ", pd->npts,
+                    " of 4 points (point count must be a multiple of 4)");
+    if (pd->lift) return fail(st, COASTER_EPARSE, name, pd->line, "'lift' not followed by a segment", -1, "");
+    if (pd->bank) return fail(st, COASTER_EPARSE, name, pd->line, "'bank' not followed by a segment", -1, "");
+    if (!any_point) return fail(st, COASTER_EEMPTY, name, line > 0 ? line : 1, "no control points", -1, "");
+    return COASTER_OK;
+}
+
 /* One pass over the text. With track == NULL it only validates and counts. */
 static coaster_result pass(coaster_track *track, int base, const char *name, const char *text,
                            size_t len, coaster_status *st, int *segments)
@@ -79,83 +168,34 @@ static coaster_result pass(coaster_track *track, int base, const char *name, con
     int line = 0, nseg = 0, any_point = 0;
     pending pd;
     memset(&pd, 0, sizeof pd);
-    if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
-        (unsigned char)text[2] == 0xBF)
+    if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)
         at = 3;
     while (at < len) {
-        size_t start = at, end, i;
+        size_t start = at, end = at;
         const char *tok[4];
         size_t toklen[4];
-        int ntok = 0;
+        int ntok;
+        coaster_result r;
         line++;
-        while (at < len && text[at] != '\n') {
-            if (text[at] == '\0') return fail(st, COASTER_EPARSE, name, line, "NUL byte in text", -1, "");
-            at++;
-        }
-        end = at;
-        if (at < len) at++; /* the newline */
-        if (end - start > COASTER_MAX_LINE)
-            return fail(st, COASTER_EPARSE, name, line, "line longer than ", COASTER_MAX_LINE, " bytes");
-        for (i = start; i < end; i++)
-            if (text[i] == '#') { end = i; break; }
-        for (i = start; i < end;) {
-            size_t b;
-            while (i < end && is_sep(text[i])) i++;
-            if (i >= end) break;
-            b = i;
-            while (i < end && !is_sep(text[i])) i++;
-            if (ntok < 4) { tok[ntok] = text + b; toklen[ntok] = i - b; }
-            ntok++;
-        }
+        if ((r = next_line(text, len, &at, &end, line, name, st)) != COASTER_OK) return r;
+        if ((r = split(text, start, end, tok, toklen, &ntok, line, name, st)) != COASTER_OK) return r;
         if (ntok == 0) continue;
-        if ((toklen[0] == 4 && memcmp(tok[0], "lift", 4) == 0) || (toklen[0] == 4 && memcmp(tok[0], "bank", 4) == 0)) {
-            coaster_result r = directive(&pd, tok, toklen, ntok, line, name, st);
-            if (r != COASTER_OK) return r;
+        if (toklen[0] == 4 && (memcmp(tok[0], "lift", 4) == 0 || memcmp(tok[0], "bank", 4) == 0)) {
+            if ((r = directive(&pd, tok, toklen, ntok, line, name, st)) != COASTER_OK) return r;
             continue;
         }
-        if (ntok != 3)
-            return fail(st, COASTER_EPARSE, name, line, "expected 3 numbers (x y z), found ", ntok, " fields");
-        {
-            double c[3];
-            int k;
-            for (k = 0; k < 3; k++) {
-                if (!coaster_priv_parse_number(tok[k], toklen[k], &c[k]))
-                    return fail(st, COASTER_EPARSE, name, line, "not a number in field ", k + 1, "");
-                if (!(fabs(c[k]) <= (double)COASTER_MAX_COORD))
-                    return fail(st, COASTER_ERANGE, name, line,
-                                c[k] == c[k] && c[k] - c[k] == 0.0 ? "coordinate beyond 1e6 in field "
-                                                                   : "coordinate not finite in field ",
-                                k + 1, "");
-            }
-            if (pd.npts == 0 && !pd.line) pd.line = line;
-            pd.pts[pd.npts++] = v3((float)c[0], (float)c[1], (float)c[2]);
-            any_point = 1;
-        }
-        if (pd.npts == 4) {
-            if (base + nseg >= COASTER_MAX_SEGMENTS)
-                return fail(st, COASTER_ECAPACITY, name, pd.line, "more than ", COASTER_MAX_SEGMENTS,
-                            " segments in the track (COASTER_MAX_SEGMENTS)");
-            if (track) {
-                int s = base + nseg;
-                memcpy(track->cp[s], pd.pts, sizeof pd.pts);
-                track->lift[s] = (unsigned char)pd.lift;
-                track->lift_speed[s] = pd.lift_speed;
-                track->src_line[s] = pd.line;
-                track->bank_fixed[s] = (unsigned char)pd.bank;
-                track->bank_deg[s] = pd.bank_deg;
-            }
-            nseg++;
-            memset(&pd, 0, sizeof pd);
-        }
+        if ((r = point(&pd, tok, toklen, ntok, line, name, st)) != COASTER_OK) return r;
+        any_point = 1;
+        if (pd.npts < 4) continue;
+        if (base + nseg >= COASTER_MAX_SEGMENTS)
+            return fail(st, COASTER_ECAPACITY, name, pd.line, "more than ", COASTER_MAX_SEGMENTS,
+                        " segments in the track (COASTER_MAX_SEGMENTS)");
+        if (track) store(track, base + nseg, &pd);
+        nseg++;
+        memset(&pd, 0, sizeof pd);
     }
-    if (pd.npts != 0)
-        return fail(st, COASTER_EPARSE, name, pd.line, "segment has ", pd.npts,
-                    " of 4 points (point count must be a multiple of 4)");
-    if (pd.lift) return fail(st, COASTER_EPARSE, name, pd.line, "'lift' not followed by a segment", -1, "");
-    if (pd.bank) return fail(st, COASTER_EPARSE, name, pd.line, "'bank' not followed by a segment", -1, "");
-    if (!any_point) return fail(st, COASTER_EEMPTY, name, line > 0 ? line : 1, "no control points", -1, "");
     *segments = nseg;
-    return COASTER_OK;
+    return finish(&pd, any_point, line, name, st);
 }
 
 coaster_result coaster_track_parse(coaster_track *track, const char *name, const char *text, size_t len,

@@ -51,7 +51,7 @@ static void rejects_with_line(void **state)
     static char longline[COASTER_MAX_LINE + 20];
     static char toomany[COASTER_MAX_SEGMENTS * 4 * 8 + 64];
     static const char nul[] = "0 0 0\n1 1\0 1\n";
-    bad cases[16];
+    bad cases[24];
     int n = 0, i;
     (void)state;
     memset(longline, ' ', sizeof longline);
@@ -64,7 +64,10 @@ static void rejects_with_line(void **state)
     CASE("0 0 0\n\n1 nan 1\n", 3, COASTER_EPARSE, "not a number");
     CASE("0 0 0\n1 1 inf\n", 2, COASTER_EPARSE, "not a number");
     CASE("0 0 0\n1 1 1e39\n", 2, COASTER_ERANGE, "beyond 1e6");
-    CASE("0 0 0\n1 1 1e400\n", 2, COASTER_ERANGE, "not finite");
+    CASE("0 0 0\n1 1 1e400\n", 2, COASTER_ERANGE, "out of range"); /* finite digits that overflow */
+    CASE("0 0 0\n1,,2,3\n", 2, COASTER_EPARSE, "empty field");
+    CASE("0 0 0\n1,2,3,\n", 2, COASTER_EPARSE, "empty field");
+    CASE("0 0 0\n,1,2,3\n", 2, COASTER_EPARSE, "empty field");
     CASE("0 0 0\n1 -1000001 0\n", 2, COASTER_ERANGE, "beyond 1e6");
     CASE("0 0 0\n1 1\n", 2, COASTER_EPARSE, "found 2");
     CASE("0 0 0\n1 1 1 1\n", 2, COASTER_EPARSE, "found 4");
@@ -166,9 +169,31 @@ static void round_trip_exact(void **state)
     assert_non_null(strstr(buf, "lift\n"));
 }
 
+/* The line limit counts the line's text, not its line end: 256 bytes pass with LF and CRLF. */
+static void line_limit_ignores_line_ends(void **state)
+{
+    static char lf[600], crlf[600], over[600];
+    char line[COASTER_MAX_LINE + 2];
+    coaster_track t;
+    coaster_status st;
+    (void)state;
+    memset(line, ' ', sizeof line);
+    memcpy(line, "1 2 3", 5);
+    line[COASTER_MAX_LINE] = '\0'; /* exactly COASTER_MAX_LINE bytes */
+    snprintf(lf, sizeof lf, "%s\n0 0 1\n0 1 1\n1 1 1\n", line);
+    snprintf(crlf, sizeof crlf, "%s\r\n0 0 1\r\n0 1 1\r\n1 1 1\r\n", line);
+    snprintf(over, sizeof over, "%s \r\n0 0 1\r\n0 1 1\r\n1 1 1\r\n", line);
+    coaster_track_init(&t);
+    assert_int_equal(coaster_track_parse(&t, "lf", lf, strlen(lf), &st), COASTER_OK);
+    assert_int_equal(coaster_track_parse(&t, "crlf", crlf, strlen(crlf), &st), COASTER_OK);
+    assert_int_equal(coaster_track_parse(&t, "over", over, strlen(over), &st), COASTER_EPARSE);
+    assert_non_null(strstr(st.message, "over:1: line longer than"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(line_limit_ignores_line_ends),
         cmocka_unit_test(accepts_variants),
         cmocka_unit_test(rejects_with_line),
         cmocka_unit_test(long_names_keep_their_end),
