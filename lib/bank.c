@@ -52,14 +52,14 @@ static float key_step(const coaster_track *tr, int k, int n)
     return b > a ? b - a : 0.0f;     /* a joint's two keys may round a hair apart */
 }
 
-/* Height, unit tangent and curvature vector at key k. */
+/* Height (above the track's start), unit tangent and curvature vector at key k. */
 static float key_sense(const coaster_track *tr, int k, vec3 *tan, vec3 *curv)
 {
-    vec3 p, d1, d2;
-    coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), &p, &d1, &d2);
+    vec3 d1, d2;
+    coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), NULL, &d1, &d2);
     *tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
     *curv = coaster_priv_curvature(d1, d2, *tan);
-    return p.y;
+    return coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
 }
 
 /* The ride's speed at every key: constant mode's speed, or the physics ride's energy

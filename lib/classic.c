@@ -47,6 +47,9 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
      * for), do what the report did off its default curve: constant velocity, here the
      * floor speed, until the bands move the car faster again. Flagged like a lift. */
     advance = ride->step;
+    /* the report's lerp overshoots when its gain passes 1 (a huge mass): at most a segment a tick */
+    if (!(advance >= 0.0f)) advance = 0.0f;
+    if (advance > 1.0f) advance = 1.0f;
     pspeed = coaster_priv_len(d1); /* metres per unit t at the sample */
     if (pspeed > 0.0f && advance * pspeed < ride->desc.min_speed * dt) {
         advance = ride->desc.min_speed * dt / pspeed;

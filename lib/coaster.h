@@ -287,7 +287,7 @@ typedef struct coaster_ride {
     float t;
     double distance, prev_distance; /* double: a small step at a high --rate still adds */
     float speed;
-    double energy;            /* physics: per unit mass, J/kg */
+    double energy;            /* physics: per unit mass, J/kg, height from the track's first point */
     float step;               /* classic: parameter advance per tick */
     float track_length;       /* length the distance refers to (rescaled on edits) */
     int track_count;          /* segments the position refers to (a morph may split them) */
@@ -310,6 +310,12 @@ typedef struct coaster_ride_state {
     coaster_mode mode;
 } coaster_ride_state;
 
+/* Check a desc without starting a ride: COASTER_ERANGE for a field that is not finite or
+ * outside its range (mass <= 1e6 kg, gravity <= 1000, rate 1e-3..1e6 Hz, speeds <= 1e4 m/s,
+ * min and lift speed <= 1000 m/s, friction 0..10, drag 0..1e4, start distance 0..1e9 m;
+ * zero is the default, COASTER_DISABLED turns friction or drag off), COASTER_EINVAL for an
+ * unknown mode. coaster_ride_init checks the same. */
+COASTER_API coaster_result coaster_ride_desc_check(const coaster_ride_desc *desc);
 COASTER_API coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
                                              const coaster_ride_desc *desc);
 /* Seconds per tick of this ride's mode. */
@@ -318,7 +324,10 @@ COASTER_API double coaster_ride_tick_seconds(const coaster_ride *ride);
 COASTER_API coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track);
 /* Feed frame time: runs the whole ticks now due and returns in *alpha the
  * fraction of a tick left over (for drawing between ticks). The state after
- * the same total time does not depend on how it was cut into frames. */
+ * the same total time does not depend on how it was cut into frames. One call
+ * runs at most COASTER_MAX_ADVANCE_TICKS ticks (a few seconds of CPU); more is
+ * refused with COASTER_ERANGE and nothing run: feed long rides in parts. */
+#define COASTER_MAX_ADVANCE_TICKS 20000000
 COASTER_API coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track,
                                                 double seconds, float *alpha);
 /* The state of the current tick, with the car placed `alpha` (the fraction

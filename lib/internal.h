@@ -94,6 +94,15 @@ static inline float coaster_priv_floor_speed(const coaster_track *tr, int seg, c
     return floor_v;
 }
 
+/* Height above the track's first control point: the physics' potential energy is
+ * measured from there, so a ride does not depend on where the track sits (at y = 1e6 a
+ * float position has 6 cm steps; the difference from the start is exact). */
+static inline float coaster_priv_height(const coaster_track *tr, int seg, float t)
+{
+    const float *c = tr->coef[seg][1];
+    return (c[0] - tr->cp[0][0].y) + t * (c[1] + t * (c[2] + t * c[3]));
+}
+
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
 coaster_result coaster_priv_build_frames(coaster_track *tr);

@@ -37,8 +37,8 @@ static inline float sense(coaster_ride *ride, const coaster_track *tr)
 {
     const float t = ride->t;
     float s2;
-    vec3 p, d1, d2;
-    coaster_priv_eval_raw(tr, ride->segment, t, &p, &d1, &d2);
+    vec3 d1, d2;
+    coaster_priv_eval_raw(tr, ride->segment, t, NULL, &d1, &d2);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
         ride->tangent = v_scale(d1, 1.0f / sqrtf(s2));
@@ -47,7 +47,7 @@ static inline float sense(coaster_ride *ride, const coaster_track *tr)
         ride->tangent = coaster_priv_unit_tangent(tr, ride->segment, t);
         ride->curvature = v3(0, 0, 0);
     }
-    return p.y;
+    return coaster_priv_height(tr, ride->segment, t);
 }
 
 /* Energy added by a chain lift or the speed floor, flagged. */

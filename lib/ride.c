@@ -32,9 +32,37 @@ const char *coaster_mode_name(coaster_mode mode)
     return "unknown";
 }
 
+static int known_mode(coaster_mode m)
+{
+    /* a switch, not range compares: enums may be unsigned or short on some ABIs */
+    switch (m) {
+    case COASTER_MODE_DEFAULT: case COASTER_MODE_PHYSICS: case COASTER_MODE_CLASSIC: case COASTER_MODE_CONSTANT: return 1;
+    }
+    return 0;
+}
+
+/* A built track and an initialised ride (a zeroed one has no rate or mass and is refused). */
 static int ready(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && tr && tr->built && tr->count > 0 && tr->length > 0.0f;
+    return ride && tr && tr->built && tr->count > 0 && tr->length > 0.0f && ride->desc.rate > 0.0f &&
+           ride->desc.mass > 0.0f && known_mode(ride->desc.mode);
+}
+
+/* 0 (the default) or within (0, hi]. */
+static int zero_or(float v, float hi) { return v == 0.0f || (v > 0.0f && v <= hi); }
+
+coaster_result coaster_ride_desc_check(const coaster_ride_desc *d)
+{
+    if (!d) return COASTER_OK;
+    if (!known_mode(d->mode)) return COASTER_EINVAL;
+    if (!zero_or(d->mass, 1e6f) || !zero_or(d->gravity, 1000.0f) || !zero_or(d->speed, 1e4f) ||
+        !zero_or(d->min_speed, 1000.0f) || !zero_or(d->lift_speed, 1000.0f) || !zero_or(d->start_speed, 1e4f))
+        return COASTER_ERANGE;
+    if (!(d->rate == 0.0f || (d->rate >= 1e-3f && d->rate <= 1e6f))) return COASTER_ERANGE;
+    if (!(d->friction == COASTER_DISABLED || (d->friction >= 0.0f && d->friction <= 10.0f))) return COASTER_ERANGE;
+    if (!(d->drag == COASTER_DISABLED || (d->drag >= 0.0f && d->drag <= 1e4f))) return COASTER_ERANGE;
+    if (!(d->start_distance >= 0.0f && d->start_distance <= 1e9f)) return COASTER_ERANGE;
+    return COASTER_OK;
 }
 
 double coaster_ride_tick_seconds(const coaster_ride *ride)
@@ -46,9 +74,14 @@ double coaster_ride_tick_seconds(const coaster_ride *ride)
 /* Advance the loop distance by d >= 0, counting laps. */
 double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d)
 {
-    double s = ride->distance + d;
-    while (s >= (double)tr->length) { s -= (double)tr->length; ride->laps++; }
-    if (s < 0.0) s = 0.0;
+    double s = ride->distance + d, len = (double)tr->length;
+    if (s >= len) { /* any number of laps in one step, in bounded time */
+        double laps = floor(s / len);
+        ride->laps += (uint64_t)laps;
+        s -= laps * len;
+        if (s >= len) { s -= len; ride->laps++; }
+    }
+    if (!(s >= 0.0)) s = 0.0;
     return s;
 }
 
@@ -81,7 +114,9 @@ static int track_changed(const coaster_ride *ride, const coaster_track *tr)
 
 coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
 {
-    if (!ride || !ready(ride, track)) return COASTER_EINVAL;
+    coaster_result r;
+    if (!ride || !track || !track->built || track->count < 1 || !(track->length > 0.0f)) return COASTER_EINVAL;
+    if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);
     ride->desc = coaster_ride_desc_resolve(desc);
     ride->distance = fmod((double)ride->desc.start_distance, (double)track->length);
@@ -112,9 +147,10 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
     double per, due, a;
     if (!ready(ride, track) || !(seconds >= 0.0) || seconds > 1e9) return COASTER_EINVAL;
     per = coaster_ride_tick_seconds(ride);
-    ride->fed += seconds;
     /* whole ticks due for the total time fed, so the cut into frames cannot matter */
-    due = floor(ride->fed / per + 1e-7);
+    due = floor((ride->fed + seconds) / per + 1e-7);
+    if (due - (double)ride->ticks > (double)COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
+    ride->fed += seconds;
     while ((double)ride->ticks < due) coaster_ride_tick(ride, track);
     a = ride->fed / per - (double)ride->ticks;
     if (alpha) *alpha = (float)(a < 0.0 ? 0.0 : a >= 1.0 ? 0.999999 : a);
@@ -123,12 +159,7 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
 
 coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track, coaster_mode mode)
 {
-    /* a switch, not range compares: enums may be unsigned or short on some ABIs */
-    switch (mode) {
-    case COASTER_MODE_DEFAULT: case COASTER_MODE_PHYSICS: case COASTER_MODE_CLASSIC: case COASTER_MODE_CONSTANT: break;
-    default: return COASTER_EINVAL;
-    }
-    if (!ready(ride, track)) return COASTER_EINVAL;
+    if (!known_mode(mode) || !ready(ride, track)) return COASTER_EINVAL;
     if (mode == COASTER_MODE_DEFAULT) mode = COASTER_MODE_PHYSICS;
     if (track_changed(ride, track)) follow_track(ride, track);
     /* restart the clock run at the current simulated time, in the new tick length */

@@ -1,0 +1,156 @@
+/* test_hostile.c - the library against hostile inputs: bounded work, refused nonsense,
+ * and state that neither freezes nor drifts at scale. */
+#include "helpers.h"
+
+static coaster_track tr, lifted;
+static coaster_ride ride;
+
+static void tiny_fast_track_returns(void **state)
+{
+    coaster_ride_desc d = {0};
+    coaster_ride_state s;
+    int i;
+    (void)state;
+    make_circle(&tr, 4e-6f, 1.0f); /* 25 um round */
+    d.mode = COASTER_MODE_CONSTANT;
+    d.speed = 1000;
+    d.rate = 1;
+    assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
+    for (i = 0; i < 10; i++) assert_int_equal(coaster_ride_tick(&ride, &tr), COASTER_OK);
+    assert_true(ride.laps > 3.9e8 && ride.laps < 4.1e8); /* 10 km over 25 um: 4e8 laps, each tick bounded */
+    assert_int_equal(coaster_ride_query(&ride, &tr, 0, &s), COASTER_OK);
+    assert_true(isfinite(s.pos.x) && s.t >= 0 && s.t < 1);
+}
+
+static void nonsense_descs_are_refused(void **state)
+{
+    coaster_ride_desc d;
+    size_t i;
+    const struct { int field; float v; } bad[] = {
+        {0, INFINITY}, {1, 1e30f}, {2, 1e-30f}, {3, 1e30f}, {3, -50}, {4, -9.8f}, {3, NAN}, {5, -0.5f},
+        {6, -2}, {2, -120}, {7, -1}, {8, NAN}, {1, -1.5f},
+    };
+    (void)state;
+    load_default(&tr);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        memset(&d, 0, sizeof d);
+        switch (bad[i].field) {
+        case 0: d.mode = COASTER_MODE_CONSTANT; d.speed = bad[i].v; break;
+        case 1: d.min_speed = bad[i].v; break;
+        case 2: d.rate = bad[i].v; break;
+        case 3: d.mode = COASTER_MODE_CLASSIC; d.mass = bad[i].v; break;
+        case 4: d.gravity = bad[i].v; break;
+        case 5: d.friction = bad[i].v; break;
+        case 6: d.drag = bad[i].v; break;
+        case 7: d.start_distance = bad[i].v; break;
+        default: d.start_speed = bad[i].v; break;
+        }
+        if (coaster_ride_init(&ride, &tr, &d) != COASTER_ERANGE) fail_msg("case %d accepted", (int)i);
+        assert_int_equal(coaster_ride_desc_check(&d), COASTER_ERANGE);
+    }
+    memset(&d, 0, sizeof d);
+    d.mode = (coaster_mode)42;
+    assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_EINVAL);
+    /* the largest accepted mass in classic mode still ticks in bounded time, finite */
+    memset(&d, 0, sizeof d);
+    d.mode = COASTER_MODE_CLASSIC;
+    d.mass = 1e6f;
+    assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
+    for (i = 0; i < 6000; i++) coaster_ride_tick(&ride, &tr);
+    assert_true(isfinite(ride.distance) && isfinite(ride.speed));
+}
+
+static void zeroed_ride_is_refused(void **state)
+{
+    coaster_ride zero;
+    coaster_ride_state s;
+    (void)state;
+    load_default(&tr);
+    memset(&zero, 0, sizeof zero);
+    assert_int_equal(coaster_ride_tick(&zero, &tr), COASTER_EINVAL);
+    assert_int_equal(coaster_ride_advance(&zero, &tr, 1.0, NULL), COASTER_EINVAL);
+    assert_int_equal(coaster_ride_query(&zero, &tr, 0, &s), COASTER_EINVAL);
+    assert_int_equal(coaster_ride_set_mode(&zero, &tr, COASTER_MODE_CLASSIC), COASTER_EINVAL);
+}
+
+static void advance_is_bounded(void **state)
+{
+    (void)state;
+    load_default(&tr);
+    coaster_ride_init(&ride, &tr, NULL);
+    assert_int_equal(coaster_ride_advance(&ride, &tr, 1e9, NULL), COASTER_ERANGE);
+    assert_int_equal(ride.ticks, 0); /* nothing was run */
+    assert_int_equal(coaster_ride_advance(&ride, &tr, 100.0, NULL), COASTER_OK);
+    assert_int_equal(ride.ticks, 12000);
+}
+
+/* A square of side a at height 2, corners rounded by the handles. */
+static void make_square(coaster_track *t, float a)
+{
+    coaster_vec3 q[4][4] = {
+        {{0, 2, 0}, {a / 3, 2, 0}, {2 * a / 3, 2, 0}, {a, 2, 0}},
+        {{a, 2, 0}, {a, 2, a / 3}, {a, 2, 2 * a / 3}, {a, 2, a}},
+        {{a, 2, a}, {2 * a / 3, 2, a}, {a / 3, 2, a}, {0, 2, a}},
+        {{0, 2, a}, {0, 2, 2 * a / 3}, {0, 2, a / 3}, {0, 2, 0}},
+    };
+    int i;
+    coaster_track_init(t);
+    for (i = 0; i < 4; i++) coaster_track_add_segment(t, q[i], 0, 0, NULL);
+    coaster_track_close(t);
+    assert_int_equal(coaster_track_build(t, NULL), COASTER_OK);
+}
+
+static void state_does_not_freeze_at_scale(void **state)
+{
+    coaster_ride_desc d = {0};
+    long i;
+    double covered;
+    (void)state;
+    make_square(&tr, 1000.0f); /* 4 km */
+    d.mode = COASTER_MODE_CONSTANT;
+    d.rate = 100000;
+    coaster_ride_init(&ride, &tr, &d);
+    for (i = 0; i < 300L * 100000; i++) coaster_ride_tick(&ride, &tr);
+    covered = (double)ride.laps * tr.length + ride.distance;
+    assert_float_equal(covered, 3000.0, 0.01); /* a float distance froze at 2048 m */
+    make_circle(&tr, 127324.0f, 2.0f); /* an 800 km loop */
+    d.rate = 0;
+    coaster_ride_init(&ride, &tr, &d);
+    for (i = 0; i < 30000L * 120; i++) coaster_ride_tick(&ride, &tr);
+    covered = (double)ride.laps * tr.length + ride.distance;
+    assert_float_equal(covered, 300000.0, 1.0); /* a float distance froze at 262144 m */
+}
+
+static void height_of_the_track_does_not_matter(void **state)
+{
+    coaster_ride a, b;
+    int s, i, t;
+    (void)state;
+    load_default(&tr);
+    lifted = tr;
+    for (s = 0; s < lifted.count; s++)
+        for (i = 0; i < 4; i++) lifted.cp[s][i].y += 999900.0f;
+    assert_int_equal(coaster_track_build(&lifted, NULL), COASTER_OK);
+    coaster_ride_init(&a, &tr, NULL);
+    coaster_ride_init(&b, &lifted, NULL);
+    for (t = 0; t < 120 * 120; t++) {
+        coaster_ride_tick(&a, &tr);
+        coaster_ride_tick(&b, &lifted);
+        if (fabsf(a.speed - b.speed) > 0.05f + 0.01f * a.speed)
+            fail_msg("tick %d: %.3f m/s on the ground, %.3f m/s a thousand km up", t, a.speed, b.speed);
+    }
+    assert_int_equal(a.laps, b.laps);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(tiny_fast_track_returns),
+        cmocka_unit_test(nonsense_descs_are_refused),
+        cmocka_unit_test(zeroed_ride_is_refused),
+        cmocka_unit_test(advance_is_bounded),
+        cmocka_unit_test(state_does_not_freeze_at_scale),
+        cmocka_unit_test(height_of_the_track_does_not_matter),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
