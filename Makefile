@@ -51,7 +51,7 @@ deps:
 
 # ---- programs -------------------------------------------------------------------
 FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common
-COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c
+COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c
 COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
 
 # The installed data directory, regenerated whenever DATADIR changes (make install PREFIX=...).
@@ -181,7 +181,15 @@ fuzz:
 	        -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus-$$t 2>$(BUILD)/fuzz/$$t.log || \
 	        { tail -n 40 $(BUILD)/fuzz/$$t.log; echo "fuzz: $$t FAILED (artifacts in $(BUILD)/fuzz/)"; exit 1; }; \
 	    grep -E "^Done|stat::number_of_executed_units" $(BUILD)/fuzz/$$t.log | tail -n 1; \
-	done; echo "fuzz: no crash, leak, timeout or round-trip mismatch"
+	done
+	@clang $(FUZZ_FLAGS) -D_POSIX_C_SOURCE=200809L -Ifrontends/view -Ifrontends/common tests/fuzz/fuzz_script.c frontends/view/script.c -o $(BUILD)/fuzz/fuzz_script
+	@rm -rf $(BUILD)/fuzz/corpus-script; mkdir -p $(BUILD)/fuzz/corpus-script; cp tests/fuzz/script-seeds/* $(BUILD)/fuzz/corpus-script/
+	@echo "fuzz: script for $(FUZZ_SECONDS) s"
+	@./$(BUILD)/fuzz/fuzz_script -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=16384 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(BUILD)/fuzz/script- $(BUILD)/fuzz/corpus-script 2>$(BUILD)/fuzz/script.log || \
+	    { tail -n 40 $(BUILD)/fuzz/script.log; echo "fuzz: script FAILED (artifacts in $(BUILD)/fuzz/)"; exit 1; }
+	@grep -E "^Done|stat::number_of_executed_units" $(BUILD)/fuzz/script.log | tail -n 1
+	@echo "fuzz: no crash, leak, timeout or round-trip mismatch"
 
 # The library, the programs and every test with AddressSanitizer and UBSan; any report fails.
 SAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

@@ -46,13 +46,17 @@ long cli_long(const char *flag, const char *arg, long lo, long hi)
 
 uint64_t cli_u64(const char *flag, const char *arg)
 {
-    char *end;
-    unsigned long long v;
-    errno = 0;
-    if (arg[0] == '-') cli_die(EXIT_USAGE, "%s: '%s' must not be negative", flag, arg);
-    v = strtoull(arg, &end, 0);
-    if (end == arg || *end != '\0' || errno == ERANGE) cli_die(EXIT_USAGE, "%s: '%s' is not a whole number", flag, arg);
-    return (uint64_t)v;
+    const char *p;
+    uint64_t v = 0;
+    /* decimal digits only: no sign, no blanks, no 0x or leading-zero octal as strtoull would take */
+    if (!*arg) cli_die(EXIT_USAGE, "%s: needs a whole number", flag);
+    for (p = arg; *p; p++) {
+        unsigned d = (unsigned)(*p - '0');
+        if (*p < '0' || *p > '9') cli_die(EXIT_USAGE, "%s: '%s' is not a decimal whole number", flag, arg);
+        if (v > (UINT64_MAX - d) / 10) cli_die(EXIT_USAGE, "%s: '%s' is too big (at most %llu)", flag, arg, (unsigned long long)UINT64_MAX);
+        v = v * 10 + d;
+    }
+    return v;
 }
 
 void cli_size(const char *flag, const char *arg, int maxw, int maxh, int *w, int *h)

@@ -1,4 +1,5 @@
 /* png_write.c - see png_write.h. */
+#include <errno.h>
 #include <png.h>
 #include <setjmp.h>
 #include <stdio.h>
@@ -6,14 +7,33 @@
 #include "outfile.h"
 #include "png_write.h"
 
+/* libpng's complaints are kept for our one-line message instead of going to stderr. */
+typedef struct png_note { char text[160]; int err; } png_note;
+
+static void on_error(png_structp png, png_const_charp msg)
+{
+    png_note *n = png_get_error_ptr(png);
+    n->err = errno;
+    snprintf(n->text, sizeof n->text, "%s", msg);
+    png_longjmp(png, 1);
+}
+
+static void on_warning(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg;
+}
+
 int png_write_rgba(const char *path, const unsigned char *rgba, int w, int h, int bottom_up, char *err, size_t errlen)
 {
     outfile out;
     png_structp png;
     png_infop info;
     int y;
+    static png_note note;
+    memset(&note, 0, sizeof note);
     if (outfile_open(&out, path, err, errlen) != 0) return -1;
-    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &note, on_error, on_warning);
     info = png ? png_create_info_struct(png) : NULL;
     if (!png || !info) {
         snprintf(err, errlen, "%s: libpng: out of memory", path);
@@ -22,7 +42,8 @@ int png_write_rgba(const char *path, const unsigned char *rgba, int w, int h, in
         return -1;
     }
     if (setjmp(png_jmpbuf(png))) {
-        snprintf(err, errlen, "%s: libpng could not write the image", path);
+        snprintf(err, errlen, "%s: cannot write: libpng: %s%s%s", path, note.text, note.err ? ": " : "",
+                 note.err ? strerror(note.err) : "");
         png_destroy_write_struct(&png, &info);
         outfile_abort(&out);
         return -1;

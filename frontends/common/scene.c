@@ -10,6 +10,8 @@
 #define RAIL_HALF 0.55f
 #define RAIL_SIZE 0.07f
 #define SAMPLE_STEP 0.5f
+#define RAIL_SAMPLES_MAX 20000 /* per rail strip: 160k vertices at most */
+#define TIES_MAX 10000
 #define FOVY 60.0
 #define ZNEAR 0.1
 #define ZFAR 1200.0
@@ -82,9 +84,18 @@ static void box(v3 c, v3 ax, v3 ay, v3 az) /* half-extent axes */
     box_face(add(c, az), ax, ay, unit(az)); box_face(sub(c, az), ay, ax, unit(mul(az, -1)));
 }
 
+/* Samples along the track: one per `step` metres, but never more than `cap`, so any valid
+ * track (up to 1e6 m across) draws in bounded time and memory; a huge track is drawn
+ * coarser, which at its size no screen can tell. */
+static int samples(const coaster_track *tr, float step, int cap)
+{
+    float n = ceilf(tr->length / step);
+    return n < 1.0f ? 1 : n > (float)cap ? cap : (int)n;
+}
+
 static void emit_rails(const coaster_track *tr)
 {
-    int n = (int)ceilf(tr->length / SAMPLE_STEP), i, side, k;
+    int n = samples(tr, SAMPLE_STEP, RAIL_SAMPLES_MAX), i, side, k;
     for (side = -1; side <= 1; side += 2) {
         /* a square tube: four strips, each following the track frame */
         for (k = 0; k < 4; k++) {
@@ -109,7 +120,7 @@ static void emit_rails(const coaster_track *tr)
 
 static void emit_ties_and_posts(const coaster_track *tr)
 {
-    int nties = (int)floorf(tr->length), i;
+    int nties = tr->length > (float)TIES_MAX ? TIES_MAX : (int)floorf(tr->length), i; /* a tie a metre */
     glBegin(GL_QUADS);
     glColor3f(0.45f, 0.32f, 0.22f);
     for (i = 0; i < nties; i++) {
@@ -278,11 +289,14 @@ static void text(float x, float y, float sc, const char *str, float r, float g, 
     glColor3f(r, g, b);
     glEnableClientState(GL_VERTEX_ARRAY);
     while (*str) {
-        size_t n = strcspn(str, "\n");
+        size_t n = strcspn(str, "\n"), i;
         int quads;
         if (n >= sizeof line) n = sizeof line - 1;
         memcpy(line, str, n);
         line[n] = '\0';
+        /* the font has glyphs for 32..126 only: anything else (UTF-8, a tab) shows as '?' */
+        for (i = 0; i < n; i++)
+            if ((unsigned char)line[i] < 32 || (unsigned char)line[i] > 126) line[i] = '?';
         quads = stb_easy_font_print(0, 0, line, NULL, buf, sizeof buf);
         glPushMatrix();
         glTranslatef(x, y + (float)row * 11.0f * sc, 0);

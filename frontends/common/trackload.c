@@ -1,5 +1,6 @@
 /* trackload.c - see trackload.h. */
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,13 +57,16 @@ int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *e
     FILE *f;
     struct stat sb;
     size_t n;
-    f = fopen(path, "rb");
-    if (!f) { snprintf(err, errlen, "%s: %s", path, strerror(errno)); return -1; }
-    if (fstat(fileno(f), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        fclose(f);
-        snprintf(err, errlen, "%s: is a directory", path);
+    /* O_NONBLOCK: a FIFO must not hang the open; only a regular file is a track */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+    if (fd < 0) { snprintf(err, errlen, "%s: %s", path, strerror(errno)); return -1; }
+    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        snprintf(err, errlen, "%s: %s", path, S_ISDIR(sb.st_mode) ? "is a directory" : "not a regular file (a FIFO, device or socket)");
+        close(fd);
         return -1;
     }
+    f = fdopen(fd, "rb");
+    if (!f) { snprintf(err, errlen, "%s: %s", path, strerror(errno)); close(fd); return -1; }
     n = fread(buf, 1, cap - 1, f);
     if (ferror(f)) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno ? errno : EIO));

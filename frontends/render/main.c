@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 #include "camera.h"
 #include "cli.h"
+#include "guard.h"
 #include "png_write.h"
 #include "scene.h"
 #include "trackload.h"
@@ -127,10 +128,50 @@ static coaster_track track;
 static coaster_ride ride;
 static teapot pot;
 
+/* The file name of frame f: --out with its %d field filled, or --out itself. */
+static void frame_name(const config *c, long f, char *name, size_t n)
+{
+    if (c->frames > 1 || count_fields(c->out) == 1) {
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+        snprintf(name, n, c->out, (int)f); /* validated: exactly one %d field */
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+    } else {
+        snprintf(name, n, "%s", c->out);
+    }
+}
+
+/* Before any work: the ride's ticks are bounded, the first and last frames can be written
+ * and are not inputs; temporaries go if a signal ends the run. */
+static void check_or_die(const config *c, double tick_seconds)
+{
+    char name[4096];
+    guard_ticks_or_die("--time", c->time + (double)c->frames / c->fps, tick_seconds);
+    frame_name(c, 0, name, sizeof name);
+    guard_output_or_die("--out", name, &c->track);
+    frame_name(c, c->frames - 1, name, sizeof name);
+    guard_output_or_die("--out", name, &c->track);
+}
+
+/* Write frame f; a failure names the frames already written, so a sequence is never
+ * silently left half old and half new. */
+static void write_frame_or_die(const config *c, long f, const unsigned char *buf)
+{
+    char name[4096], err[4200];
+    frame_name(c, f, name, sizeof name);
+    if (png_write_rgba(name, buf, c->w, c->h, 1, err, sizeof err) == 0) return;
+    if (c->frames > 1 && f > 0) cli_die(EXIT_RUNTIME, "%s (frames 0..%ld were written; the rest are as they were)", err, f - 1);
+    cli_die(EXIT_RUNTIME, "%s", err);
+}
+
 int main(int argc, char **argv)
 {
     config c;
-    char err[512], name[4096];
+    char err[512];
     OSMesaContext ctx;
     unsigned char *buf;
     GLint maxw = 0, maxh = 0;
@@ -142,12 +183,14 @@ int main(int argc, char **argv)
     int rc;
 
     cli_prog = "coaster-render";
+    guard_signals_hold(); /* before OSMesa starts its threads */
     parse_args(&c, argc, argv);
     rc = trackload_load(&track, &c.track, err, sizeof err);
     if (rc) cli_die(rc, "%s", err);
     if (teapot_load(&pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
-    coaster_ride_init(&ride, &track, &c.track.desc);
+    if (coaster_ride_init(&ride, &track, &c.track.desc) != COASTER_OK) cli_die(EXIT_USAGE, "cannot start the ride");
     dt = coaster_ride_tick_seconds(&ride);
+    check_or_die(&c, dt);
 
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx) cli_die(EXIT_RUNTIME, "OSMesa: cannot create a context");
@@ -202,7 +245,11 @@ int main(int argc, char **argv)
          * and the chart shows 12 s), then tick by tick with the camera and the chart */
         if (when - st.time_s > 20.0) {
             uint64_t target = (uint64_t)((when - 15.0) / dt);
-            while (ride.time0 + (double)ride.ticks * dt < (double)target * dt) coaster_ride_tick(&ride, &track);
+            uint64_t n = 0;
+            while (ride.time0 + (double)ride.ticks * dt < (double)target * dt) {
+                coaster_ride_tick(&ride, &track);
+                if ((++n & 0xFFFFF) == 0) guard_signals_poll(); /* a long ride stays stoppable */
+            }
             coaster_ride_query(&ride, &track, 0, &st);
             cam.follow_valid = 0;
             camera_update(&cam, &st, 0);
@@ -221,19 +268,8 @@ int main(int argc, char **argv)
         camera_view(&cam, &st, &v);
         scene_draw(&sc, &track, &st, &v, c.w, c.h, &hud);
         glFinish();
-        if (c.frames > 1 || count_fields(c.out) == 1) {
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wformat-nonliteral"
-#endif
-            snprintf(name, sizeof name, c.out, (int)f); /* validated: exactly one %d field */
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
-        } else {
-            snprintf(name, sizeof name, "%s", c.out);
-        }
-        if (png_write_rgba(name, buf, c.w, c.h, 1, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+        write_frame_or_die(&c, f, buf);
+        guard_signals_poll(); /* between frames: no file half-written */
         if (c.print_car) {
             float x, y;
             /* the teapot's body, above the rail point */

@@ -9,11 +9,15 @@
 #define GPIO_CONSUMER "coaster"
 
 typedef struct gpio_dev gpio_dev;
+/* The one-line message for a chip that would not open (errno as the backend left it). */
+void gpio_open_error(const char *chip, int err_no, char *err, size_t errlen);
+
 typedef struct gpio_ops {
     /* Drive line idx (0..n-1) to the logical value (1 = LED on) at simulated time t. */
     int (*set)(gpio_dev *d, int idx, int value, double t, char *err, size_t errlen);
-    /* Drive every line off and release everything. */
-    void (*close)(gpio_dev *d, double t);
+    /* Drive every line off and release everything; 0, or -1 with a message in err
+     * (the stub could not write its trace). */
+    int (*close)(gpio_dev *d, double t, char *err, size_t errlen);
 } gpio_ops;
 
 struct gpio_dev {

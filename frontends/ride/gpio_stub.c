@@ -39,14 +39,14 @@ static int stub_set(gpio_dev *d, int idx, int value, double t, char *err, size_t
     return 0;
 }
 
-static void stub_close(gpio_dev *d, double t)
+static int stub_close(gpio_dev *d, double t, char *err, size_t errlen)
 {
     stub *s = d->impl;
-    int i;
-    char err[256];
+    int i, bad = 0;
     for (i = 0; i < d->n; i++) record(d, i, 0, t); /* off, even after a failed write */
-    if (s->tracing && outfile_commit(&s->out, err, sizeof err) != 0) fprintf(stderr, "coaster-ride: %s\n", err);
+    if (s->tracing) bad = outfile_commit(&s->out, err, errlen) != 0;
     s->tracing = 0;
+    return bad ? -1 : 0;
 }
 
 static const gpio_ops stub_ops = {stub_set, stub_close};

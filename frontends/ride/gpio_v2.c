@@ -40,10 +40,13 @@ static void release(gpio_dev *d, hw *h, int n)
     h->chip = NULL;
 }
 
-static void hw_close(gpio_dev *d, double t)
+static int hw_close(gpio_dev *d, double t, char *err, size_t errlen)
 {
     (void)t;
+    (void)err;
+    (void)errlen;
     release(d, d->impl, d->n);
+    return 0;
 }
 
 static const gpio_ops hw_ops = {hw_set, hw_close};
@@ -82,7 +85,7 @@ int gpio_open_hw(gpio_dev *d, const char *chip, const unsigned *offsets, int n, 
     snprintf(path, sizeof path, strchr(chip, '/') ? "%s" : "/dev/%s", chip);
     h->chip = gpiod_chip_open(path);
     if (!h->chip) {
-        snprintf(err, errlen, "%s: cannot open GPIO chip: %s", chip, strerror(errno ? errno : ENODEV));
+        gpio_open_error(chip, errno, err, errlen);
         return -1;
     }
     for (i = 0; i < n; i++) {

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "gpio.h"
 #include "led.h"
+#include "guard.h"
 #include "outfile.h"
 #include "trackload.h"
 
@@ -71,7 +72,7 @@ static const char usage_text[] =
     "After the ride a summary and the force report go to stderr: vertical and lateral load, airtime,\n"
     "the largest load step between ticks and the largest kink and curvature jump at a joint.\n"
     "\n"
-    "Exit status: 0 done (also on SIGINT/SIGTERM), 1 runtime failure (GPIO, writing), 2 bad usage or input,\n"
+    "Exit status: 0 done (also on SIGHUP/SIGINT/SIGTERM), 1 runtime failure (GPIO, writing), 2 bad usage or input,\n"
     "3 (--check) the ride left the force envelope.\n";
 
 static void parse_lines(config *c, const char *arg)
@@ -185,8 +186,10 @@ static void log_header(FILE *f)
 
 static void log_row(FILE *f, const coaster_ride_state *s)
 {
+    /* t < 1 in the state; printed with six decimals it must not round up to 1.000000 */
+    double t = s->t > 0.999999f ? 0.999999 : s->t;
     fprintf(f, "%.6f,%llu,%d,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.4f,%.4f,%.2f,%.2f,%d\n", s->time_s,
-            (unsigned long long)s->lap, s->segment, s->t, s->distance, s->pos.x, s->pos.y, s->pos.z, s->speed,
+            (unsigned long long)s->lap, s->segment, t, s->distance, s->pos.x, s->pos.y, s->pos.z, s->speed,
             s->height, s->slope_k, s->pitch, s->g_vert, s->g_lat, s->kinetic, s->potential, s->lift);
 }
 
@@ -239,110 +242,149 @@ static void report_forces(const coaster_envelope *e, const coaster_track *tr)
             l->hold_s, e->held_max);
 }
 
-int main(int argc, char **argv)
-{
+/* One ride: what main sets up, runs and finishes. */
+typedef struct session {
     config c;
-    char err[512];
     outfile log;
     gpio_dev gpio;
     led led;
-    int have_log = 0, have_gpio = 0, rc, failed = 0;
-    uint64_t total, tick = 0;
-    double dt, t_now = 0.0, wall0 = 0.0, top = 0.0;
+    int have_log, have_gpio, failed; /* failed: 1 GPIO, 2 log write */
+    char err[4200];
+    uint64_t total, tick;
+    double dt, t_now, wall0, top;
     coaster_ride_state s;
     coaster_envelope env;
+} session;
+
+static void start_or_die(session *r)
+{
     struct sigaction sa;
-
-    cli_prog = "coaster-ride";
-    parse_args(&c, argc, argv);
-    rc = trackload_load(&track, &c.track, err, sizeof err);
-    if (rc) cli_die(rc, "%s", err);
-    if (coaster_ride_init(&ride, &track, &c.track.desc) != COASTER_OK) cli_die(EXIT_USAGE, "cannot start the ride");
-    dt = coaster_ride_tick_seconds(&ride);
-    total = (uint64_t)floor(c.seconds / dt + 0.5);
-
+    config *c = &r->c;
+    coaster_result res;
+    int rc = trackload_load(&track, &c->track, r->err, sizeof r->err);
+    if (rc) cli_die(rc, "%s", r->err);
+    if ((res = coaster_ride_init(&ride, &track, &c->track.desc)) != COASTER_OK)
+        cli_die(EXIT_USAGE, "cannot start the ride: %s", coaster_result_name(res));
+    r->dt = coaster_ride_tick_seconds(&ride);
+    guard_ticks_or_die("--seconds", c->seconds, r->dt);
+    r->total = (uint64_t)floor(c->seconds / r->dt + 0.5);
+    guard_output_or_die("--log", c->log, &c->track);
+    guard_output_or_die("--gpio-trace", c->trace, &c->track);
+    guard_distinct_or_die("--log", c->log, "--gpio-trace", c->trace);
+    /* SA_RESTART: a write blocked on a slow pipe resumes, so a signal still ends with a whole log */
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
+    sa.sa_flags = SA_RESTART;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
 
-    if (c.log) {
-        if (outfile_open(&log, c.log, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
-        have_log = 1;
-        log_header(log.f);
+static void open_outputs_or_die(session *r)
+{
+    config *c = &r->c;
+    if (c->log) {
+        if (outfile_open(&r->log, c->log, r->err, sizeof r->err) != 0) cli_die(EXIT_RUNTIME, "%s", r->err);
+        r->have_log = 1;
+        log_header(r->log.f);
     }
-    if (c.chip) {
-        int r = strcmp(c.chip, "stub") == 0
-                    ? gpio_open_stub(&gpio, c.trace, c.lines, c.nlines, c.active_low, &c.faults, err, sizeof err)
-                    : gpio_open_hw(&gpio, c.chip, c.lines, c.nlines, c.active_low, err, sizeof err);
-        if (r != 0) {
-            if (have_log) outfile_abort(&log);
-            cli_die(EXIT_RUNTIME, "%s", err);
+    if (c->chip) {
+        int rc = strcmp(c->chip, "stub") == 0
+                     ? gpio_open_stub(&r->gpio, c->trace, c->lines, c->nlines, c->active_low, &c->faults, r->err, sizeof r->err)
+                     : gpio_open_hw(&r->gpio, c->chip, c->lines, c->nlines, c->active_low, r->err, sizeof r->err);
+        if (rc != 0) {
+            if (r->have_log) outfile_abort(&r->log);
+            cli_die(EXIT_RUNTIME, "%s", r->err);
         }
-        have_gpio = 1;
-        led_init(&led, c.led, c.nlines, c.max_speed, c.pwm_hz, c.blink_hz);
+        r->have_gpio = 1;
+        led_init(&r->led, c->led, c->nlines, c->max_speed, c->pwm_hz, c->blink_hz);
     }
+}
 
-    coaster_envelope_init(&env, NULL);
-    coaster_ride_query(&ride, &track, 0.0f, &s);
-    if (have_log) log_row(log.f, &s);
-    if (have_gpio) led_set_speed(&led, s.speed, 0.0);
-    if (c.realtime) wall0 = now_mono();
+static void do_tick(session *r)
+{
+    coaster_ride_tick(&ride, &track);
+    r->tick++;
+    coaster_ride_query(&ride, &track, 0.0f, &r->s);
+    coaster_envelope_add(&r->env, &r->s, r->dt);
+    if (r->have_log && r->tick % (uint64_t)r->c.log_every == 0) {
+        log_row(r->log.f, &r->s);
+        if (r->log.is_stdout && r->c.realtime) fflush(stdout);
+    }
+    if (ride.speed > r->top) r->top = ride.speed;
+    if (r->have_gpio) led_set_speed(&r->led, ride.speed, r->t_now);
+}
 
-    /* Events in time order: simulation ticks and LED edges between them. */
-    while (!stop_signal && !failed) {
-        double t_tick = (double)(tick + 1) * dt, t_next = t_tick;
-        int is_tick;
-        if (tick >= total) break;
-        if (have_gpio) {
-            double e = led_next_change(&led, t_now);
-            if (e < t_next) t_next = e;
-        }
-        is_tick = t_next >= t_tick;
-        if (is_tick) t_next = t_tick;
-        if (c.realtime) sleep_until(wall0 + t_next);
-        if (stop_signal) break;
-        t_now = t_next;
-        if (is_tick) {
-            coaster_ride_tick(&ride, &track);
-            tick++;
-            coaster_ride_query(&ride, &track, 0.0f, &s);
-            coaster_envelope_add(&env, &s, dt);
-            if (have_log && tick % (uint64_t)c.log_every == 0) {
-                log_row(log.f, &s);
-                if (log.is_stdout && c.realtime) fflush(stdout);
-            }
-            if (ride.speed > top) top = ride.speed;
-            if (have_gpio) led_set_speed(&led, ride.speed, t_now);
-        }
-        if (have_gpio) {
-            int v[GPIO_MAX_LINES], i;
-            led_values(&led, t_now, v);
-            for (i = 0; i < c.nlines && !failed; i++)
-                if (v[i] != gpio.value[i] && gpio.ops->set(&gpio, i, v[i], t_now, err, sizeof err) != 0) failed = 1;
-        }
-        if (have_log && ferror(log.f)) {
-            snprintf(err, sizeof err, "%s: write error", c.log);
-            failed = 2;
-        }
+/* Events in time order: simulation ticks and LED edges between them. 0 when done. */
+static int step(session *r)
+{
+    double t_tick = (double)(r->tick + 1) * r->dt, t_next = t_tick;
+    int is_tick, i, v[GPIO_MAX_LINES];
+    if (stop_signal || r->failed || r->tick >= r->total) return 0;
+    if (r->have_gpio) {
+        double e = led_next_change(&r->led, r->t_now);
+        if (e < t_next) t_next = e;
     }
-    if (have_gpio) gpio.ops->close(&gpio, t_now); /* every line off, released */
-    if (have_log) {
-        char e2[512];
-        if (failed == 2) outfile_abort(&log);
-        else if (outfile_commit(&log, e2, sizeof e2) != 0) cli_die(EXIT_RUNTIME, "%s", e2);
+    is_tick = t_next >= t_tick;
+    if (is_tick) t_next = t_tick;
+    if (r->c.realtime) sleep_until(r->wall0 + t_next);
+    if (stop_signal) return 0;
+    r->t_now = t_next;
+    if (is_tick) do_tick(r);
+    if (r->have_gpio) {
+        led_values(&r->led, r->t_now, v);
+        for (i = 0; i < r->c.nlines && !r->failed; i++)
+            if (v[i] != r->gpio.value[i] && r->gpio.ops->set(&r->gpio, i, v[i], r->t_now, r->err, sizeof r->err) != 0)
+                r->failed = 1;
     }
-    if (failed) cli_die(EXIT_RUNTIME, "%s", err);
-    if (!c.quiet) {
+    if (r->have_log && ferror(r->log.f)) {
+        snprintf(r->err, sizeof r->err, "%s: cannot write: %s", r->c.log, strerror(errno ? errno : EIO));
+        r->failed = 2;
+    }
+    return 1;
+}
+
+/* Lines off and released, outputs into place; exit 1 if any of it failed. */
+static void finish_or_die(session *r)
+{
+    char e2[4200];
+    int bad_trace = r->have_gpio && r->gpio.ops->close(&r->gpio, r->t_now, e2, sizeof e2) != 0;
+    if (bad_trace) {
+        if (r->have_log) outfile_abort(&r->log);
+        cli_die(EXIT_RUNTIME, "%s", e2);
+    }
+    if (r->have_log) {
+        if (r->failed == 2) outfile_abort(&r->log);
+        else if (outfile_commit(&r->log, e2, sizeof e2) != 0) cli_die(EXIT_RUNTIME, "%s", e2);
+    }
+    if (r->failed) cli_die(EXIT_RUNTIME, "%s", r->err);
+}
+
+int main(int argc, char **argv)
+{
+    static session r;
+    cli_prog = "coaster-ride";
+    parse_args(&r.c, argc, argv);
+    start_or_die(&r);
+    open_outputs_or_die(&r);
+    coaster_envelope_init(&r.env, NULL);
+    coaster_ride_query(&ride, &track, 0.0f, &r.s);
+    if (r.have_log) log_row(r.log.f, &r.s);
+    if (r.have_gpio) led_set_speed(&r.led, r.s.speed, 0.0);
+    if (r.c.realtime) r.wall0 = now_mono();
+    while (step(&r)) {
+    }
+    finish_or_die(&r);
+    if (!r.c.quiet) {
         fprintf(stderr, "coaster-ride: %.1f s simulated (%s, bank %s), %llu laps, top speed %.1f m/s%s%s%s\n",
-                (double)tick * dt, coaster_mode_name(ride.desc.mode), coaster_bank_name(track.bank_mode),
-                (unsigned long long)ride.laps, top, have_log ? ", log " : "", have_log ? c.log : "",
+                (double)r.tick * r.dt, coaster_mode_name(ride.desc.mode), coaster_bank_name(track.bank_mode),
+                (unsigned long long)ride.laps, r.top, r.have_log ? ", log " : "", r.have_log ? r.c.log : "",
                 stop_signal ? " (stopped by signal)" : "");
-        report_forces(&env, &track);
+        report_forces(&r.env, &track);
     }
-    if (c.check && env.outside) {
-        if (c.quiet) fprintf(stderr, "coaster-ride: the ride left the force envelope (held %.2f s)\n", env.held_max);
+    if (r.c.check && r.env.outside) {
+        if (r.c.quiet) fprintf(stderr, "coaster-ride: the ride left the force envelope (held %.2f s)\n", r.env.held_max);
         return EXIT_ENVELOPE;
     }
     return 0;

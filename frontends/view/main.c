@@ -13,6 +13,7 @@
 #include "png_write.h"
 #include "scene.h"
 #include "script.h"
+#include "guard.h"
 #include "trackload.h"
 
 #define MORPH_SECONDS 2.0f
@@ -80,12 +81,21 @@ static struct app {
     float drag_x, drag_y;
     char shot[4096];
     coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
+    int failed;                 /* a save or screenshot failed: the window still runs, the exit is 1 */
 } app;
 
 static void say(const char *fmt, const char *arg)
 {
     snprintf(app.message, sizeof app.message, fmt, arg);
     app.message_until = glut_time() + 4.0;
+}
+
+/* An output could not be written: said on stderr and the HUD, and the exit status is 1. */
+static void output_failed(const char *err)
+{
+    fprintf(stderr, "coaster-view: %s\n", err);
+    say("%s", err);
+    app.failed = 1;
 }
 
 /* The track changed: redraw it, and start the force envelope afresh. */
@@ -110,10 +120,10 @@ static void save_track(void)
     char err[512];
     size_t n;
     outfile o;
-    if (coaster_track_format(&app.track, buf, sizeof buf, &n) != COASTER_OK) { say("cannot format the track%s", ""); return; }
-    if (outfile_open(&o, app.c.save, err, sizeof err) != 0) { say("%s", err); return; }
+    if (coaster_track_format(&app.track, buf, sizeof buf, &n) != COASTER_OK) { output_failed("cannot format the track"); return; }
+    if (outfile_open(&o, app.c.save, err, sizeof err) != 0) { output_failed(err); return; }
     fwrite(buf, 1, n, o.f);
-    if (outfile_commit(&o, err, sizeof err) != 0) { say("%s", err); return; }
+    if (outfile_commit(&o, err, sizeof err) != 0) { output_failed(err); return; }
     say("saved %s", app.c.save);
 }
 
@@ -158,14 +168,13 @@ static void screenshot(const char *path)
         free(px);
         px = malloc(need);
         cap = px ? need : 0;
-        if (!px) { say("screenshot: out of memory%s", ""); return; }
+        if (!px) { output_failed("screenshot: out of memory"); return; }
     }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_BACK);
     glReadPixels(0, 0, app.fb_w, app.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, px);
     if (png_write_rgba(path, px, app.fb_w, app.fb_h, 1, err, sizeof err) != 0) {
-        fprintf(stderr, "coaster-view: %s\n", err);
-        say("%s", err);
+        output_failed(err);
         return;
     }
     say("screenshot %s", path);
@@ -348,6 +357,7 @@ static void idle(void)
     if (dt > 0.25) dt = 0.25; /* after a stall, do not jump */
     if (dt < 0) dt = 0;
     app.frame++;
+    guard_signals_poll(); /* once a frame: a signal ends the viewer between outputs */
     script_run(&app.scr, app.frame);
     fly((float)dt);
     sim = app.paused ? 0.0f : (float)dt * app.time_scale;
@@ -457,9 +467,11 @@ int main(int argc, char **argv)
     glut_callbacks cb;
     script_hooks hooks;
     cli_prog = "coaster-view";
+    guard_signals_hold(); /* before GLFW and Mesa start threads */
     parse_args(&app.c, argc, argv);
     rc = trackload_load(&app.base, &app.c.track, err, sizeof err);
     if (rc) cli_die(rc, "%s", err);
+    guard_output_or_die("--screenshot", app.c.screenshot, &app.c.track);
     app.track = app.base;
     if (teapot_load(&app.pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     hooks.key = keyboard;
@@ -488,5 +500,5 @@ int main(int argc, char **argv)
     glut_main_loop();
     scene_free(&app.sc);
     glut_shutdown();
-    return 0;
+    return app.failed ? EXIT_RUNTIME : 0;
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "glut.h"
 #include "script.h"
+#include "trackload.h"
 
 enum { V_KEY, V_KEYDOWN, V_KEYUP, V_PRESS, V_RELEASE, V_MOVE, V_SHOT, V_QUIT };
 
@@ -32,66 +33,133 @@ static int parse_key(const char *name, int *key, int *mods)
     return -1;
 }
 
-int script_load(script *s, const char *path, const script_hooks *hooks, char *err, size_t errlen)
+static int blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+static char *skip(char *p) { while (blank(*p)) p++; return p; }
+
+/* Split s into words in place; returns how many there are (w holds at most max). */
+static int split(char *s, char **w, int max)
 {
-    FILE *f = fopen(path, "r");
-    char line[512];
+    int n = 0;
+    s = skip(s);
+    while (*s) {
+        if (n < max) w[n] = s;
+        n++;
+        while (*s && !blank(*s)) s++;
+        if (*s) *s++ = '\0';
+        s = skip(s);
+    }
+    return n;
+}
+
+static int bad(char *err, size_t errlen, const char *name, int line, const char *what, const char *arg)
+{
+    snprintf(err, errlen, "%s:%d: %s%s%s%s", name, line, what, arg ? " '" : "", arg ? arg : "", arg ? "'" : "");
+    return -1;
+}
+
+static int pointer(script_event *e, const char *verb, char *rest, const char *name, int line, char *err, size_t errlen)
+{
+    char *w[3], *end;
+    int n = split(rest, w, 3);
+    e->verb = verb[0] == 'p' ? V_PRESS : verb[0] == 'r' ? V_RELEASE : V_MOVE;
+    if (n < 2 || n > (e->verb == V_MOVE ? 2 : 3)) return bad(err, errlen, name, line, "expected X Y (and left or right) after", verb);
+    e->x = (int)strtol(w[0], &end, 10);
+    if (*end) return bad(err, errlen, name, line, "not a pixel x:", w[0]);
+    e->y = (int)strtol(w[1], &end, 10);
+    if (*end) return bad(err, errlen, name, line, "not a pixel y:", w[1]);
+    e->button = GLUT_LEFT_BUTTON;
+    if (n == 3 && strcmp(w[2], "right") == 0) e->button = GLUT_RIGHT_BUTTON;
+    else if (n == 3 && strcmp(w[2], "left") != 0) return bad(err, errlen, name, line, "button is not left or right:", w[2]);
+    return 0;
+}
+
+/* The event after the frame number: VERB and what follows it. */
+static int event(script_event *e, char *verb, char *rest, const char *name, int line, char *err, size_t errlen)
+{
+    char *w[2];
+    if (!strcmp(verb, "key") || !strcmp(verb, "keydown") || !strcmp(verb, "keyup")) {
+        e->verb = verb[3] == '\0' ? V_KEY : verb[3] == 'd' ? V_KEYDOWN : V_KEYUP;
+        if (split(rest, w, 2) != 1) return bad(err, errlen, name, line, "expected one key name after", verb);
+        if (parse_key(w[0], &e->key, &e->mods) != 0) return bad(err, errlen, name, line, "unknown key", w[0]);
+        return 0;
+    }
+    if (!strcmp(verb, "press") || !strcmp(verb, "release") || !strcmp(verb, "move"))
+        return pointer(e, verb, rest, name, line, err, errlen);
+    if (!strcmp(verb, "screenshot")) {
+        e->verb = V_SHOT;
+        if (!*rest) return bad(err, errlen, name, line, "screenshot needs a file", NULL);
+        if (strlen(rest) >= sizeof e->path) return bad(err, errlen, name, line, "file name too long", NULL);
+        snprintf(e->path, sizeof e->path, "%s", rest); /* the rest of the line: it may hold spaces */
+        return 0;
+    }
+    if (!strcmp(verb, "quit")) {
+        e->verb = V_QUIT;
+        return *rest ? bad(err, errlen, name, line, "unexpected", rest) : 0;
+    }
+    return bad(err, errlen, name, line, "unknown event", verb);
+}
+
+/* One line: FRAME VERB ARGS, or blank, or a comment. */
+static int one_line(script *s, char *text, long *last, const char *name, int line, char *err, size_t errlen)
+{
+    char *p, *hash = strchr(text, '#'), *end, *verb;
+    long frame;
+    script_event *e;
+    size_t n;
+    if (hash) *hash = '\0';
+    for (n = strlen(text); n > 0 && blank(text[n - 1]); n--) text[n - 1] = '\0';
+    p = skip(text);
+    if (!*p) return 0;
+    if (*p < '0' || *p > '9') return bad(err, errlen, name, line, "expected a frame number, found", p);
+    frame = strtol(p, &end, 10);
+    if (frame < 1 || frame > 1000000000L || (*end && !blank(*end))) return bad(err, errlen, name, line, "frame must be a number from 1", NULL);
+    if (frame < *last) return bad(err, errlen, name, line, "frames must not go backwards", NULL);
+    if (s->count >= SCRIPT_MAX_EVENTS) return bad(err, errlen, name, line, "too many events (SCRIPT_MAX_EVENTS)", NULL);
+    verb = skip(end);
+    if (!*verb) return bad(err, errlen, name, line, "expected an event after the frame number", NULL);
+    for (p = verb; *p && !blank(*p); p++) {
+    }
+    if (*p) *p++ = '\0';
+    e = &s->ev[s->count];
+    memset(e, 0, sizeof *e);
+    e->frame = frame;
+    if (event(e, verb, skip(p), name, line, err, errlen) != 0) return -1;
+    *last = frame;
+    s->count++;
+    return 0;
+}
+
+int script_parse(script *s, const char *name, const char *text, size_t len, const script_hooks *hooks, char *err,
+                 size_t errlen)
+{
+    static char line[SCRIPT_MAX_LINE + 1];
+    size_t at = 0;
     int n = 0;
     long last = 0;
-    memset(s, 0, sizeof *s);
-    s->hooks = *hooks;
-    if (!f) { snprintf(err, errlen, "%s: %s", path, strerror(errno)); return -1; }
-    while (fgets(line, sizeof line, f)) {
-        char verb[32], a1[300], a2[32], a3[32];
-        long frame;
-        int got;
-        script_event *e;
-        char *hash = strchr(line, '#');
-        n++;
-        if (hash) *hash = '\0';
-        a1[0] = a2[0] = a3[0] = '\0';
-        got = sscanf(line, "%ld %31s %299s %31s %31s", &frame, verb, a1, a2, a3);
-        if (got <= 0) continue;
-        if (got < 2 || frame < 1) { snprintf(err, errlen, "%s:%d: expected 'FRAME VERB ...' with FRAME >= 1", path, n); fclose(f); return -1; }
-        if (frame < last) { snprintf(err, errlen, "%s:%d: frames must not go backwards", path, n); fclose(f); return -1; }
-        if (s->count >= SCRIPT_MAX_EVENTS) { snprintf(err, errlen, "%s:%d: more than %d events", path, n, SCRIPT_MAX_EVENTS); fclose(f); return -1; }
-        last = frame;
-        e = &s->ev[s->count];
-        memset(e, 0, sizeof *e);
-        e->frame = frame;
-        if (strcmp(verb, "key") == 0 || strcmp(verb, "keydown") == 0 || strcmp(verb, "keyup") == 0) {
-            e->verb = verb[3] == '\0' ? V_KEY : verb[3] == 'd' ? V_KEYDOWN : V_KEYUP;
-            if (got < 3 || parse_key(a1, &e->key, &e->mods) != 0) {
-                snprintf(err, errlen, "%s:%d: unknown key '%s'", path, n, a1);
-                fclose(f);
-                return -1;
-            }
-        } else if (strcmp(verb, "press") == 0 || strcmp(verb, "release") == 0 || strcmp(verb, "move") == 0) {
-            char *end1, *end2;
-            e->verb = verb[0] == 'p' ? V_PRESS : verb[0] == 'r' ? V_RELEASE : V_MOVE;
-            e->x = (int)strtol(a1, &end1, 10);
-            e->y = (int)strtol(a2, &end2, 10);
-            if (got < 4 || *end1 || *end2) { snprintf(err, errlen, "%s:%d: expected '%s X Y'", path, n, verb); fclose(f); return -1; }
-            e->button = GLUT_LEFT_BUTTON;
-            if (got == 5) {
-                if (strcmp(a3, "right") == 0) e->button = GLUT_RIGHT_BUTTON;
-                else if (strcmp(a3, "left") != 0) { snprintf(err, errlen, "%s:%d: button '%s' is not left or right", path, n, a3); fclose(f); return -1; }
-            }
-        } else if (strcmp(verb, "screenshot") == 0) {
-            e->verb = V_SHOT;
-            if (got < 3) { snprintf(err, errlen, "%s:%d: screenshot needs a file", path, n); fclose(f); return -1; }
-            snprintf(e->path, sizeof e->path, "%s", a1);
-        } else if (strcmp(verb, "quit") == 0) {
-            e->verb = V_QUIT;
-        } else {
-            snprintf(err, errlen, "%s:%d: unknown event '%s'", path, n, verb);
-            fclose(f);
-            return -1;
+    s->count = s->next = 0; /* not the whole struct: the events are written as they are parsed */
+    if (hooks) s->hooks = *hooks;
+    while (at < len) {
+        size_t start = at;
+        while (at < len && text[at] != '\n') {
+            if (text[at] == '\0') return bad(err, errlen, name, n + 1, "NUL byte in the script", NULL);
+            at++;
         }
-        s->count++;
+        n++;
+        if (at - start > SCRIPT_MAX_LINE) return bad(err, errlen, name, n, "line longer than 4096 bytes", NULL);
+        memcpy(line, text + start, at - start);
+        line[at - start] = '\0';
+        if (at < len) at++;
+        if (one_line(s, line, &last, name, n, err, errlen) != 0) return -1;
     }
-    fclose(f);
     return 0;
+}
+
+int script_load(script *s, const char *path, const script_hooks *hooks, char *err, size_t errlen)
+{
+    static char buf[SCRIPT_MAX_BYTES + 1];
+    size_t len;
+    if (trackload_read(path, buf, sizeof buf, &len, err, errlen) != 0) return -1; /* regular files only */
+    return script_parse(s, path, buf, len, hooks, err, errlen);
 }
 
 void script_run(script *s, long frame)

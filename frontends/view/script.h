@@ -4,12 +4,17 @@
  *        esc tab left right up down pageup pagedown f1, with ctrl+ / shift+ prefixes
  *   press X Y [left|right] | release X Y [left|right] | move X Y   (window pixels)
  *   screenshot FILE | quit
- * '#' starts a comment. Frames count from 1; events run before their frame is drawn. */
+ * '#' starts a comment. Frames count from 1; events run before their frame is drawn.
+ * A screenshot's FILE is the rest of the line (it may hold spaces). Anything else on a
+ * line -- no frame number, an extra word, a line over SCRIPT_MAX_LINE bytes -- is an
+ * error naming the file and line. */
 #ifndef COASTER_SCRIPT_H
 #define COASTER_SCRIPT_H
 #include <stddef.h>
 
 #define SCRIPT_MAX_EVENTS 4096
+#define SCRIPT_MAX_LINE 4096
+#define SCRIPT_MAX_BYTES (1 << 20)
 
 typedef struct script_hooks {
     void (*key)(int key, int mods, int down);
@@ -22,7 +27,7 @@ typedef struct script_hooks {
 typedef struct script_event {
     long frame;
     int verb, key, mods, x, y, button;
-    char path[300];
+    char path[1024];            /* longer file names are refused, not cut */
 } script_event;
 
 typedef struct script {
@@ -31,7 +36,10 @@ typedef struct script {
     script_event ev[SCRIPT_MAX_EVENTS];
 } script;
 
-/* Returns 0, or -1 with "file:line: what" in err. */
+/* Parse a script from memory (`name` for messages). Returns 0, or -1 with "name:line: what" in err. */
+int script_parse(script *s, const char *name, const char *text, size_t len, const script_hooks *hooks, char *err,
+                 size_t errlen);
+/* Read a script file (a regular file of at most SCRIPT_MAX_BYTES) and parse it. */
 int script_load(script *s, const char *path, const script_hooks *hooks, char *err, size_t errlen);
 /* Run the events due at this frame. */
 void script_run(script *s, long frame);
