@@ -98,7 +98,7 @@ static int open_in_place(outfile *o, const char *shown, char *err, size_t errlen
 /* Create the temporary beside the file, with the mode the result should have. */
 static int open_beside(outfile *o, const char *shown, char *err, size_t errlen)
 {
-    char dir[4096];
+    char dir[sizeof o->tmp - 32]; /* room for the temporary's name after it */
     int fd;
     dir_of(o->path, dir, sizeof dir);
     if (strlen(dir) + 20 > sizeof o->tmp) { snprintf(err, errlen, "%s: path too long", shown); return -1; }

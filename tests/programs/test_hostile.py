@@ -138,6 +138,10 @@ def test_signals_finish_the_log_and_leave_no_temporaries():
         assert p.wait(timeout=10) == 0
         head, rows = read_csv(log)
         assert head[0] == "time_s" and len(rows) > 20 and all(len(x) == 17 for x in rows)
+    # a failed run (the stub's third write fails) leaves no temporary behind either
+    r = run([RIDE, "--seconds", "5", "--gpio-chip", "stub", "--stub-fail-write", "3", "--log", os.path.join(d, "f.csv"),
+             "--gpio-trace", os.path.join(d, "t.csv")])
+    assert r.returncode == 1 and not leftovers(d), (r.stderr, leftovers(d))
     # the renderer killed while it writes a sequence leaves no temporary behind
     p = subprocess.Popen([RENDER, "--size", "320x180", "--frames", "400", "--fps", "30", "--out",
                           os.path.join(d, "f%04d.png")], cwd=ROOT)
