@@ -16,7 +16,11 @@ BINDIR  ?= $(PREFIX)/bin
 VERSION := $(shell sed -n 's/^\#define COASTER_VERSION "\(.*\)"/\1/p' lib/coaster.h)
 WARN    := -std=c99 -pedantic -Wall -Wextra -Werror
 # sqrtf without errno lets it compile to one instruction (and vectorise).
-LIBFLAGS := $(WARN) -fno-math-errno -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib
+# Capacities (e.g. CAPS="-DCOASTER_MAX_SEGMENTS=8 -DCOASTER_STEPS=200"): the library, the
+# programs and the tests are built with them, and coaster.pc hands them to every user.
+CAPS ?=
+PC_CAPS := $(if $(strip $(CAPS)),$(CAPS),$(shell sed -n 's/^\#define \(COASTER_MAX_SEGMENTS\|COASTER_STEPS\|COASTER_FRAME_KEYS\) \([0-9]*\).*/-D\1=\2/p' lib/coaster.h | tr '\n' ' '))
+LIBFLAGS := $(WARN) -fno-math-errno -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib $(CAPS)
 
 LIB_SRC := $(wildcard lib/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
@@ -50,7 +54,7 @@ deps:
 	$(DEPS_STEP)
 
 # ---- programs -------------------------------------------------------------------
-FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common
+FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common $(CAPS)
 COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c
 COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
 
@@ -114,7 +118,7 @@ CMOCKA_CFLAGS := $(shell $(PKG_CONFIG) --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
-TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS)
+TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS) $(CAPS)
 
 $(BUILD)/tests/%: tests/%.c tests/helpers.h tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
@@ -212,8 +216,8 @@ check: deps
 
 # ---- install ------------------------------------------------------------------
 coaster.pc.in: ;
-$(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|' $< > $@
+$(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h FORCE
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|; s|@DATADIR@|$(DATADIR)|; s|@CAPS@|$(strip $(PC_CAPS))|' $< > $@
 
 install: all $(BUILD)/coaster.pc
 	$(MAKE) --no-print-directory NO_DEPS=1 programs
@@ -246,9 +250,14 @@ check-install:
 	$(CC) $(WARN) tests/install/use.c -o $(BUILD)/stage/use_c $$flags; \
 	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -x c++ tests/install/use.c -o $(BUILD)/stage/use_cxx $$flags; \
 	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_c && LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_cxx; \
+	$(CC) $(WARN) -DCOASTER_STEPS=100 -I$$st/usr/include tests/install/mismatch.c -o $(BUILD)/stage/mismatch \
+	    $$($(PKG_CONFIG) --libs coaster); \
+	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/mismatch > $(BUILD)/stage/mismatch.out || \
+	    { echo "check-install: a program built with COASTER_STEPS=100 was not refused clearly (exit $$?)"; exit 1; }; \
+	grep -q "other capacities" $(BUILD)/stage/mismatch.out; \
 	test -f $$st/usr/share/coaster/track-1.txt; \
 	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
-	echo "check-install: C and C++ programs built and ran against the installed tree"
+	echo "check-install: C and C++ programs built and ran against the installed tree; one built with COASTER_STEPS=100 was refused with COASTER_EMISMATCH"
 
 # ---- embedded and benchmarks ----------------------------------------------------------
 cross:

@@ -15,6 +15,7 @@ const char *coaster_bank_name(coaster_bank mode)
 
 coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, const coaster_ride_desc *ride)
 {
+    if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
     if (!track || (mode != COASTER_BANK_AUTO && mode != COASTER_BANK_NONE)) return COASTER_EINVAL;
     track->bank_mode = mode;
     if (ride) track->bank_ride = *ride; else memset(&track->bank_ride, 0, sizeof track->bank_ride);
@@ -27,6 +28,7 @@ coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, c
 
 coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment, int fixed, float degrees)
 {
+    if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
     if (!track || segment < 0 || segment >= track->count) return COASTER_EINVAL;
     if (fixed && !(degrees >= -3600.0f && degrees <= 3600.0f)) return COASTER_ERANGE;
     track->bank_fixed[segment] = (unsigned char)(fixed != 0);

@@ -42,6 +42,13 @@ extern "C" {
 #endif
 #define COASTER_MAX_COORD 1e6f    /* largest accepted |coordinate| */
 
+/* The capacities as one number. A program and the library built with different values
+ * disagree on every struct's layout; the calls that set a struct up (coaster_track_init,
+ * coaster_track_random, coaster_morph_start) pass this and sizeof, and refuse with
+ * COASTER_EMISMATCH instead of writing past the caller's struct. Build with the flags
+ * `pkg-config --cflags coaster` gives. */
+#define COASTER_CAPS (((uint32_t)COASTER_MAX_SEGMENTS << 22) ^ ((uint32_t)COASTER_STEPS << 8) ^ (uint32_t)COASTER_FRAME_KEYS)
+
 #if COASTER_STEPS < 2 || COASTER_FRAME_KEYS < 2 || COASTER_MAX_SEGMENTS < 1
 #error "coaster: COASTER_STEPS and COASTER_FRAME_KEYS must be >= 2, COASTER_MAX_SEGMENTS >= 1"
 #endif
@@ -55,7 +62,9 @@ typedef enum coaster_result {
     COASTER_ECAPACITY,  /* more than the compile-time capacity */
     COASTER_EEMPTY,     /* no segments */
     COASTER_EZEROLEN,   /* the track has zero length */
-    COASTER_ESPACE      /* output buffer too small (output truncated, terminated) */
+    COASTER_ESPACE,     /* output buffer too small (output truncated, terminated) */
+    COASTER_EMISMATCH,  /* the struct was compiled with other capacities than the library */
+    COASTER_EOPEN       /* the track's segments do not join: close it first */
 } coaster_result;
 
 typedef struct coaster_status {
@@ -130,6 +139,7 @@ typedef struct coaster_ride_desc {
  * per segment. With the defaults a whole track is ~156 KiB.
  */
 typedef struct coaster_track {
+    uint32_t caps_;                              /* private: COASTER_CAPS it was set up with */
     int count;                                   /* segments */
     coaster_vec3 cp[COASTER_MAX_SEGMENTS][4];    /* control points */
     unsigned char lift[COASTER_MAX_SEGMENTS];    /* 1: chain lift segment */
@@ -150,8 +160,14 @@ typedef struct coaster_track {
     coaster_vec3 bbox_min, bbox_max;
 } coaster_track;
 
-/* Zero the track (no segments). */
-COASTER_API void coaster_track_init(coaster_track *track);
+/* Zero the track (no segments). COASTER_EMISMATCH (and the track untouched) if this program
+ * was compiled with other capacities than the library. Every other call on a track that was
+ * not set up this way (or by coaster_track_random) fails with COASTER_EMISMATCH. */
+COASTER_API coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_t caps);
+static inline coaster_result coaster_track_init(coaster_track *track)
+{
+    return coaster_track_init_for(track, sizeof *track, COASTER_CAPS);
+}
 /* Append one segment (control points as given; not closed, not built). */
 COASTER_API coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec3 cp[4],
                                                      int lift, float lift_speed, coaster_status *st);
@@ -248,8 +264,12 @@ COASTER_API float coaster_rng_float(coaster_rng *rng); /* [0,1), 24 bits */
  * 0 is a chain lift to the highest point, later hills stay lower so the car
  * gets round. Only + - * / sqrt are used, so a seed gives the same track on
  * every IEEE-754 platform. The result is closed and built. */
-COASTER_API coaster_result coaster_track_random(coaster_track *track, uint64_t seed,
-                                                coaster_status *st);
+COASTER_API coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint32_t caps,
+                                                    uint64_t seed, coaster_status *st);
+static inline coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st)
+{
+    return coaster_track_random_for(track, sizeof *track, COASTER_CAPS, seed, st);
+}
 
 /* ---- the ride ------------------------------------------------------------------ */
 /*
@@ -380,6 +400,7 @@ COASTER_API void coaster_envelope_add(coaster_envelope *env, const coaster_ride_
  * as the report did. Tracks with different segment counts are matched by
  * splitting the longest segments of the shorter one (which keeps its shape). */
 typedef struct coaster_morph {
+    uint32_t caps_;               /* private: COASTER_CAPS it was set up with */
     int count;
     coaster_vec3 from[COASTER_MAX_SEGMENTS][4], to[COASTER_MAX_SEGMENTS][4];
     unsigned char lift_from[COASTER_MAX_SEGMENTS], lift_to[COASTER_MAX_SEGMENTS];
@@ -390,9 +411,14 @@ typedef struct coaster_morph {
     int active;
 } coaster_morph;
 
-COASTER_API coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from,
+COASTER_API coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,
                                                const coaster_track *to, float seconds,
                                                coaster_status *st);
+static inline coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from,
+                                                 const coaster_track *to, float seconds, coaster_status *st)
+{
+    return coaster_morph_start_for(morph, sizeof *morph, COASTER_CAPS, from, to, seconds, st);
+}
 /* Advance the morph by dt seconds and rebuild `track` (which should be the
  * track being ridden) to the in-between shape. The ride keeps its fraction
  * of the loop (see coaster_ride). Returns COASTER_OK; *done (optional) is 1

@@ -16,6 +16,7 @@ coaster_result coaster_track_format(const coaster_track *track, char *buf, size_
 {
     out o;
     int s, i;
+    if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
     if (!track || (!buf && size) || track->count < 0 || track->count > COASTER_MAX_SEGMENTS) return COASTER_EINVAL;
     o.buf = buf; o.size = size; o.n = 0;
     puts_(&o, "# coaster track: one control point per line (x y z), 4 per cubic segment\n");

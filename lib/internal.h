@@ -33,6 +33,11 @@ static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
     return v_scale(a, 1.0f / sqrtf(l2));
 }
 
+/* A track (or morph) set up by this library's capacities: the first field, so reading it
+ * is in bounds whatever the caller's struct layout. */
+static inline int coaster_priv_caps_ok(const coaster_track *t) { return t && t->caps_ == COASTER_CAPS; }
+#define COASTER_MISMATCH_TEXT "track set up with other capacities than the library (COASTER_MAX_SEGMENTS, COASTER_STEPS, COASTER_FRAME_KEYS)"
+
 /* Status helpers: set code and compose a one-line message without stdio. */
 coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
                                  const char *a, const char *b, long n, const char *c);

@@ -39,14 +39,18 @@ static void split_longest(side m, int *count)
     (*count)++;
 }
 
-coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from, const coaster_track *to,
-                                   float seconds, coaster_status *st)
+coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,
+                                       const coaster_track *to, float seconds, coaster_status *st)
 {
     int nf, nt;
+    if (!morph || size != sizeof *morph || caps != COASTER_CAPS || (from && !coaster_priv_caps_ok(from)) ||
+        (to && !coaster_priv_caps_ok(to)))
+        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
     if (!morph || !from || !to || from->count < 1 || to->count < 1 || from->count > COASTER_MAX_SEGMENTS ||
         to->count > COASTER_MAX_SEGMENTS || !(seconds >= 0.0f) || !f_finite(seconds))
         return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "morph needs two non-empty tracks and a duration >= 0", 0, -1, 0);
     memset(morph, 0, sizeof *morph);
+    morph->caps_ = COASTER_CAPS;
     nf = from->count;
     nt = to->count;
     memcpy(morph->from, from->cp, sizeof(vec3) * 4 * (size_t)nf);
@@ -96,7 +100,9 @@ coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
     coaster_result r;
     if (!morph || !track || !(dt >= 0.0f) || !f_finite(dt))
         return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "bad morph arguments", 0, -1, 0);
-    if (!morph->active) { if (done) *done = 1; return COASTER_OK; }
+    if (!morph->active) { if (done) *done = 1; return COASTER_OK; } /* also a zeroed, never started one */
+    if (morph->caps_ != COASTER_CAPS || !coaster_priv_caps_ok(track))
+        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
     f0 = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;
     morph->elapsed += dt;
     f = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;

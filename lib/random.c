@@ -197,13 +197,16 @@ static coaster_result attempt(coaster_track *tr, const layout *L, coaster_rng *r
     return coaster_track_build(tr, NULL);
 }
 
-coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st)
+coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint32_t caps, uint64_t seed,
+                                        coaster_status *st)
 {
     coaster_rng rng;
     layout L;
     family fam;
     int a, k;
     if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (size != sizeof *track || caps != COASTER_CAPS)
+        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
     if (COASTER_MAX_SEGMENTS < NMIN)
         return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "random tracks need COASTER_MAX_SEGMENTS >= ", 0, NMIN, "");
     coaster_rng_seed(&rng, seed);

@@ -44,7 +44,7 @@ static int known_mode(coaster_mode m)
 /* A built track and an initialised ride (a zeroed one has no rate or mass and is refused). */
 static int ready(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && tr && tr->built && tr->count > 0 && tr->length > 0.0f && ride->desc.rate > 0.0f &&
+    return ride && coaster_priv_caps_ok(tr) && tr->built && tr->count > 0 && tr->length > 0.0f && ride->desc.rate > 0.0f &&
            ride->desc.mass > 0.0f && known_mode(ride->desc.mode);
 }
 
@@ -115,6 +115,7 @@ static int track_changed(const coaster_ride *ride, const coaster_track *tr)
 coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
 {
     coaster_result r;
+    if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
     if (!ride || !track || !track->built || track->count < 1 || !(track->length > 0.0f)) return COASTER_EINVAL;
     if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);

@@ -50,7 +50,7 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_
         out->slope_k = tan.y >= 0.0f ? 1e6f : -1e6f;
 }
 
-static int check(const coaster_track *tr, int seg) { return tr && tr->built && seg >= 0 && seg < tr->count; }
+static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built && seg >= 0 && seg < tr->count; }
 
 coaster_result coaster_track_eval(const coaster_track *track, int segment, float t, coaster_point *out)
 {
@@ -130,7 +130,7 @@ coaster_result coaster_track_at_distance(const coaster_track *track, float dista
 {
     int seg;
     float t, d;
-    if (!track || !track->built || !out || !f_finite(distance)) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built || !out || !f_finite(distance)) return COASTER_EINVAL;
     d = wrap(track, distance);
     seg = find_segment(track, d);
     t = local_t(track, seg, d - track->seg_start[seg], NULL);
@@ -144,7 +144,7 @@ coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *c
 {
     int seg, guard;
     float d;
-    if (!track || !track->built || !cur || !f_finite(distance)) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built || !cur || !f_finite(distance)) return COASTER_EINVAL;
     d = wrap(track, distance);
     seg = cur->segment;
     if (seg < 0 || seg >= track->count) { seg = 0; cur->sample = 0; }

@@ -3,9 +3,18 @@
 #include <string.h>
 #include "internal.h"
 
-void coaster_track_init(coaster_track *track)
+coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_t caps)
 {
-    if (track) memset(track, 0, sizeof *track);
+    if (!track) return COASTER_EINVAL;
+    if (size != sizeof *track || caps != COASTER_CAPS) return COASTER_EMISMATCH; /* never write past it */
+    memset(track, 0, sizeof *track);
+    track->caps_ = COASTER_CAPS;
+    return COASTER_OK;
+}
+
+static coaster_result mismatch(coaster_status *st)
+{
+    return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
 }
 
 static int point_ok(vec3 p)
@@ -19,6 +28,7 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
 {
     int i;
     if (!track || !cp) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL argument", 0, -1, 0);
+    if (!coaster_priv_caps_ok(track)) return mismatch(st);
     if (track->count >= COASTER_MAX_SEGMENTS)
         return coaster_priv_fail(st, COASTER_ECAPACITY, 0, track->count, "more than ", 0,
                                  COASTER_MAX_SEGMENTS, " segments (COASTER_MAX_SEGMENTS)");
@@ -43,7 +53,8 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
 coaster_result coaster_track_close(coaster_track *track)
 {
     int i;
-    if (!track || track->count < 1) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track)) return track ? COASTER_EMISMATCH : COASTER_EINVAL;
+    if (track->count < 1) return COASTER_EINVAL;
     for (i = 0; i < track->count; i++) track->cp[i][3] = track->cp[(i + 1) % track->count][0];
     track->built = 0;
     return COASTER_OK;
@@ -52,7 +63,8 @@ coaster_result coaster_track_close(coaster_track *track)
 coaster_result coaster_track_make_c1(coaster_track *track)
 {
     int i, n;
-    if (!track || track->count < 1) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track)) return track ? COASTER_EMISMATCH : COASTER_EINVAL;
+    if (track->count < 1) return COASTER_EINVAL;
     coaster_track_close(track);
     n = track->count;
     for (i = 0; i < n; i++) {
@@ -115,6 +127,7 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
     int s, i, same = 1;
     float total = 0.0f;
     if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (!coaster_priv_caps_ok(track)) return mismatch(st);
     if (track->count < 1) return coaster_priv_fail(st, COASTER_EEMPTY, 0, -1, "track has no segments", 0, -1, 0);
     if (track->count > COASTER_MAX_SEGMENTS)
         return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "segment count beyond capacity", 0, -1, 0);
@@ -128,6 +141,13 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
     if (same)
         return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0,
                                  "track has zero length (all control points coincide)", 0, -1, 0);
+    for (s = 0; s < track->count; s++) { /* a loop: each segment ends where the next begins */
+        int next = (s + 1) % track->count;
+        if (memcmp(&track->cp[s][3], &track->cp[next][0], sizeof(vec3)) != 0)
+            return coaster_priv_fail(st, COASTER_EOPEN, track->src_line[next], next,
+                                     "track is not closed: a segment does not begin where the one before ends at segment ",
+                                     0, next, " (coaster_track_close joins them, as the report's SetupCurves)");
+    }
     track->bbox_min = track->bbox_max = track->cp[0][0];
     for (s = 0; s < track->count; s++) {
         build_coefficients(track, s);
@@ -161,6 +181,7 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
 {
     vec3 saved[2][4]; /* the segment and the neighbour sharing the point */
     int n, prev, next, r;
+    if (track && !coaster_priv_caps_ok(track)) return mismatch(st);
     if (!track || !track->built || segment < 0 || segment >= track->count || index < 0 || index > 3)
         return coaster_priv_fail(st, COASTER_EINVAL, 0, segment, "no such control point", 0, -1, 0);
     if (!point_ok(pos))
@@ -187,7 +208,7 @@ coaster_result coaster_track_joint(const coaster_track *track, int joint, coaste
     int prev;
     vec3 ti, to, d1, d2, ki, ko;
     float c;
-    if (!track || !track->built || !out || joint < 0 || joint >= track->count) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built || !out || joint < 0 || joint >= track->count) return COASTER_EINVAL;
     prev = (joint + track->count - 1) % track->count;
     ti = coaster_priv_unit_tangent(track, prev, 1.0f);
     to = coaster_priv_unit_tangent(track, joint, 0.0f);

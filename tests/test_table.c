@@ -178,9 +178,28 @@ static void move_point_moves_joint_and_rebuilds(void **state)
     assert_int_equal(coaster_track_move_point(&tr, 5, 2, p, &st), COASTER_EINVAL);
 }
 
+/* Two segments that do not join: the car would teleport at the seam, so build refuses. */
+static void open_track_rejected(void **state)
+{
+    coaster_vec3 a[4] = {{0, 1, 0}, {10, 1, 0}, {20, 1, 0}, {30, 1, 0}};
+    coaster_vec3 b[4] = {{130, 1, 0}, {120, 1, 10}, {110, 1, 10}, {100, 1, 0}};
+    coaster_status st;
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, a, 0, 0, NULL);
+    coaster_track_add_segment(&tr, b, 0, 0, NULL);
+    assert_int_equal(coaster_track_build(&tr, &st), COASTER_EOPEN);
+    assert_int_equal(st.segment, 1);
+    assert_non_null(strstr(st.message, "not closed"));
+    assert_int_equal(tr.built, 0);
+    assert_int_equal(coaster_track_close(&tr), COASTER_OK); /* the report's rule joins them */
+    assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(open_track_rejected),
         cmocka_unit_test(entries_match_direct_evaluation),
         cmocka_unit_test(straight_segment_equals_chord),
         cmocka_unit_test(circle_circumference),

@@ -16,6 +16,14 @@ DATA = os.path.join(ROOT, "data")
 DEFAULT = [os.path.join(DATA, f"track-{i}.txt") for i in (1, 2, 3)]
 
 
+def view_env(display):
+    env = dict(os.environ, DISPLAY=display)
+    # under check-sanitize the window's leak check is off (Mesa's driver is unloaded before it can be named)
+    if "COASTER_VIEW_ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env["COASTER_VIEW_ASAN_OPTIONS"]
+    return env
+
+
 def leftovers(d):
     return glob.glob(os.path.join(d, ".coaster-*"))
 
@@ -112,7 +120,7 @@ def test_outputs_never_overwrite_inputs():
 def test_viewer_exit_codes_tell_the_truth():
     d = tmpdir()
     with Xvfb() as x:
-        env = dict(os.environ, DISPLAY=x.display)
+        env = view_env(x.display)
         r = run([VIEW, "--frames", "2", "--screenshot", os.path.join(d, "no", "x.png")], env=env)
         one_line_error(r, 1, "cannot create")
         script = os.path.join(d, "s.txt")
@@ -197,7 +205,7 @@ def test_no_hang_on_tiny_fast_tracks_or_fifos():
     with open(script, "w") as f:
         f.write("300 key O\n")  # a few seconds in: the file is swapped for a FIFO long before
     with Xvfb() as x:
-        env = dict(os.environ, DISPLAY=x.display)
+        env = view_env(x.display)
         p = subprocess.Popen([VIEW, "--track", mine, "--size", "640x360", "--frames", "310", "--script", script],
                              stderr=subprocess.PIPE, text=True, env=env, cwd=ROOT)
         time.sleep(0.4)
@@ -213,8 +221,10 @@ def test_huge_valid_track_renders_in_bounded_time():
     with open(huge, "w") as f:
         f.write("-1000000 1 -1000000\n1000000 1 -1000000\n1000000 1 1000000\n-1000000 1 1000000\n")
     t0 = time.monotonic()
-    r = run(["sh", "-c", f"ulimit -v 2000000 && exec {RENDER} --track {huge} --size 96x54 --out {d}/h.png"], timeout=60)
-    assert r.returncode == 0 and time.monotonic() - t0 < 20, r.stderr
+    # within 2 GB of address space (not under AddressSanitizer, which reserves far more)
+    limit = "" if "ASAN_OPTIONS" in os.environ else "ulimit -v 2000000 && "
+    r = run(["sh", "-c", f"{limit}exec {RENDER} --track {huge} --size 96x54 --out {d}/h.png"], timeout=60)
+    assert r.returncode == 0 and time.monotonic() - t0 < 30, r.stderr
 
 
 def test_work_is_bounded_with_the_figure():
@@ -256,7 +266,7 @@ def test_script_errors_name_file_and_line():
         ("0 key K\n", 1, "from 1"),
     ]
     with Xvfb() as x:
-        env = dict(os.environ, DISPLAY=x.display)
+        env = view_env(x.display)
         for i, (text, line, what) in enumerate(cases):
             path = os.path.join(d, f"s{i}.txt")
             with open(path, "w") as f:
