@@ -194,6 +194,10 @@ COASTER_API coaster_result coaster_track_set_bank(coaster_track *track, coaster_
 #define COASTER_ROLL_RATE_M 20.0f
 #define COASTER_ROLL_RATE_S 110.0f
 #define COASTER_BANK_MAX 80.0f
+/* Read-only views of a built track (0 / zero vectors when not built). */
+COASTER_API float coaster_track_length(const coaster_track *track);
+COASTER_API void coaster_track_bounds(const coaster_track *track, coaster_vec3 *min, coaster_vec3 *max);
+COASTER_API coaster_bank coaster_track_bank(const coaster_track *track);
 /* Fix (fixed = 1) or free (0) the roll at the start of `segment` (a `bank` line);
  * the roll is interpolated (smoothstep) to the next segment's fixed roll, or blended
  * into the bank mode's roll over the segment when the next is free. Not built. */
@@ -355,6 +359,11 @@ COASTER_API coaster_result coaster_ride_advance(coaster_ride *ride, const coaste
  * for drawing between ticks; 0 gives exactly the current tick. */
 COASTER_API coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track *track,
                                               float alpha, coaster_ride_state *out);
+/* Read-only views of the ride for programs (the struct's fields are private). */
+COASTER_API double coaster_ride_time(const coaster_ride *ride);     /* simulated seconds */
+COASTER_API uint64_t coaster_ride_laps(const coaster_ride *ride);   /* laps completed */
+COASTER_API coaster_mode coaster_ride_mode(const coaster_ride *ride);
+COASTER_API float coaster_ride_speed(const coaster_ride *ride);     /* m/s after the last tick */
 /* Switch mode keeping the car where it is. */
 COASTER_API coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track,
                                                  coaster_mode mode);
@@ -425,6 +434,10 @@ static inline coaster_result coaster_morph_start(coaster_morph *morph, const coa
  * once the target shape is reached. */
 COASTER_API coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
                                                  float dt, int *done, coaster_status *st);
+
+/* Stop a morph where it stands (the track keeps its in-between shape); is it running? */
+COASTER_API void coaster_morph_stop(coaster_morph *morph);
+COASTER_API int coaster_morph_active(const coaster_morph *morph);
 
 #ifdef __cplusplus
 }

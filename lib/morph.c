@@ -75,6 +75,13 @@ coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32
     return COASTER_OK;
 }
 
+void coaster_morph_stop(coaster_morph *morph)
+{
+    if (morph) morph->active = 0;
+}
+
+int coaster_morph_active(const coaster_morph *morph) { return morph && morph->active; }
+
 static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coaster_status *st)
 {
     float e = f * f * (3.0f - 2.0f * f); /* smoothstep: starts and lands gently */

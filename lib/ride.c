@@ -158,6 +158,14 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
     return COASTER_OK;
 }
 
+double coaster_ride_time(const coaster_ride *ride)
+{
+    return ride ? ride->time0 + (double)ride->ticks * coaster_ride_tick_seconds(ride) : 0.0;
+}
+uint64_t coaster_ride_laps(const coaster_ride *ride) { return ride ? ride->laps : 0; }
+coaster_mode coaster_ride_mode(const coaster_ride *ride) { return ride ? ride->desc.mode : COASTER_MODE_DEFAULT; }
+float coaster_ride_speed(const coaster_ride *ride) { return ride ? ride->speed : 0.0f; }
+
 coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track, coaster_mode mode)
 {
     if (!known_mode(mode) || !ready(ride, track)) return COASTER_EINVAL;
@@ -202,7 +210,7 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     g = ride->desc.gravity;
     v = ride->speed;
     memset(out, 0, sizeof *out);
-    out->time_s = ride->time0 + (double)ride->ticks * coaster_ride_tick_seconds(ride);
+    out->time_s = coaster_ride_time(ride);
     out->lap = ride->laps;
     out->segment = pt.segment;
     out->t = pt.t >= 1.0f ? 0.99999994f : pt.t;

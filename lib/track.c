@@ -203,6 +203,23 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
     return (coaster_result)r;
 }
 
+float coaster_track_length(const coaster_track *track)
+{
+    return coaster_priv_caps_ok(track) && track->built ? track->length : 0.0f;
+}
+
+void coaster_track_bounds(const coaster_track *track, coaster_vec3 *min, coaster_vec3 *max)
+{
+    int ok = coaster_priv_caps_ok(track) && track->built;
+    if (min) *min = ok ? track->bbox_min : v3(0, 0, 0);
+    if (max) *max = ok ? track->bbox_max : v3(0, 0, 0);
+}
+
+coaster_bank coaster_track_bank(const coaster_track *track)
+{
+    return track ? track->bank_mode : COASTER_BANK_AUTO;
+}
+
 coaster_result coaster_track_joint(const coaster_track *track, int joint, coaster_joint *out)
 {
     int prev;

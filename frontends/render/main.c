@@ -168,20 +168,104 @@ static void write_frame_or_die(const config *c, long f, const unsigned char *buf
     cli_die(EXIT_RUNTIME, "%s", err);
 }
 
-int main(int argc, char **argv)
-{
-    config c;
-    char err[512];
+/* The offscreen context and what draws into it. */
+typedef struct stage {
     OSMesaContext ctx;
     unsigned char *buf;
-    GLint maxw = 0, maxh = 0;
     camera cam;
     scene sc;
     coaster_ride_state st;
     double dt;
+} stage;
+
+static void context_or_die(stage *g, const config *c)
+{
+    static unsigned char probe[4 * 4];
+    GLint maxw = 0, maxh = 0;
+    g->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!g->ctx) cli_die(EXIT_RUNTIME, "OSMesa: cannot create a context");
+    if (!OSMesaMakeCurrent(g->ctx, probe, GL_UNSIGNED_BYTE, 1, 1)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a context current");
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxw);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxh);
+    if (c->w > maxw || c->h > maxh)
+        cli_die(EXIT_USAGE, "--size: %dx%d is beyond what OSMesa can hold (%dx%d)", c->w, c->h, (int)maxw, (int)maxh);
+    g->buf = malloc((size_t)c->w * (size_t)c->h * 4);
+    if (!g->buf) cli_die(EXIT_RUNTIME, "--size %dx%d: out of memory for the framebuffer", c->w, c->h);
+    if (!OSMesaMakeCurrent(g->ctx, g->buf, GL_UNSIGNED_BYTE, c->w, c->h))
+        cli_die(EXIT_RUNTIME, "OSMesa: cannot make a %dx%d context current", c->w, c->h);
+}
+
+static void draw(stage *g, const config *c)
+{
+    hud_info hud;
+    view v;
+    memset(&hud, 0, sizeof hud);
+    hud.camera = camera_name(c->camera);
+    hud.bank = coaster_bank_name(coaster_track_bank(&track));
+    hud.fps = -1;
+    hud.time_scale = 1;
+    camera_view(&g->cam, &g->st, &v);
+    scene_draw(&g->sc, &track, &g->st, &v, c->w, c->h, &hud);
+    glFinish();
+}
+
+static void bench(stage *g, const config *c)
+{
+    struct timespec t0, t1;
+    double secs;
+    long f;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (f = 0; f < c->bench; f++) {
+        coaster_ride_advance(&ride, &track, 1.0 / c->fps, NULL);
+        coaster_ride_query(&ride, &track, 0, &g->st);
+        camera_update(&g->cam, &g->st, (float)(1.0 / c->fps));
+        draw(g, c);
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9;
+    printf("frames %ld seconds %.4f fps %.2f\n", c->bench, secs, (double)c->bench / secs);
+}
+
+/* Ride to the frame's time: far from it without looking (the camera settles within a second
+ * and the chart shows 12 s), then tick by tick with the camera and the chart. */
+static void ride_to(stage *g, double when)
+{
+    if (when - g->st.time_s > 20.0) {
+        double until = floor((when - 15.0) / g->dt) * g->dt;
+        uint64_t n = 0;
+        while (coaster_ride_time(&ride) < until) {
+            coaster_ride_tick(&ride, &track);
+            if ((++n & 0xFFFFF) == 0) guard_signals_poll(); /* a long ride stays stoppable */
+        }
+        coaster_ride_query(&ride, &track, 0, &g->st);
+        g->cam.follow_valid = 0;
+        camera_update(&g->cam, &g->st, 0);
+    }
+    while (g->st.time_s + 0.5 * g->dt <= when) {
+        coaster_ride_tick(&ride, &track);
+        coaster_ride_query(&ride, &track, 0, &g->st);
+        camera_update(&g->cam, &g->st, (float)g->dt);
+        scene_history(&g->sc, g->st.time_s, g->st.speed);
+    }
+}
+
+static void print_car(stage *g, long f)
+{
+    float x, y;
+    const coaster_ride_state *st = &g->st;
+    /* the teapot's body, above the rail point */
+    coaster_vec3 body = {st->pos.x + st->up.x * 0.9f, st->pos.y + st->up.y * 0.9f, st->pos.z + st->up.z * 0.9f};
+    int vis = scene_project(&g->sc, body, &x, &y);
+    printf("frame %ld time %.4f car %.1f %.1f %s\n", f, st->time_s, x, y, vis ? "front" : "behind");
+}
+
+int main(int argc, char **argv)
+{
+    static stage g;
+    config c;
+    char err[512];
     long f;
     int rc;
-
     cli_prog = "coaster-render";
     guard_signals_hold(); /* before OSMesa starts its threads */
     parse_args(&c, argc, argv);
@@ -189,97 +273,30 @@ int main(int argc, char **argv)
     if (rc) cli_die(rc, "%s", err);
     if (teapot_load(&pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     if (coaster_ride_init(&ride, &track, &c.track.desc) != COASTER_OK) cli_die(EXIT_USAGE, "cannot start the ride");
-    dt = coaster_ride_tick_seconds(&ride);
-    check_or_die(&c, dt);
-
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    if (!ctx) cli_die(EXIT_RUNTIME, "OSMesa: cannot create a context");
-    {
-        static unsigned char probe[4 * 4];
-        if (!OSMesaMakeCurrent(ctx, probe, GL_UNSIGNED_BYTE, 1, 1)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a context current");
-        OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxw);
-        OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxh);
-        if (c.w > maxw || c.h > maxh)
-            cli_die(EXIT_USAGE, "--size: %dx%d is beyond what OSMesa can hold (%dx%d)", c.w, c.h, (int)maxw, (int)maxh);
-    }
-    buf = malloc((size_t)c.w * (size_t)c.h * 4);
-    if (!buf) cli_die(EXIT_RUNTIME, "--size %dx%d: out of memory for the framebuffer", c.w, c.h);
-    if (!OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, c.w, c.h)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a %dx%d context current", c.w, c.h);
-
-    camera_init(&cam, c.camera, &track);
-    scene_init(&sc, &pot);
-    sc.immediate = c.immediate;
-    sc.show_hud = !c.no_hud;
-    sc.show_curve = c.show_curve;
-    sc.show_controls = c.show_controls;
-    coaster_ride_query(&ride, &track, 0, &st);
-    camera_update(&cam, &st, 0);
+    g.dt = coaster_ride_tick_seconds(&ride);
+    check_or_die(&c, g.dt);
+    context_or_die(&g, &c);
+    camera_init(&g.cam, c.camera, &track);
+    scene_init(&g.sc, &pot);
+    g.sc.immediate = c.immediate;
+    g.sc.show_hud = !c.no_hud;
+    g.sc.show_curve = c.show_curve;
+    g.sc.show_controls = c.show_controls;
+    coaster_ride_query(&ride, &track, 0, &g.st);
+    camera_update(&g.cam, &g.st, 0);
     if (c.bench) {
-        struct timespec t0, t1;
-        hud_info hud;
-        double secs;
-        memset(&hud, 0, sizeof hud);
-        hud.camera = camera_name(c.camera);
-        hud.bank = coaster_bank_name(track.bank_mode);
-        hud.fps = -1;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
-        for (f = 0; f < c.bench; f++) {
-            view v;
-            coaster_ride_advance(&ride, &track, 1.0 / c.fps, NULL);
-            coaster_ride_query(&ride, &track, 0, &st);
-            camera_update(&cam, &st, (float)(1.0 / c.fps));
-            camera_view(&cam, &st, &v);
-            scene_draw(&sc, &track, &st, &v, c.w, c.h, &hud);
-            glFinish();
-        }
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9;
-        printf("frames %ld seconds %.4f fps %.2f\n", c.bench, secs, (double)c.bench / secs);
+        bench(&g, &c);
         return 0;
     }
     for (f = 0; f < c.frames; f++) {
-        double when = c.time + (double)f / c.fps;
-        hud_info hud;
-        view v;
-        /* far from the frame's time, ride without looking (the camera settles within a second
-         * and the chart shows 12 s), then tick by tick with the camera and the chart */
-        if (when - st.time_s > 20.0) {
-            uint64_t target = (uint64_t)((when - 15.0) / dt);
-            uint64_t n = 0;
-            while (ride.time0 + (double)ride.ticks * dt < (double)target * dt) {
-                coaster_ride_tick(&ride, &track);
-                if ((++n & 0xFFFFF) == 0) guard_signals_poll(); /* a long ride stays stoppable */
-            }
-            coaster_ride_query(&ride, &track, 0, &st);
-            cam.follow_valid = 0;
-            camera_update(&cam, &st, 0);
-        }
-        while (st.time_s + 0.5 * dt <= when) {
-            coaster_ride_tick(&ride, &track);
-            coaster_ride_query(&ride, &track, 0, &st);
-            camera_update(&cam, &st, (float)dt);
-            scene_history(&sc, st.time_s, st.speed);
-        }
-        memset(&hud, 0, sizeof hud);
-        hud.camera = camera_name(c.camera);
-        hud.bank = coaster_bank_name(track.bank_mode);
-        hud.fps = -1;
-        hud.time_scale = 1;
-        camera_view(&cam, &st, &v);
-        scene_draw(&sc, &track, &st, &v, c.w, c.h, &hud);
-        glFinish();
-        write_frame_or_die(&c, f, buf);
+        ride_to(&g, c.time + (double)f / c.fps);
+        draw(&g, &c);
+        write_frame_or_die(&c, f, g.buf);
         guard_signals_poll(); /* between frames: no file half-written */
-        if (c.print_car) {
-            float x, y;
-            /* the teapot's body, above the rail point */
-            coaster_vec3 body = {st.pos.x + st.up.x * 0.9f, st.pos.y + st.up.y * 0.9f, st.pos.z + st.up.z * 0.9f};
-            int vis = scene_project(&sc, body, &x, &y);
-            printf("frame %ld time %.4f car %.1f %.1f %s\n", f, st.time_s, x, y, vis ? "front" : "behind");
-        }
+        if (c.print_car) print_car(&g, f);
     }
-    scene_free(&sc);
-    OSMesaDestroyContext(ctx);
-    free(buf);
+    scene_free(&g.sc);
+    OSMesaDestroyContext(g.ctx);
+    free(g.buf);
     return 0;
 }
