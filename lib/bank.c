@@ -17,9 +17,9 @@ coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, c
 {
     if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
     if (!track || (mode != COASTER_BANK_AUTO && mode != COASTER_BANK_NONE)) return COASTER_EINVAL;
-    track->bank_mode = mode;
-    if (ride) track->bank_ride = *ride; else memset(&track->bank_ride, 0, sizeof track->bank_ride);
-    if (track->built) {
+    track->bank_mode_ = mode;
+    if (ride) track->bank_ride_ = *ride; else memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
+    if (track->built_) {
         coaster_priv_build_frames(track);
         coaster_priv_apply_bank(track);
     }
@@ -33,7 +33,7 @@ coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment,
     if (fixed && !(degrees >= -3600.0f && degrees <= 3600.0f)) return COASTER_ERANGE;
     track->bank_fixed[segment] = (unsigned char)(fixed != 0);
     track->bank_deg[segment] = fixed ? degrees : 0.0f;
-    track->built = 0;
+    track->built_ = 0;
     return COASTER_OK;
 }
 
@@ -50,7 +50,7 @@ static float key_distance(const coaster_track *tr, int k)
 static float key_step(const coaster_track *tr, int k, int n)
 {
     float a = key_distance(tr, k), b = key_distance(tr, (k + 1) % n);
-    if (k == n - 1) b += tr->length; /* across the seam */
+    if (k == n - 1) b += tr->length_; /* across the seam */
     return b > a ? b - a : 0.0f;     /* a joint's two keys may round a hair apart */
 }
 
@@ -91,7 +91,7 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
 /* Roll (radians) that puts the felt load a = v^2 kappa + g up through the seat. */
 static float heartline(const coaster_track *tr, int k, float v, float g)
 {
-    vec3 tan, curv, up = tr->up_key[k / KEYS][k % KEYS], a;
+    vec3 tan, curv, up = tr->up_key_[k / KEYS][k % KEYS], a;
     float aup, alat, lim = COASTER_BANK_MAX * DEG, phi;
     key_sense(tr, k, &tan, &curv);
     a = v_add(v_scale(curv, v * v), v3(0.0f, g, 0.0f));
@@ -110,7 +110,7 @@ static void base_roll(const coaster_track *tr, int n, float *delta)
     int k;
     for (k = 0; k < n; k++) {
         int p = (k + n - 1) % n;
-        vec3 tp, tk, cp, ck, up = tr->up_key[p / KEYS][p % KEYS], uk = tr->up_key[k / KEYS][k % KEYS], carried;
+        vec3 tp, tk, cp, ck, up = tr->up_key_[p / KEYS][p % KEYS], uk = tr->up_key_[k / KEYS][k % KEYS], carried;
         key_sense(tr, p, &tp, &cp);
         key_sense(tr, k, &tk, &ck);
         carried = coaster_priv_rotate_between(up, tp, tk);
@@ -178,11 +178,11 @@ static float with_fixed(const coaster_track *tr, int k, float automatic)
 void coaster_priv_apply_bank(coaster_track *tr)
 {
     float phi[NKEYS], v[NKEYS], delta[NKEYS];
-    coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride);
+    coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
     int n = tr->count * KEYS, k, any_fixed = 0;
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
-    if (tr->bank_mode == COASTER_BANK_NONE && !any_fixed) return;
-    if (tr->bank_mode == COASTER_BANK_AUTO) {
+    if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
+    if (tr->bank_mode_ == COASTER_BANK_AUTO) {
         key_speeds(tr, &d, n, v);
         for (k = 0; k < n; k++) phi[k] = heartline(tr, k, v[k], d.gravity);
         base_roll(tr, n, delta);
@@ -192,7 +192,7 @@ void coaster_priv_apply_bank(coaster_track *tr)
         memset(phi, 0, sizeof(float) * (size_t)n);
     }
     for (k = 0; k < n; k++) {
-        vec3 *up = &tr->up_key[k / KEYS][k % KEYS], tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
         float a = any_fixed ? with_fixed(tr, k, phi[k]) : phi[k], sn, cs;
         if (a == 0.0f) continue;
         coaster_priv_sincos(a, &sn, &cs);

@@ -34,38 +34,38 @@ float coaster_classic_step(float step, float k, float mass, float gravity, float
 void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
 {
     const float dt = 1.0f / COASTER_CLASSIC_RATE;
-    int seg = ride->segment, i;
+    int seg = ride->segment_, i;
     float k, run, moved, advance, dist, pspeed;
     vec3 d1;
     /* k of the fixed-step table sample under the car */
-    i = (int)(ride->t * (float)(COASTER_STEPS - 1));
+    i = (int)(ride->t_ * (float)(COASTER_STEPS - 1));
     coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
     run = sqrtf(d1.x * d1.x + d1.z * d1.z);
     k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
-    ride->step = coaster_classic_step(ride->step, k, ride->desc.mass, ride->desc.gravity, dt);
+    ride->step_ = coaster_classic_step(ride->step_, k, ride->desc_.mass, ride->desc_.gravity, dt);
     /* Where the bands would leave the car stopped (a climb steeper than they were tuned
      * for), do what the report did off its default curve: constant velocity, here the
      * floor speed, until the bands move the car faster again. Flagged like a lift. */
-    advance = ride->step;
+    advance = ride->step_;
     /* the report's lerp overshoots when its gain passes 1 (a huge mass): at most a segment a tick */
     if (!(advance >= 0.0f)) advance = 0.0f;
     if (advance > 1.0f) advance = 1.0f;
     pspeed = coaster_priv_len(d1); /* metres per unit t at the sample */
-    if (pspeed > 0.0f && advance * pspeed < ride->desc.min_speed * dt) {
-        advance = ride->desc.min_speed * dt / pspeed;
+    if (pspeed > 0.0f && advance * pspeed < ride->desc_.min_speed * dt) {
+        advance = ride->desc_.min_speed * dt / pspeed;
         if (advance > 0.01f) advance = 0.01f;
-        ride->lift = 1;
+        ride->lift_ = 1;
     }
     /* the report's parameter position: segment and t, t carried over from one curve to the next */
-    ride->t += advance;
-    while (ride->t >= 1.0f) {
-        ride->t -= 1.0f;
-        if (++seg >= tr->count) { seg = 0; ride->laps++; }
+    ride->t_ += advance;
+    while (ride->t_ >= 1.0f) {
+        ride->t_ -= 1.0f;
+        if (++seg >= tr->count) { seg = 0; ride->laps_++; }
     }
-    ride->segment = seg;
-    coaster_track_distance_of(tr, seg, ride->t, &dist);
-    ride->distance = dist;
-    moved = (float)(ride->distance - ride->prev_distance);
-    if (moved < 0.0f) moved += tr->length;
-    ride->speed = moved / dt;
+    ride->segment_ = seg;
+    coaster_track_distance_of(tr, seg, ride->t_, &dist);
+    ride->distance_ = dist;
+    moved = (float)(ride->distance_ - ride->prev_distance_);
+    if (moved < 0.0f) moved += tr->length_;
+    ride->speed_ = moved / dt;
 }

@@ -147,17 +147,17 @@ typedef struct coaster_track {
     int src_line[COASTER_MAX_SEGMENTS];          /* line of the segment's first point */
     unsigned char bank_fixed[COASTER_MAX_SEGMENTS]; /* 1: a `bank` line fixes the roll at the start */
     float bank_deg[COASTER_MAX_SEGMENTS];        /* that roll, degrees, positive towards the right */
-    coaster_bank bank_mode;                      /* auto (0) or none; see coaster_track_set_bank */
-    coaster_ride_desc bank_ride;                 /* the ride auto-bank is computed for (zero: default) */
-    /* derived by coaster_track_build(): */
-    int built;
-    float coef[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
-    float arc[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
-    float seg_start[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
-    float length;                                /* whole loop, metres */
-    coaster_vec3 up_key[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
-    float twist;                                 /* seam twist spread over near-vertical parts, radians */
-    coaster_vec3 bbox_min, bbox_max;
+    coaster_bank bank_mode_;                     /* private: auto (0) or none; coaster_track_set_bank */
+    coaster_ride_desc bank_ride_;                /* private: the ride auto-bank is for (zero: default) */
+    /* private, derived by coaster_track_build() (read them through the calls below): */
+    int built_;
+    float coef_[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
+    float arc_[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
+    float seg_start_[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
+    float length_;                                /* whole loop, metres */
+    coaster_vec3 up_key_[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
+    float twist_;                                 /* seam twist spread over near-vertical parts, radians */
+    coaster_vec3 bbox_min_, bbox_max_;
 } coaster_track;
 
 /* Zero the track (no segments). COASTER_EMISMATCH (and the track untouched) if this program
@@ -278,17 +278,23 @@ static inline coaster_result coaster_track_random(coaster_track *track, uint64_t
 /* ---- the ride ------------------------------------------------------------------ */
 /*
  * Modes:
- *  - CLASSIC: the report's CheckSlope, faithfully. The state is a parameter
- *    position and a "step" (parameter advance per tick, 60 ticks/s). Each
- *    tick the slope k of the table sample under the car picks a band of the
- *    report's table; step <- lerp(step, target, gain) with gain
+ *  - CLASSIC: the report's CheckSlope band table, faithfully. The state is a
+ *    parameter position and a "step" (parameter advance per tick). The report
+ *    calls CheckSlope every frame; the fixed 60 ticks/s is our choice, as are
+ *    the starting step 0.0007 and the clamp of the step when a ride switches
+ *    into classic. Each tick the slope k of the table sample under the car
+ *    picks a band; step <- lerp(step, target, gain) with gain
  *    0.5*m*g*0.01*dt (PE bands) or m*g*0.01*dt (KE bands). Bounds are strict,
  *    so a k in a gap or on a boundary keeps the step. It is not physics: the
- *    bands were tuned by hand for one curve; steep climbs (k > 1.2) stall.
- *    Where the report's code differs from its text: its k expression mixes
- *    the step into the coordinates (we use the table's dy/run), and its
- *    rotation computes 1/cos(x) where acos was meant (we report
- *    pitch = atan k, so theta = pi/2 + pitch).
+ *    bands were tuned by hand for one curve; where they would leave the car
+ *    slower than the floor speed (climbs with k > 1.2) the car moves at the
+ *    floor speed instead, as the report's random curves moved at constant
+ *    velocity, and `lift` says so. Where the report's code differs from its
+ *    text: its k expression mixes the step into the coordinates (we use the
+ *    table's rise over horizontal run, which is the report's dY/dX only for
+ *    travel towards +x: ours is over the unsigned run, so it means the same
+ *    whichever way the track heads), and its rotation computes 1/cos(x) where
+ *    acos was meant (we report pitch = atan k, so theta = pi/2 + pitch).
  *  - CONSTANT: constant speed along arc length (the report's constant
  *    parameter step was not constant speed).
  *  - PHYSICS: the car's energy per unit mass e = v^2/2 + g y is the state.
@@ -301,23 +307,25 @@ static inline coaster_result coaster_track_random(coaster_track *track, uint64_t
 COASTER_API coaster_ride_desc coaster_ride_desc_resolve(const coaster_ride_desc *desc);
 COASTER_API const char *coaster_mode_name(coaster_mode mode);
 
+/* The ride's state: treat as opaque (stb-style: public only so it can live on the stack
+ * or in static storage); read it through coaster_ride_query and the calls below. */
 typedef struct coaster_ride {
-    coaster_ride_desc desc;   /* resolved */
-    double time0;             /* simulated seconds before the current clock run */
-    double fed;               /* seconds fed to the clock since time0 */
-    uint64_t ticks;           /* ticks run since time0 */
-    uint64_t laps;
-    int segment;              /* where the car is after the last tick (classic: its state) */
-    float t;
-    double distance, prev_distance; /* double: a small step at a high --rate still adds */
-    float speed;
-    double energy;            /* physics: per unit mass, J/kg, height from the track's first point */
-    float step;               /* classic: parameter advance per tick */
-    float track_length;       /* length the distance refers to (rescaled on edits) */
-    int track_count;          /* segments the position refers to (a morph may split them) */
-    int lift;                 /* energy added on the last tick (classic: the floor carried the car) */
-    coaster_vec3 tangent, curvature; /* physics: at the car, for the next tick's load */
-    coaster_cursor cursor;
+    coaster_ride_desc desc_;   /* resolved */
+    double time0_;             /* simulated seconds before the current clock run */
+    double fed_;               /* seconds fed to the clock since time0 */
+    uint64_t ticks_;           /* ticks run since time0 */
+    uint64_t laps_;
+    int segment_;              /* where the car is after the last tick (classic: its state) */
+    float t_;
+    double distance_, prev_distance_; /* double: a small step at a high --rate still adds */
+    float speed_;
+    double energy_;            /* physics: per unit mass, J/kg, height from the track's first point */
+    float step_;               /* classic: parameter advance per tick */
+    float track_length_;       /* length the distance refers to (rescaled on edits) */
+    int track_count_;          /* segments the position refers to (a morph may split them) */
+    int lift_;                 /* energy added on the last tick (classic: the floor carried the car) */
+    coaster_vec3 tangent_, curvature_; /* physics: at the car, for the next tick's load */
+    coaster_cursor cursor_;
 } coaster_ride;
 
 /* Everything a program shows or logs (the log columns, plus the frame). */
@@ -406,18 +414,20 @@ COASTER_API void coaster_envelope_add(coaster_envelope *env, const coaster_ride_
 
 /* ---- morphing -------------------------------------------------------------------- */
 /* From one track to another by lerping control points with smoothstep easing,
- * as the report did. Tracks with different segment counts are matched by
+ * the report lerped them linearly; the smoothstep easing, and the matching of tracks
+ * with different segment counts below, are ours. Tracks with different segment counts are matched by
  * splitting the longest segments of the shorter one (which keeps its shape). */
+/* Treat as opaque: every field is private (names ending in '_'). */
 typedef struct coaster_morph {
     uint32_t caps_;               /* private: COASTER_CAPS it was set up with */
-    int count;
-    coaster_vec3 from[COASTER_MAX_SEGMENTS][4], to[COASTER_MAX_SEGMENTS][4];
-    unsigned char lift_from[COASTER_MAX_SEGMENTS], lift_to[COASTER_MAX_SEGMENTS];
-    float speed_from[COASTER_MAX_SEGMENTS], speed_to[COASTER_MAX_SEGMENTS];
-    unsigned char bank_from[COASTER_MAX_SEGMENTS], bank_to[COASTER_MAX_SEGMENTS];
-    float deg_from[COASTER_MAX_SEGMENTS], deg_to[COASTER_MAX_SEGMENTS];
-    float duration, elapsed;
-    int active;
+    int count_;
+    coaster_vec3 from_[COASTER_MAX_SEGMENTS][4], to_[COASTER_MAX_SEGMENTS][4];
+    unsigned char lift_from_[COASTER_MAX_SEGMENTS], lift_to_[COASTER_MAX_SEGMENTS];
+    float speed_from_[COASTER_MAX_SEGMENTS], speed_to_[COASTER_MAX_SEGMENTS];
+    unsigned char bank_from_[COASTER_MAX_SEGMENTS], bank_to_[COASTER_MAX_SEGMENTS];
+    float deg_from_[COASTER_MAX_SEGMENTS], deg_to_[COASTER_MAX_SEGMENTS];
+    float duration_, elapsed_;
+    int active_;
 } coaster_morph;
 
 COASTER_API coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,

@@ -90,7 +90,7 @@ static void spread_twist(coaster_track *tr, float twist)
             for (j = 0; j < KEYS; j++) {
                 vec3 x, t = key_eval(tr, s, j, tp, &x);
                 float ds = coaster_priv_len(v_sub(x, xp)), sn, cs;
-                vec3 *up = &tr->up_key[s][j];
+                vec3 *up = &tr->up_key_[s][j];
                 xp = x; tp = t;
                 if (pass == 0) { total[0] += (1.0f - upright_weight(t)) * ds; total[1] += ds; continue; }
                 by = total[0] > 1e-3f ? 0 : 1;
@@ -112,16 +112,16 @@ coaster_result coaster_priv_build_frames(coaster_track *tr)
     for (s = 0; s < tr->count; s++)
         for (j = 0; j < KEYS; j++) {
             vec3 x, t, r;
-            if (s == 0 && j == 0) { tr->up_key[0][0] = r0; continue; }
+            if (s == 0 && j == 0) { tr->up_key_[0][0] = r0; continue; }
             t = key_eval(tr, s, j, tp, &x);
             r = pull_upright(transport(xp, tp, rp, x, t), t, upright_weight(t));
-            tr->up_key[s][j] = r;
+            tr->up_key_[s][j] = r;
             xp = x; tp = t; rp = r;
         }
     /* carry the last frame across the seam and measure what is left over */
     r_end = pull_upright(ortho_or_any(rotate_between(rp, tp, t0), t0), t0, upright_weight(t0));
     phi = coaster_priv_atan2(v_dot(v_cross(r0, r_end), t0), v_dot(r0, r_end));
-    tr->twist = phi;
+    tr->twist_ = phi;
     if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, phi);
     return COASTER_OK;
 }
@@ -133,6 +133,6 @@ vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tange
     vec3 up;
     if (j >= KEYS - 1) j = KEYS - 2;
     if (j < 0) j = 0;
-    up = v_lerp(tr->up_key[seg][j], tr->up_key[seg][j + 1], f - (float)j);
-    return ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key[seg][j], tangent);
+    up = v_lerp(tr->up_key_[seg][j], tr->up_key_[seg][j + 1], f - (float)j);
+    return ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key_[seg][j], tangent);
 }

@@ -45,7 +45,7 @@ coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int li
 /* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
-    const float(*c)[4] = tr->coef[seg];
+    const float(*c)[4] = tr->coef_[seg];
     if (p)
         *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
                 c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
@@ -104,7 +104,7 @@ static inline float coaster_priv_floor_speed(const coaster_track *tr, int seg, c
  * float position has 6 cm steps; the difference from the start is exact). */
 static inline float coaster_priv_height(const coaster_track *tr, int seg, float t)
 {
-    const float *c = tr->coef[seg][1];
+    const float *c = tr->coef_[seg][1];
     return (c[0] - tr->cp[0][0].y) + t * (c[1] + t * (c[2] + t * c[3]));
 }
 

@@ -1,4 +1,5 @@
-/* morph.c - lerp one track's control points into another's, as the report did. */
+/* morph.c - lerp one track's control points into another's, as the report did (with our
+ * smoothstep easing, and our splitting when the segment counts differ). */
 #include <string.h>
 #include "internal.h"
 
@@ -53,49 +54,49 @@ coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32
     morph->caps_ = COASTER_CAPS;
     nf = from->count;
     nt = to->count;
-    memcpy(morph->from, from->cp, sizeof(vec3) * 4 * (size_t)nf);
-    memcpy(morph->to, to->cp, sizeof(vec3) * 4 * (size_t)nt);
-    memcpy(morph->lift_from, from->lift, (size_t)nf);
-    memcpy(morph->lift_to, to->lift, (size_t)nt);
-    memcpy(morph->speed_from, from->lift_speed, sizeof(float) * (size_t)nf);
-    memcpy(morph->speed_to, to->lift_speed, sizeof(float) * (size_t)nt);
-    memcpy(morph->bank_from, from->bank_fixed, (size_t)nf);
-    memcpy(morph->bank_to, to->bank_fixed, (size_t)nt);
-    memcpy(morph->deg_from, from->bank_deg, sizeof(float) * (size_t)nf);
-    memcpy(morph->deg_to, to->bank_deg, sizeof(float) * (size_t)nt);
+    memcpy(morph->from_, from->cp, sizeof(vec3) * 4 * (size_t)nf);
+    memcpy(morph->to_, to->cp, sizeof(vec3) * 4 * (size_t)nt);
+    memcpy(morph->lift_from_, from->lift, (size_t)nf);
+    memcpy(morph->lift_to_, to->lift, (size_t)nt);
+    memcpy(morph->speed_from_, from->lift_speed, sizeof(float) * (size_t)nf);
+    memcpy(morph->speed_to_, to->lift_speed, sizeof(float) * (size_t)nt);
+    memcpy(morph->bank_from_, from->bank_fixed, (size_t)nf);
+    memcpy(morph->bank_to_, to->bank_fixed, (size_t)nt);
+    memcpy(morph->deg_from_, from->bank_deg, sizeof(float) * (size_t)nf);
+    memcpy(morph->deg_to_, to->bank_deg, sizeof(float) * (size_t)nt);
     {
-        side a = {morph->from, morph->lift_from, morph->bank_from, morph->speed_from, morph->deg_from};
-        side b = {morph->to, morph->lift_to, morph->bank_to, morph->speed_to, morph->deg_to};
+        side a = {morph->from_, morph->lift_from_, morph->bank_from_, morph->speed_from_, morph->deg_from_};
+        side b = {morph->to_, morph->lift_to_, morph->bank_to_, morph->speed_to_, morph->deg_to_};
         while (nf < nt) split_longest(a, &nf);
         while (nt < nf) split_longest(b, &nt);
     }
-    morph->count = nf;
-    morph->duration = seconds;
-    morph->active = 1;
+    morph->count_ = nf;
+    morph->duration_ = seconds;
+    morph->active_ = 1;
     return COASTER_OK;
 }
 
 void coaster_morph_stop(coaster_morph *morph)
 {
-    if (morph) morph->active = 0;
+    if (morph) morph->active_ = 0;
 }
 
-int coaster_morph_active(const coaster_morph *morph) { return morph && morph->active; }
+int coaster_morph_active(const coaster_morph *morph) { return morph && morph->active_; }
 
 static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coaster_status *st)
 {
     float e = f * f * (3.0f - 2.0f * f); /* smoothstep: starts and lands gently */
     int s, i;
-    track->count = m->count;
-    for (s = 0; s < m->count; s++) {
-        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from[s][i], m->to[s][i], e);
-        track->lift[s] = f < 0.5f ? m->lift_from[s] : m->lift_to[s];
-        track->lift_speed[s] = f < 0.5f ? m->speed_from[s] : m->speed_to[s];
+    track->count = m->count_;
+    for (s = 0; s < m->count_; s++) {
+        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from_[s][i], m->to_[s][i], e);
+        track->lift[s] = f < 0.5f ? m->lift_from_[s] : m->lift_to_[s];
+        track->lift_speed[s] = f < 0.5f ? m->speed_from_[s] : m->speed_to_[s];
         track->src_line[s] = 0;
         /* a fixed roll on both sides is lerped; one fixed on one side only holds until halfway */
-        track->bank_fixed[s] = m->bank_from[s] && m->bank_to[s] ? 1 : f < 0.5f ? m->bank_from[s] : m->bank_to[s];
-        track->bank_deg[s] = m->bank_from[s] && m->bank_to[s] ? m->deg_from[s] + (m->deg_to[s] - m->deg_from[s]) * e
-                             : f < 0.5f ? m->deg_from[s] : m->deg_to[s];
+        track->bank_fixed[s] = m->bank_from_[s] && m->bank_to_[s] ? 1 : f < 0.5f ? m->bank_from_[s] : m->bank_to_[s];
+        track->bank_deg[s] = m->bank_from_[s] && m->bank_to_[s] ? m->deg_from_[s] + (m->deg_to_[s] - m->deg_from_[s]) * e
+                             : f < 0.5f ? m->deg_from_[s] : m->deg_to_[s];
     }
     return coaster_track_build(track, st);
 }
@@ -107,20 +108,20 @@ coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
     coaster_result r;
     if (!morph || !track || !(dt >= 0.0f) || !f_finite(dt))
         return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "bad morph arguments", 0, -1, 0);
-    if (!morph->active) { if (done) *done = 1; return COASTER_OK; } /* also a zeroed, never started one */
+    if (!morph->active_) { if (done) *done = 1; return COASTER_OK; } /* also a zeroed, never started one */
     if (morph->caps_ != COASTER_CAPS || !coaster_priv_caps_ok(track))
         return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
-    f0 = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;
-    morph->elapsed += dt;
-    f = morph->duration > 0.0f ? morph->elapsed / morph->duration : 1.0f;
+    f0 = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;
+    morph->elapsed_ += dt;
+    f = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;
     if (f >= 1.0f) f = 1.0f;
     r = shape(morph, track, f, st);
     if (r != COASTER_OK) { /* an in-between shape that cannot be built: keep the last good one */
-        morph->elapsed -= dt;
+        morph->elapsed_ -= dt;
         shape(morph, track, f0 > 1.0f ? 1.0f : f0, NULL);
         return r;
     }
-    if (f >= 1.0f) morph->active = 0;
-    if (done) *done = !morph->active;
+    if (f >= 1.0f) morph->active_ = 0;
+    if (done) *done = !morph->active_;
     return COASTER_OK;
 }

@@ -211,7 +211,7 @@ coaster_result coaster_track_parse(coaster_track *track, const char *name, const
     if (r != COASTER_OK) return r;
     pass(track, track->count, name, text, len, NULL, &nseg);
     track->count += nseg;
-    track->built = 0;
+    track->built_ = 0;
     if (st) { st->code = COASTER_OK; st->line = 0; st->segment = -1; st->message[0] = '\0'; }
     return COASTER_OK;
 }

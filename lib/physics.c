@@ -2,82 +2,96 @@
 #include <math.h>
 #include "internal.h"
 
+/* Advance the loop distance by d >= 0, counting laps. */
+double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d)
+{
+    double s = ride->distance_ + d, len = (double)tr->length_;
+    if (s >= len) { /* any number of laps in one step, in bounded time */
+        double laps = floor(s / len);
+        ride->laps_ += (uint64_t)laps;
+        s -= laps * len;
+        if (s >= len) { s -= len; ride->laps_++; }
+    }
+    if (!(s >= 0.0)) s = 0.0;
+    return s;
+}
+
 
 /* Move the cursor to the car's distance: a step forward within the segment is
  * the common case (a few samples per tick); anything else takes the general walk. */
 static inline void locate(coaster_ride *ride, const coaster_track *tr)
 {
-    int seg = ride->cursor.segment, i = ride->cursor.sample;
+    int seg = ride->cursor_.segment, i = ride->cursor_.sample;
     if (seg >= 0 && seg < tr->count && i >= 0 && i < COASTER_STEPS - 1) {
-        const float *arc = tr->arc[seg];
-        float local = (float)(ride->distance - (double)tr->seg_start[seg]);
+        const float *arc = tr->arc_[seg];
+        float local = (float)(ride->distance_ - (double)tr->seg_start_[seg]);
         if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
             float span;
             while (arc[i + 1] <= local) i++;
             span = arc[i + 1] - arc[i];
-            ride->cursor.sample = i;
-            ride->segment = seg;
-            ride->t = ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
+            ride->cursor_.sample = i;
+            ride->segment_ = seg;
+            ride->t_ = ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
             return;
         }
     }
-    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
+    coaster_cursor_find(tr, &ride->cursor_, ride->distance_, &ride->segment_, &ride->t_);
 }
 
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
 {
-    float dt = 1.0f / ride->desc.rate;
-    ride->speed = ride->desc.speed;
-    ride->distance = coaster_priv_wrap_add(ride, tr, (double)ride->speed * dt);
+    float dt = 1.0f / ride->desc_.rate;
+    ride->speed_ = ride->desc_.speed;
+    ride->distance_ = coaster_priv_wrap_add(ride, tr, (double)ride->speed_ * dt);
     locate(ride, tr);
 }
 
 /* Height, unit tangent and curvature vector at the car's (segment, t). */
 static inline float sense(coaster_ride *ride, const coaster_track *tr)
 {
-    const float t = ride->t;
+    const float t = ride->t_;
     float s2;
     vec3 d1, d2;
-    coaster_priv_eval_raw(tr, ride->segment, t, NULL, &d1, &d2);
+    coaster_priv_eval_raw(tr, ride->segment_, t, NULL, &d1, &d2);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
-        ride->tangent = v_scale(d1, 1.0f / sqrtf(s2));
-        ride->curvature = coaster_priv_curvature(d1, d2, ride->tangent);
+        ride->tangent_ = v_scale(d1, 1.0f / sqrtf(s2));
+        ride->curvature_ = coaster_priv_curvature(d1, d2, ride->tangent_);
     } else {
-        ride->tangent = coaster_priv_unit_tangent(tr, ride->segment, t);
-        ride->curvature = v3(0, 0, 0);
+        ride->tangent_ = coaster_priv_unit_tangent(tr, ride->segment_, t);
+        ride->curvature_ = v3(0, 0, 0);
     }
-    return coaster_priv_height(tr, ride->segment, t);
+    return coaster_priv_height(tr, ride->segment_, t);
 }
 
 /* Energy added by a chain lift or the speed floor, flagged. */
 static inline void floor_speed(coaster_ride *ride, const coaster_track *tr, float y, double v2)
 {
-    float floor_v = coaster_priv_floor_speed(tr, ride->segment, &ride->desc);
+    float floor_v = coaster_priv_floor_speed(tr, ride->segment_, &ride->desc_);
     if (!(v2 >= (double)floor_v * floor_v)) {
         v2 = (double)floor_v * floor_v;
-        ride->energy = 0.5 * v2 + (double)ride->desc.gravity * y;
-        ride->lift = 1;
+        ride->energy_ = 0.5 * v2 + (double)ride->desc_.gravity * y;
+        ride->lift_ = 1;
     }
-    ride->speed = (float)sqrt(v2);
+    ride->speed_ = (float)sqrt(v2);
 }
 
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr)
 {
     float y = sense(ride, tr);
-    float v = ride->speed > 0.0f ? ride->speed : ride->desc.start_speed;
-    ride->energy = 0.5 * v * v + (double)ride->desc.gravity * y;
+    float v = ride->speed_ > 0.0f ? ride->speed_ : ride->desc_.start_speed;
+    ride->energy_ = 0.5 * v * v + (double)ride->desc_.gravity * y;
     floor_speed(ride, tr, y, (double)v * v);
-    ride->lift = 0;
+    ride->lift_ = 0;
 }
 
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr)
 {
-    const float dt = 1.0f / ride->desc.rate;
-    float v = ride->speed, ds = v * dt, y;
-    ride->energy -= (double)coaster_priv_loss_per_m(&ride->desc, ride->tangent, ride->curvature, v) * ds;
-    ride->distance = coaster_priv_wrap_add(ride, tr, ds);
+    const float dt = 1.0f / ride->desc_.rate;
+    float v = ride->speed_, ds = v * dt, y;
+    ride->energy_ -= (double)coaster_priv_loss_per_m(&ride->desc_, ride->tangent_, ride->curvature_, v) * ds;
+    ride->distance_ = coaster_priv_wrap_add(ride, tr, ds);
     locate(ride, tr);
     y = sense(ride, tr);
-    floor_speed(ride, tr, y, 2.0 * (ride->energy - (double)ride->desc.gravity * y));
+    floor_speed(ride, tr, y, 2.0 * (ride->energy_ - (double)ride->desc_.gravity * y));
 }

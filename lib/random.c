@@ -142,10 +142,10 @@ static void to_bezier(coaster_track *tr, const vec3 *q, const layout *L)
 static int crowded(const coaster_track *tr)
 {
     vec3 p[800];
-    int m = (int)(tr->length / 1.0f), i, j;
+    int m = (int)(tr->length_ / 1.0f), i, j;
     float step;
     if (m > 800) m = 800;
-    step = tr->length / (float)m;
+    step = tr->length_ / (float)m;
     for (i = 0; i < m; i++) {
         coaster_point pt;
         coaster_track_at_distance(tr, (float)i * step, &pt);
@@ -155,7 +155,7 @@ static int crowded(const coaster_track *tr)
         for (j = i + 1; j < m; j++) {
             float along = (float)(j - i) * step;
             vec3 d;
-            if (along < 12.0f || tr->length - along < 12.0f) continue;
+            if (along < 12.0f || tr->length_ - along < 12.0f) continue;
             d = v_sub(p[i], p[j]);
             if (v_dot(d, d) < CLEARANCE * CLEARANCE) return 1;
         }
@@ -172,14 +172,14 @@ static int rides_well(const coaster_track *tr)
     long i, max = 2L * 180 * 120;
     if (coaster_ride_init(&ride, tr, NULL) != COASTER_OK) return 0;
     coaster_envelope_init(&env, NULL);
-    for (i = 0; i < max && ride.laps < 2; i++) {
+    for (i = 0; i < max && ride.laps_ < 2; i++) {
         coaster_ride_tick(&ride, tr);
         coaster_ride_query(&ride, tr, 0.0f, &s);
         coaster_envelope_add(&env, &s, 1.0 / 120.0);
         if (env.outside || env.step_max > 0.25f) return 0;
-        if (ride.laps == 0 && i > 180L * 120) return 0;
+        if (ride.laps_ == 0 && i > 180L * 120) return 0;
     }
-    return ride.laps >= 2;
+    return ride.laps_ >= 2;
 }
 
 static coaster_result attempt(coaster_track *tr, const layout *L, coaster_rng *r, float scale)

@@ -44,8 +44,8 @@ static int known_mode(coaster_mode m)
 /* A built track and an initialised ride (a zeroed one has no rate or mass and is refused). */
 static int ready(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && coaster_priv_caps_ok(tr) && tr->built && tr->count > 0 && tr->length > 0.0f && ride->desc.rate > 0.0f &&
-           ride->desc.mass > 0.0f && known_mode(ride->desc.mode);
+    return ride && coaster_priv_caps_ok(tr) && tr->built_ && tr->count > 0 && tr->length_ > 0.0f && ride->desc_.rate > 0.0f &&
+           ride->desc_.mass > 0.0f && known_mode(ride->desc_.mode);
 }
 
 /* 0 (the default) or within (0, hi]. */
@@ -68,62 +68,48 @@ coaster_result coaster_ride_desc_check(const coaster_ride_desc *d)
 double coaster_ride_tick_seconds(const coaster_ride *ride)
 {
     if (!ride) return 0.0;
-    return ride->desc.mode == COASTER_MODE_CLASSIC ? 1.0 / COASTER_CLASSIC_RATE : 1.0 / ride->desc.rate;
-}
-
-/* Advance the loop distance by d >= 0, counting laps. */
-double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d)
-{
-    double s = ride->distance + d, len = (double)tr->length;
-    if (s >= len) { /* any number of laps in one step, in bounded time */
-        double laps = floor(s / len);
-        ride->laps += (uint64_t)laps;
-        s -= laps * len;
-        if (s >= len) { s -= len; ride->laps++; }
-    }
-    if (!(s >= 0.0)) s = 0.0;
-    return s;
+    return ride->desc_.mode == COASTER_MODE_CLASSIC ? 1.0 / COASTER_CLASSIC_RATE : 1.0 / ride->desc_.rate;
 }
 
 /* Place the car at its distance (after init, a mode change or a track change). */
 static void place(coaster_ride *ride, const coaster_track *tr)
 {
-    ride->cursor.segment = -1;
-    coaster_cursor_find(tr, &ride->cursor, ride->distance, &ride->segment, &ride->t);
-    ride->track_length = tr->length;
-    ride->track_count = tr->count;
-    if (ride->desc.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
+    ride->cursor_.segment = -1;
+    coaster_cursor_find(tr, &ride->cursor_, ride->distance_, &ride->segment_, &ride->t_);
+    ride->track_length_ = tr->length_;
+    ride->track_count_ = tr->count;
+    if (ride->desc_.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
 }
 
 /* The track changed under the car (an edit or a morph): keep the car's fraction of
  * the loop by arc length, in every mode (segment numbers may change in a morph). */
 static void follow_track(coaster_ride *ride, const coaster_track *tr)
 {
-    double f = ride->track_length > 0.0f ? (double)tr->length / ride->track_length : 1.0;
-    ride->distance *= f;
-    ride->prev_distance *= f;
-    if (!(ride->distance < tr->length)) ride->distance = 0.0;
-    if (!(ride->prev_distance < tr->length)) ride->prev_distance = ride->distance;
+    double f = ride->track_length_ > 0.0f ? (double)tr->length_ / ride->track_length_ : 1.0;
+    ride->distance_ *= f;
+    ride->prev_distance_ *= f;
+    if (!(ride->distance_ < tr->length_)) ride->distance_ = 0.0;
+    if (!(ride->prev_distance_ < tr->length_)) ride->prev_distance_ = ride->distance_;
     place(ride, tr);
 }
 
 static int track_changed(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride->track_length != tr->length || ride->track_count != tr->count;
+    return ride->track_length_ != tr->length_ || ride->track_count_ != tr->count;
 }
 
 coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
 {
     coaster_result r;
     if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
-    if (!ride || !track || !track->built || track->count < 1 || !(track->length > 0.0f)) return COASTER_EINVAL;
+    if (!ride || !track || !track->built_ || track->count < 1 || !(track->length_ > 0.0f)) return COASTER_EINVAL;
     if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);
-    ride->desc = coaster_ride_desc_resolve(desc);
-    ride->distance = fmod((double)ride->desc.start_distance, (double)track->length);
-    ride->prev_distance = ride->distance;
-    ride->speed = ride->desc.mode == COASTER_MODE_CONSTANT ? ride->desc.speed : ride->desc.start_speed;
-    ride->step = COASTER_CLASSIC_START_STEP;
+    ride->desc_ = coaster_ride_desc_resolve(desc);
+    ride->distance_ = fmod((double)ride->desc_.start_distance, (double)track->length_);
+    ride->prev_distance_ = ride->distance_;
+    ride->speed_ = ride->desc_.mode == COASTER_MODE_CONSTANT ? ride->desc_.speed : ride->desc_.start_speed;
+    ride->step_ = COASTER_CLASSIC_START_STEP;
     place(ride, track);
     return COASTER_OK;
 }
@@ -132,14 +118,14 @@ coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
 {
     if (!ready(ride, track)) return COASTER_EINVAL;
     if (track_changed(ride, track)) follow_track(ride, track);
-    ride->prev_distance = ride->distance;
-    ride->lift = 0;
-    switch (ride->desc.mode) {
+    ride->prev_distance_ = ride->distance_;
+    ride->lift_ = 0;
+    switch (ride->desc_.mode) {
     case COASTER_MODE_CLASSIC: coaster_priv_tick_classic(ride, track); break;
     case COASTER_MODE_CONSTANT: coaster_priv_tick_constant(ride, track); break;
     default: coaster_priv_tick_physics(ride, track); break;
     }
-    ride->ticks++;
+    ride->ticks_++;
     return COASTER_OK;
 }
 
@@ -149,22 +135,22 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
     if (!ready(ride, track) || !(seconds >= 0.0) || seconds > 1e9) return COASTER_EINVAL;
     per = coaster_ride_tick_seconds(ride);
     /* whole ticks due for the total time fed, so the cut into frames cannot matter */
-    due = floor((ride->fed + seconds) / per + 1e-7);
-    if (due - (double)ride->ticks > (double)COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
-    ride->fed += seconds;
-    while ((double)ride->ticks < due) coaster_ride_tick(ride, track);
-    a = ride->fed / per - (double)ride->ticks;
+    due = floor((ride->fed_ + seconds) / per + 1e-7);
+    if (due - (double)ride->ticks_ > (double)COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
+    ride->fed_ += seconds;
+    while ((double)ride->ticks_ < due) coaster_ride_tick(ride, track);
+    a = ride->fed_ / per - (double)ride->ticks_;
     if (alpha) *alpha = (float)(a < 0.0 ? 0.0 : a >= 1.0 ? 0.999999 : a);
     return COASTER_OK;
 }
 
 double coaster_ride_time(const coaster_ride *ride)
 {
-    return ride ? ride->time0 + (double)ride->ticks * coaster_ride_tick_seconds(ride) : 0.0;
+    return ride ? ride->time0_ + (double)ride->ticks_ * coaster_ride_tick_seconds(ride) : 0.0;
 }
-uint64_t coaster_ride_laps(const coaster_ride *ride) { return ride ? ride->laps : 0; }
-coaster_mode coaster_ride_mode(const coaster_ride *ride) { return ride ? ride->desc.mode : COASTER_MODE_DEFAULT; }
-float coaster_ride_speed(const coaster_ride *ride) { return ride ? ride->speed : 0.0f; }
+uint64_t coaster_ride_laps(const coaster_ride *ride) { return ride ? ride->laps_ : 0; }
+coaster_mode coaster_ride_mode(const coaster_ride *ride) { return ride ? ride->desc_.mode : COASTER_MODE_DEFAULT; }
+float coaster_ride_speed(const coaster_ride *ride) { return ride ? ride->speed_ : 0.0f; }
 
 coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *track, coaster_mode mode)
 {
@@ -172,19 +158,19 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
     if (mode == COASTER_MODE_DEFAULT) mode = COASTER_MODE_PHYSICS;
     if (track_changed(ride, track)) follow_track(ride, track);
     /* restart the clock run at the current simulated time, in the new tick length */
-    ride->time0 += (double)ride->ticks * coaster_ride_tick_seconds(ride);
-    ride->fed = 0.0;
-    ride->ticks = 0;
-    if (mode == COASTER_MODE_CLASSIC && ride->desc.mode != COASTER_MODE_CLASSIC) {
+    ride->time0_ += (double)ride->ticks_ * coaster_ride_tick_seconds(ride);
+    ride->fed_ = 0.0;
+    ride->ticks_ = 0;
+    if (mode == COASTER_MODE_CLASSIC && ride->desc_.mode != COASTER_MODE_CLASSIC) {
         /* carry the speed over as a parameter step */
-        float seglen = track->arc[ride->segment][COASTER_STEPS - 1];
-        ride->step = seglen > 0.0f ? ride->speed / COASTER_CLASSIC_RATE / seglen : COASTER_CLASSIC_START_STEP;
-        if (!(ride->step > 1e-6f)) ride->step = 1e-6f;
-        if (ride->step > 0.01f) ride->step = 0.01f;
+        float seglen = track->arc_[ride->segment_][COASTER_STEPS - 1];
+        ride->step_ = seglen > 0.0f ? ride->speed_ / COASTER_CLASSIC_RATE / seglen : COASTER_CLASSIC_START_STEP;
+        if (!(ride->step_ > 1e-6f)) ride->step_ = 1e-6f;
+        if (ride->step_ > 0.01f) ride->step_ = 0.01f;
     }
-    ride->desc.mode = mode;
-    if (mode == COASTER_MODE_CONSTANT) ride->speed = ride->desc.speed;
-    if (!(ride->speed > 0.0f)) ride->speed = ride->desc.min_speed;
+    ride->desc_.mode = mode;
+    if (mode == COASTER_MODE_CONSTANT) ride->speed_ = ride->desc_.speed;
+    if (!(ride->speed_ > 0.0f)) ride->speed_ = ride->desc_.min_speed;
     place(ride, track);
     return COASTER_OK;
 }
@@ -196,22 +182,22 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     float scale, d, g, v;
     vec3 a;
     if (!ready(ride, track) || !out || !(alpha >= 0.0f && alpha <= 1.0f)) return COASTER_EINVAL;
-    scale = ride->track_length > 0.0f ? track->length / ride->track_length : 1.0f;
+    scale = ride->track_length_ > 0.0f ? track->length_ / ride->track_length_ : 1.0f;
     if (alpha == 0.0f && !track_changed(ride, track)) {
-        coaster_priv_fill_point(track, ride->segment, ride->t, &pt);
-        pt.distance = ride->distance;
+        coaster_priv_fill_point(track, ride->segment_, ride->t_, &pt);
+        pt.distance = ride->distance_;
     } else {
         /* alpha of a tick past the current one, along the last tick's motion: 0 is exactly now */
-        float from = ride->prev_distance * scale, to = ride->distance * scale;
-        if (to < from) from -= track->length; /* crossed the seam this tick */
+        float from = ride->prev_distance_ * scale, to = ride->distance_ * scale;
+        if (to < from) from -= track->length_; /* crossed the seam this tick */
         d = to + (to - from) * alpha;
         coaster_track_at_distance(track, d, &pt);
     }
-    g = ride->desc.gravity;
-    v = ride->speed;
+    g = ride->desc_.gravity;
+    v = ride->speed_;
     memset(out, 0, sizeof *out);
     out->time_s = coaster_ride_time(ride);
-    out->lap = ride->laps;
+    out->lap = ride->laps_;
     out->segment = pt.segment;
     out->t = pt.t >= 1.0f ? 0.99999994f : pt.t;
     out->distance = pt.distance;
@@ -224,12 +210,12 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     a = v_add(v_scale(pt.curvature, v * v), v3(0.0f, g, 0.0f));
     out->g_vert = v_dot(a, pt.up) / g;
     out->g_lat = v_dot(a, pt.lateral) / g;
-    out->kinetic = 0.5f * ride->desc.mass * v * v;
-    out->potential = ride->desc.mass * g * pt.pos.y;
-    out->lift = ride->lift;
+    out->kinetic = 0.5f * ride->desc_.mass * v * v;
+    out->potential = ride->desc_.mass * g * pt.pos.y;
+    out->lift = ride->lift_;
     out->tangent = pt.tangent;
     out->up = pt.up;
     out->lateral = pt.lateral;
-    out->mode = ride->desc.mode;
+    out->mode = ride->desc_.mode;
     return COASTER_OK;
 }

@@ -4,21 +4,6 @@
 
 #define LAST (COASTER_STEPS - 1)
 
-/* Unit direction of travel, defined even where the derivative vanishes
- * (coincident control points): the first non-zero higher derivative gives the
- * direction of the limit, with the sign that points forwards. */
-vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t)
-{
-    vec3 d1, d2, d3, zero = v3(0, 0, 0);
-    const float tiny = 1e-20f;
-    coaster_priv_eval_raw(tr, seg, t, NULL, &d1, &d2);
-    if (v_dot(d1, d1) > tiny) return coaster_priv_normalize(d1, zero);
-    if (v_dot(d2, d2) > tiny) return coaster_priv_normalize(v_scale(d2, t < 0.5f ? 1.0f : -1.0f), zero);
-    d3 = v3(tr->coef[seg][0][3], tr->coef[seg][1][3], tr->coef[seg][2][3]);
-    if (v_dot(d3, d3) > tiny) return coaster_priv_normalize(d3, zero);
-    return coaster_priv_normalize(v_sub(tr->cp[seg][3], tr->cp[seg][0]), zero);
-}
-
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out)
 {
     vec3 p, d1, d2, tan, up;
@@ -50,7 +35,7 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_
         out->slope_k = tan.y >= 0.0f ? 1e6f : -1e6f;
 }
 
-static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built && seg >= 0 && seg < tr->count; }
+static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built_ && seg >= 0 && seg < tr->count; }
 
 coaster_result coaster_track_eval(const coaster_track *track, int segment, float t, coaster_point *out)
 {
@@ -63,7 +48,7 @@ coaster_result coaster_track_sample(const coaster_track *track, int segment, int
 {
     if (!check(track, segment) || !out || i < 0 || i > LAST) return COASTER_EINVAL;
     coaster_priv_fill_point(track, segment, (float)i / (float)LAST, out);
-    out->distance = track->seg_start[segment] + track->arc[segment][i];
+    out->distance = track->seg_start_[segment] + track->arc_[segment][i];
     return COASTER_OK;
 }
 
@@ -76,8 +61,8 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
     i = (int)f;
     if (i >= LAST) i = LAST - 1;
     fr = f - (float)i;
-    *distance = track->seg_start[segment] + track->arc[segment][i] +
-                (track->arc[segment][i + 1] - track->arc[segment][i]) * fr;
+    *distance = track->seg_start_[segment] + track->arc_[segment][i] +
+                (track->arc_[segment][i + 1] - track->arc_[segment][i]) * fr;
     return COASTER_OK;
 }
 
@@ -85,7 +70,7 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
  * (-1: binary search). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 {
-    const float *arc = tr->arc[seg];
+    const float *arc = tr->arc_[seg];
     int i;
     float span;
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
@@ -109,10 +94,10 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 
 static float wrap(const coaster_track *tr, float d)
 {
-    if (d >= 0.0f && d < tr->length) return d;
-    d = fmodf(d, tr->length);
-    if (d < 0.0f) d += tr->length;
-    if (!(d < tr->length)) d = 0.0f;
+    if (d >= 0.0f && d < tr->length_) return d;
+    d = fmodf(d, tr->length_);
+    if (d < 0.0f) d += tr->length_;
+    if (!(d < tr->length_)) d = 0.0f;
     return d;
 }
 
@@ -121,7 +106,7 @@ static int find_segment(const coaster_track *tr, float d)
     int lo = 0, hi = tr->count; /* seg_start[lo] <= d < seg_start[hi] */
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        if (tr->seg_start[mid] <= d) lo = mid; else hi = mid;
+        if (tr->seg_start_[mid] <= d) lo = mid; else hi = mid;
     }
     return lo;
 }
@@ -130,10 +115,10 @@ coaster_result coaster_track_at_distance(const coaster_track *track, float dista
 {
     int seg;
     float t, d;
-    if (!coaster_priv_caps_ok(track) || !track->built || !out || !f_finite(distance)) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built_ || !out || !f_finite(distance)) return COASTER_EINVAL;
     d = wrap(track, distance);
     seg = find_segment(track, d);
-    t = local_t(track, seg, d - track->seg_start[seg], NULL);
+    t = local_t(track, seg, d - track->seg_start_[seg], NULL);
     coaster_priv_fill_point(track, seg, t, out);
     out->distance = d;
     return COASTER_OK;
@@ -144,21 +129,21 @@ coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *c
 {
     int seg, guard;
     float d;
-    if (!coaster_priv_caps_ok(track) || !track->built || !cur || !f_finite(distance)) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built_ || !cur || !f_finite(distance)) return COASTER_EINVAL;
     d = wrap(track, distance);
     seg = cur->segment;
     if (seg < 0 || seg >= track->count) { seg = 0; cur->sample = 0; }
     /* walk to the segment holding d; normally zero or one step */
     for (guard = 0; guard <= track->count; guard++) {
-        if (d < track->seg_start[seg]) seg = seg > 0 ? seg - 1 : track->count - 1;
-        else if (d >= track->seg_start[seg + 1] && seg + 1 < track->count) seg++;
+        if (d < track->seg_start_[seg]) seg = seg > 0 ? seg - 1 : track->count - 1;
+        else if (d >= track->seg_start_[seg + 1] && seg + 1 < track->count) seg++;
         else break;
     }
     if (guard > track->count) seg = find_segment(track, d);
-    if (seg != cur->segment) cur->sample = d >= track->seg_start[seg] + track->arc[seg][LAST] * 0.5f ? LAST - 1 : 0;
+    if (seg != cur->segment) cur->sample = d >= track->seg_start_[seg] + track->arc_[seg][LAST] * 0.5f ? LAST - 1 : 0;
     cur->segment = seg;
     {
-        float tt = local_t(track, seg, d - track->seg_start[seg], &cur->sample);
+        float tt = local_t(track, seg, d - track->seg_start_[seg], &cur->sample);
         if (segment) *segment = seg;
         if (t) *t = tt;
     }

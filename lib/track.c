@@ -46,7 +46,7 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
     track->bank_fixed[track->count] = 0;
     track->bank_deg[track->count] = 0.0f;
     track->count++;
-    track->built = 0;
+    track->built_ = 0;
     return COASTER_OK;
 }
 
@@ -56,7 +56,7 @@ coaster_result coaster_track_close(coaster_track *track)
     if (!coaster_priv_caps_ok(track)) return track ? COASTER_EMISMATCH : COASTER_EINVAL;
     if (track->count < 1) return COASTER_EINVAL;
     for (i = 0; i < track->count; i++) track->cp[i][3] = track->cp[(i + 1) % track->count][0];
-    track->built = 0;
+    track->built_ = 0;
     return COASTER_OK;
 }
 
@@ -71,7 +71,7 @@ coaster_result coaster_track_make_c1(coaster_track *track)
         const vec3 *next = track->cp[(i + 1) % n];
         track->cp[i][2] = v_sub(next[0], v_sub(next[1], next[0]));
     }
-    track->built = 0;
+    track->built_ = 0;
     return COASTER_OK;
 }
 
@@ -81,7 +81,7 @@ static void build_coefficients(coaster_track *tr, int s)
     const float *a = &p[0].x, *b = &p[1].x, *c = &p[2].x, *d = &p[3].x;
     int k;
     for (k = 0; k < 3; k++) {
-        float *o = tr->coef[s][k];
+        float *o = tr->coef_[s][k];
         o[0] = a[k];
         o[1] = 3.0f * (b[k] - a[k]);
         o[2] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
@@ -107,10 +107,10 @@ static void build_arc(coaster_track *tr, int s)
 {
     const float h = 1.0f / (float)(COASTER_STEPS - 1);
     float e[3][3];
-    float *arc = tr->arc[s];
+    float *arc = tr->arc_[s];
     int k, i;
     for (k = 0; k < 3; k++) {
-        const float *c = tr->coef[s][k];
+        const float *c = tr->coef_[s][k];
         e[k][0] = h * (c[1] + h * (c[2] + h * c[3]));
         e[k][1] = h * (2.0f * c[2] + 3.0f * h * c[3]);
         e[k][2] = h * 3.0f * c[3];
@@ -120,6 +120,17 @@ static void build_arc(coaster_track *tr, int s)
     for (i = 0; i < CHORDS_VEC; i++) arc[i + 1] = chord(e, (float)i * h);
     for (i = CHORDS_VEC; i < COASTER_STEPS - 1; i++) arc[i + 1] = chord(e, (float)i * h);
     for (i = 1; i < COASTER_STEPS; i++) arc[i] += arc[i - 1];
+}
+
+/* The first segment that does not begin where the one before it ends, or -1 (a loop). */
+static int open_joint(const coaster_track *tr)
+{
+    int k;
+    for (k = 1; k <= tr->count; k++) { /* segment 1 first: the seam is checked last */
+        int s = k % tr->count;
+        if (memcmp(&tr->cp[k - 1][3], &tr->cp[s][0], sizeof(vec3)) != 0) return s;
+    }
+    return -1;
 }
 
 coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
@@ -141,36 +152,33 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
     if (same)
         return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0,
                                  "track has zero length (all control points coincide)", 0, -1, 0);
-    for (s = 0; s < track->count; s++) { /* a loop: each segment ends where the next begins */
-        int next = (s + 1) % track->count;
-        if (memcmp(&track->cp[s][3], &track->cp[next][0], sizeof(vec3)) != 0)
-            return coaster_priv_fail(st, COASTER_EOPEN, track->src_line[next], next,
-                                     "track is not closed: a segment does not begin where the one before ends at segment ",
-                                     0, next, " (coaster_track_close joins them, as the report's SetupCurves)");
-    }
-    track->bbox_min = track->bbox_max = track->cp[0][0];
+    if ((s = open_joint(track)) >= 0)
+        return coaster_priv_fail(st, COASTER_EOPEN, track->src_line[s], s,
+                                 "track is not closed: a segment does not begin where the one before ends at segment ",
+                                 0, s, " (coaster_track_close joins them, as the report's SetupCurves)");
+    track->bbox_min_ = track->bbox_max_ = track->cp[0][0];
     for (s = 0; s < track->count; s++) {
         build_coefficients(track, s);
         build_arc(track, s);
-        track->seg_start[s] = total;
-        total += track->arc[s][COASTER_STEPS - 1];
+        track->seg_start_[s] = total;
+        total += track->arc_[s][COASTER_STEPS - 1];
         for (i = 0; i < 4; i++) {
             vec3 p = track->cp[s][i];
-            if (p.x < track->bbox_min.x) track->bbox_min.x = p.x;
-            if (p.y < track->bbox_min.y) track->bbox_min.y = p.y;
-            if (p.z < track->bbox_min.z) track->bbox_min.z = p.z;
-            if (p.x > track->bbox_max.x) track->bbox_max.x = p.x;
-            if (p.y > track->bbox_max.y) track->bbox_max.y = p.y;
-            if (p.z > track->bbox_max.z) track->bbox_max.z = p.z;
+            if (p.x < track->bbox_min_.x) track->bbox_min_.x = p.x;
+            if (p.y < track->bbox_min_.y) track->bbox_min_.y = p.y;
+            if (p.z < track->bbox_min_.z) track->bbox_min_.z = p.z;
+            if (p.x > track->bbox_max_.x) track->bbox_max_.x = p.x;
+            if (p.y > track->bbox_max_.y) track->bbox_max_.y = p.y;
+            if (p.z > track->bbox_max_.z) track->bbox_max_.z = p.z;
         }
     }
-    track->seg_start[track->count] = total;
+    track->seg_start_[track->count] = total;
     if (!(total > 1e-6f) || !f_finite(total)) {
-        track->built = 0;
+        track->built_ = 0;
         return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0, "track has zero length", 0, -1, 0);
     }
-    track->length = total;
-    track->built = 1;
+    track->length_ = total;
+    track->built_ = 1;
     coaster_priv_build_frames(track);
     coaster_priv_apply_bank(track);
     return COASTER_OK;
@@ -182,7 +190,7 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
     vec3 saved[2][4]; /* the segment and the neighbour sharing the point */
     int n, prev, next, r;
     if (track && !coaster_priv_caps_ok(track)) return mismatch(st);
-    if (!track || !track->built || segment < 0 || segment >= track->count || index < 0 || index > 3)
+    if (!track || !track->built_ || segment < 0 || segment >= track->count || index < 0 || index > 3)
         return coaster_priv_fail(st, COASTER_EINVAL, 0, segment, "no such control point", 0, -1, 0);
     if (!point_ok(pos))
         return coaster_priv_fail(st, COASTER_ERANGE, 0, segment, "position not finite or beyond 1e6", 0, -1, 0);
@@ -205,19 +213,19 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
 
 float coaster_track_length(const coaster_track *track)
 {
-    return coaster_priv_caps_ok(track) && track->built ? track->length : 0.0f;
+    return coaster_priv_caps_ok(track) && track->built_ ? track->length_ : 0.0f;
 }
 
 void coaster_track_bounds(const coaster_track *track, coaster_vec3 *min, coaster_vec3 *max)
 {
-    int ok = coaster_priv_caps_ok(track) && track->built;
-    if (min) *min = ok ? track->bbox_min : v3(0, 0, 0);
-    if (max) *max = ok ? track->bbox_max : v3(0, 0, 0);
+    int ok = coaster_priv_caps_ok(track) && track->built_;
+    if (min) *min = ok ? track->bbox_min_ : v3(0, 0, 0);
+    if (max) *max = ok ? track->bbox_max_ : v3(0, 0, 0);
 }
 
 coaster_bank coaster_track_bank(const coaster_track *track)
 {
-    return track ? track->bank_mode : COASTER_BANK_AUTO;
+    return track ? track->bank_mode_ : COASTER_BANK_AUTO;
 }
 
 coaster_result coaster_track_joint(const coaster_track *track, int joint, coaster_joint *out)
@@ -225,7 +233,7 @@ coaster_result coaster_track_joint(const coaster_track *track, int joint, coaste
     int prev;
     vec3 ti, to, d1, d2, ki, ko;
     float c;
-    if (!coaster_priv_caps_ok(track) || !track->built || !out || joint < 0 || joint >= track->count) return COASTER_EINVAL;
+    if (!coaster_priv_caps_ok(track) || !track->built_ || !out || joint < 0 || joint >= track->count) return COASTER_EINVAL;
     prev = (joint + track->count - 1) % track->count;
     ti = coaster_priv_unit_tangent(track, prev, 1.0f);
     to = coaster_priv_unit_tangent(track, joint, 0.0f);

@@ -1,7 +1,13 @@
 /* report.h - the coursework report's own code, transcribed once: its Lerp,
  * ComputeBezier and PointOnSpline (the baselines of `make bench` and the
  * cross-checks of the tests) and its CheckSlope if-chain (the classic mode's
- * reference). Not part of libcoaster. */
+ * reference). Not part of libcoaster.
+ * A transcription into C, not a literal copy: references became pointers;
+ * Lerp's argument order (dest, a, b, t) is assumed from its uses; PointOnSpline
+ * takes the curve's four points instead of a BCurve whose points[1..4] they were;
+ * CheckSlope's doubles (0.5) are floats (0.5f), it takes k instead of computing
+ * it from the report's mixed expression, and its `rot = ...` side effects, which
+ * only turned the teapot, are dropped. */
 #ifndef COASTER_REPORT_H
 #define COASTER_REPORT_H
 #include <math.h>

@@ -29,7 +29,7 @@ static void default_lift_is_level(void **state)
     (void)state;
     load_default(&tr);
     coaster_ride_init(&ride, &tr, NULL);
-    while (ride.laps < 2) {
+    while (ride.laps_ < 2) {
         step(&s);
         /* the climb of segment 0 (station and crest are where the neighbouring turns roll in and out) */
         if (s.segment != 0 || s.pos.y < 1.5f || s.pos.y > 18.5f) continue;
@@ -50,11 +50,11 @@ static double lateral_held_above(coaster_bank bank, float lim, float *most)
     coaster_ride_init(&ride, &tr, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev);
     *most = 0;
-    while (ride.laps < 2) {
+    while (ride.laps_ < 2) {
         step(&s);
         roll_step = fmax(roll_step, fabs(roll_of(&s) - roll_of(&prev)));
         prev = s;
-        if (ride.laps != 1) continue;
+        if (ride.laps_ != 1) continue;
         *most = fmaxf(*most, fabsf(s.g_lat));
         run = fabsf(s.g_lat) > lim ? run + 1.0 / 120 : 0;
         worst = fmax(worst, run);
@@ -113,7 +113,7 @@ static void nearly_planar_loop(void **state)
         turn = fmaxf(turn, acosf(fminf(1.0f, vdot(s.up, prev.up))));
         prev = s;
     }
-    assert_true(ride.laps >= 2);
+    assert_true(ride.laps_ >= 2);
     print_message("nearly planar loop: |g_lat| <= %.3f g, up.y down to %.3f, up turns <= %.4f rad a tick\n", lat, upmin, turn);
     assert_true(lat <= 0.3f);
     assert_true(upmin < -0.85f);   /* inverted at the top (auto-bank rolls the near-weightless top a little) */
@@ -191,7 +191,7 @@ static int plan_turns(const coaster_track *t)
     for (i = 0; i <= n; i++) {
         coaster_point p;
         double h;
-        coaster_track_at_distance(t, t->length * (float)(i % n) / (float)n, &p);
+        coaster_track_at_distance(t, t->length_ * (float)(i % n) / (float)n, &p);
         h = atan2(p.tangent.z, p.tangent.x);
         if (i > 0) {
             double dh = h - prev;
@@ -208,9 +208,9 @@ static int plan_turns(const coaster_track *t)
 static float self_clearance(const coaster_track *t)
 {
     static coaster_vec3 p[4000];
-    int n = (int)(t->length / 0.5f), i, j;
-    float best = 1e9f, step = t->length / (float)n;
-    if (n > 4000) n = 4000, step = t->length / (float)n;
+    int n = (int)(t->length_ / 0.5f), i, j;
+    float best = 1e9f, step = t->length_ / (float)n;
+    if (n > 4000) n = 4000, step = t->length_ / (float)n;
     for (i = 0; i < n; i++) {
         coaster_point pt;
         coaster_track_at_distance(t, (float)i * step, &pt);
@@ -219,7 +219,7 @@ static float self_clearance(const coaster_track *t)
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n; j++) {
             float along = (float)(j - i) * step;
-            if (along < 12 || t->length - along < 12) continue;
+            if (along < 12 || t->length_ - along < 12) continue;
             best = fminf(best, vlen(vsub(p[i], p[j])));
         }
     return best;
@@ -234,10 +234,10 @@ static void ride_random(uint64_t seed)
     int first = 1;
     coaster_ride_init(&ride, &tr, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev);
-    while (ride.laps < 2) {
+    while (ride.laps_ < 2) {
         step(&s);
         lap_time += 1.0 / 120;
-        if (ride.laps == 0 && lap_time > 180) fail_msg("seed %d: no lap in 180 s", (int)seed);
+        if (ride.laps_ == 0 && lap_time > 180) fail_msg("seed %d: no lap in 180 s", (int)seed);
         run = (s.g_vert < -1.0f || s.g_vert > 4.5f || fabsf(s.g_lat) > 0.5f) ? run + 1.0 / 120 : 0;
         if (run >= 0.2) fail_msg("seed %d: outside the envelope at %.1f m (g %.2f, lat %.2f)", (int)seed, s.distance, s.g_vert, s.g_lat);
         if (!first) {
@@ -312,12 +312,12 @@ static void classic_never_sticks(void **state)
         coaster_ride_state s;
         assert_int_equal(coaster_track_random(&tr, seed, NULL), COASTER_OK);
         coaster_ride_init(&ride, &tr, &d);
-        for (i = 0; i < 60L * 600 && ride.laps < 1; i++) {
+        for (i = 0; i < 60L * 600 && ride.laps_ < 1; i++) {
             step(&s);
             lifts += s.lift;
             assert_true(s.speed >= 1.4f);
         }
-        if (ride.laps < 1) fail_msg("seed %d: classic made no lap in 600 s", (int)seed);
+        if (ride.laps_ < 1) fail_msg("seed %d: classic made no lap in 600 s", (int)seed);
         assert_true(lifts > 0); /* the report's bands alone would have stalled: the fallback carried it */
     }
     /* the default track never needs it: the bands alone get round */
@@ -326,7 +326,7 @@ static void classic_never_sticks(void **state)
     {
         coaster_ride_state s;
         long lifts = 0;
-        while (ride.laps < 2) { step(&s); lifts += s.lift; }
+        while (ride.laps_ < 2) { step(&s); lifts += s.lift; }
         assert_int_equal(lifts, 0);
     }
 }
@@ -345,7 +345,7 @@ static void high_rates_neither_stall_nor_drift(void **state)
     coaster_ride_init(&ride, &tr, &d);
     n = 400L * 100000;
     for (i = 0; i < n; i++) coaster_ride_tick(&ride, &tr);
-    covered = (double)ride.laps * tr.length + ride.distance;
+    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
     assert_float_equal(covered, 4000.0, 0.01);
     /* physics lap time on the default track converges as the rate rises */
     load_default(&tr);
@@ -353,7 +353,7 @@ static void high_rates_neither_stall_nor_drift(void **state)
         memset(&d, 0, sizeof d);
         d.rate = rates[r];
         coaster_ride_init(&ride, &tr, &d);
-        for (i = 0; ride.laps < 1; i++) coaster_ride_tick(&ride, &tr);
+        for (i = 0; ride.laps_ < 1; i++) coaster_ride_tick(&ride, &tr);
         lap[r] = (double)i / rates[r];
     }
     print_message("lap times at 60/240/1k/10k/100k Hz: %.4f %.4f %.4f %.4f %.4f s\n", lap[0], lap[1], lap[2], lap[3], lap[4]);

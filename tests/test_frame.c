@@ -12,11 +12,11 @@ static float angle(coaster_vec3 a, coaster_vec3 b)
 static void check_track(const coaster_track *t, float max_step_angle)
 {
     coaster_point prev, pt, first, last;
-    float d, step = t->length / 5000.0f;
+    float d, step = t->length_ / 5000.0f;
     int n = 0;
     coaster_track_at_distance(t, 0.0f, &first);
     prev = first;
-    for (d = step; d < t->length; d += step, n++) {
+    for (d = step; d < t->length_; d += step, n++) {
         coaster_track_at_distance(t, d, &pt);
         assert_float_equal(vlen(pt.tangent), 1, 1e-5);
         assert_float_equal(vlen(pt.up), 1, 1e-5);
@@ -28,7 +28,7 @@ static void check_track(const coaster_track *t, float max_step_angle)
         prev = pt;
     }
     /* closed at the seam: the frame just before the end meets the start */
-    coaster_track_at_distance(t, t->length - 1e-3f, &last);
+    coaster_track_at_distance(t, t->length_ - 1e-3f, &last);
     assert_true(angle(last.up, first.up) < 0.01f);
     assert_true(n > 4000);
 }
@@ -48,7 +48,7 @@ static void flat_circle_keeps_world_up(void **state)
     /* the base frame: upright; auto-bank would roll it by the ride's heartline angle */
     coaster_track_set_bank(&tr, COASTER_BANK_NONE, NULL);
     check_track(&tr, 0.01f);
-    for (d = 0; d < tr.length; d += 0.5f) {
+    for (d = 0; d < tr.length_; d += 0.5f) {
         coaster_point pt;
         coaster_track_at_distance(&tr, d, &pt);
         assert_float_equal(pt.up.y, 1.0, 1e-5);

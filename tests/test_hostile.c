@@ -17,7 +17,7 @@ static void tiny_fast_track_returns(void **state)
     d.rate = 1;
     assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
     for (i = 0; i < 10; i++) assert_int_equal(coaster_ride_tick(&ride, &tr), COASTER_OK);
-    assert_true(ride.laps > 3.9e8 && ride.laps < 4.1e8); /* 10 km over 25 um: 4e8 laps, each tick bounded */
+    assert_true(ride.laps_ > 3.9e8 && ride.laps_ < 4.1e8); /* 10 km over 25 um: 4e8 laps, each tick bounded */
     assert_int_equal(coaster_ride_query(&ride, &tr, 0, &s), COASTER_OK);
     assert_true(isfinite(s.pos.x) && s.t >= 0 && s.t < 1);
 }
@@ -57,7 +57,7 @@ static void nonsense_descs_are_refused(void **state)
     d.mass = 1e6f;
     assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
     for (i = 0; i < 6000; i++) coaster_ride_tick(&ride, &tr);
-    assert_true(isfinite(ride.distance) && isfinite(ride.speed));
+    assert_true(isfinite(ride.distance_) && isfinite(ride.speed_));
 }
 
 static void zeroed_ride_is_refused(void **state)
@@ -79,9 +79,9 @@ static void advance_is_bounded(void **state)
     load_default(&tr);
     coaster_ride_init(&ride, &tr, NULL);
     assert_int_equal(coaster_ride_advance(&ride, &tr, 1e9, NULL), COASTER_ERANGE);
-    assert_int_equal(ride.ticks, 0); /* nothing was run */
+    assert_int_equal(ride.ticks_, 0); /* nothing was run */
     assert_int_equal(coaster_ride_advance(&ride, &tr, 100.0, NULL), COASTER_OK);
-    assert_int_equal(ride.ticks, 12000);
+    assert_int_equal(ride.ticks_, 12000);
 }
 
 /* A square of side a at height 2, corners rounded by the handles. */
@@ -111,13 +111,13 @@ static void state_does_not_freeze_at_scale(void **state)
     d.rate = 100000;
     coaster_ride_init(&ride, &tr, &d);
     for (i = 0; i < 300L * 100000; i++) coaster_ride_tick(&ride, &tr);
-    covered = (double)ride.laps * tr.length + ride.distance;
+    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
     assert_float_equal(covered, 3000.0, 0.01); /* a float distance froze at 2048 m */
     make_circle(&tr, 127324.0f, 2.0f); /* an 800 km loop */
     d.rate = 0;
     coaster_ride_init(&ride, &tr, &d);
     for (i = 0; i < 30000L * 120; i++) coaster_ride_tick(&ride, &tr);
-    covered = (double)ride.laps * tr.length + ride.distance;
+    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
     assert_float_equal(covered, 300000.0, 1.0); /* a float distance froze at 262144 m */
 }
 
@@ -136,10 +136,10 @@ static void height_of_the_track_does_not_matter(void **state)
     for (t = 0; t < 120 * 120; t++) {
         coaster_ride_tick(&a, &tr);
         coaster_ride_tick(&b, &lifted);
-        if (fabsf(a.speed - b.speed) > 0.05f + 0.01f * a.speed)
-            fail_msg("tick %d: %.3f m/s on the ground, %.3f m/s a thousand km up", t, a.speed, b.speed);
+        if (fabsf(a.speed_ - b.speed_) > 0.05f + 0.01f * a.speed_)
+            fail_msg("tick %d: %.3f m/s on the ground, %.3f m/s a thousand km up", t, a.speed_, b.speed_);
     }
-    assert_int_equal(a.laps, b.laps);
+    assert_int_equal(a.laps_, b.laps_);
 }
 
 int main(void)

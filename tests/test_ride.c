@@ -69,7 +69,7 @@ static void frictionless_energy_conserved(void **state)
     assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
     coaster_ride_query(&ride, &tr, 0, &s);
     e0 = s.kinetic + s.potential;
-    while (ride.laps < 100 && ticks < 10000000) {
+    while (ride.laps_ < 100 && ticks < 10000000) {
         coaster_ride_tick(&ride, &tr);
         coaster_ride_query(&ride, &tr, 0, &s);
         ticks++;
@@ -77,7 +77,7 @@ static void frictionless_energy_conserved(void **state)
         worst = fmax(worst, fabs(s.kinetic + s.potential - e0) / e0);
         assert_true(state_finite(&s));
     }
-    assert_int_equal(ride.laps, 100);
+    assert_int_equal(ride.laps_, 100);
     assert_int_equal(lift_ticks, 0);
     assert_true(worst < 1e-3);
 }
@@ -99,7 +99,7 @@ static void friction_and_drag_only_lose_energy(void **state)
         coaster_ride_init(&ride, &tr, &d);
         coaster_ride_query(&ride, &tr, 0, &s);
         prev = s.kinetic + s.potential;
-        while (ride.laps < 20) {
+        while (ride.laps_ < 20) {
             double e;
             coaster_ride_tick(&ride, &tr);
             coaster_ride_query(&ride, &tr, 0, &s);
@@ -129,13 +129,13 @@ static void constant_speed_is_constant(void **state)
         coaster_ride_query(&ride, &tr, 0, &b);
         moved = vlen(vsub(b.pos, a.pos)); /* the real distance in space */
         dd = b.distance - a.distance;
-        if (dd < 0) dd += tr.length;
+        if (dd < 0) dd += tr.length_;
         assert_float_equal(b.speed, 12.0, 12.0 * 0.005);
         assert_float_equal(moved, 12.0 / 120, 0.1 * 0.005);
         assert_float_equal(dd, 12.0 / 120, 0.1 * 0.005);
         a = b;
     }
-    assert_true(ride.laps >= 3);
+    assert_true(ride.laps_ >= 3);
 }
 
 static void g_forces(void **state)
@@ -212,17 +212,17 @@ static void classic_matches_report(void **state)
     d.mode = COASTER_MODE_CLASSIC;
     coaster_ride_init(&ride, &tr, &d);
     assert_float_equal(coaster_ride_tick_seconds(&ride), 1.0 / 60, 1e-12);
-    step = ride.step;
+    step = ride.step_;
     for (tick = 0; tick < 60 * 240; tick++) {
         coaster_point p;
-        int seg = ride.segment, idx = (int)(ride.t * (COASTER_STEPS - 1));
+        int seg = ride.segment_, idx = (int)(ride.t_ * (COASTER_STEPS - 1));
         coaster_track_sample(&tr, seg, idx, &p);
         step = report_check_slope(step, p.slope_k, dt);
         coaster_ride_tick(&ride, &tr);
-        assert_float_equal(ride.step, step, 1e-9);
+        assert_float_equal(ride.step_, step, 1e-9);
     }
     /* and it gets round: laps on the default track */
-    assert_true(ride.laps >= 3);
+    assert_true(ride.laps_ >= 3);
 }
 
 static void clock_is_frame_rate_independent(void **state)
@@ -244,10 +244,10 @@ static void clock_is_frame_rate_independent(void **state)
             coaster_ride_init(&ride, &tr, &d);
             for (f = 0; f < frames; f++) coaster_ride_advance(&ride, &tr, 1.0 / rates[i], &alpha);
             if (i < 3) {
-                assert_int_equal(ride.ticks, ref.ticks);
-                assert_memory_equal(&ride.distance, &ref.distance, sizeof ride.distance);
-                assert_memory_equal(&ride.speed, &ref.speed, sizeof ride.speed);
-                assert_int_equal(ride.laps, ref.laps);
+                assert_int_equal(ride.ticks_, ref.ticks_);
+                assert_memory_equal(&ride.distance_, &ref.distance_, sizeof ride.distance_);
+                assert_memory_equal(&ride.speed_, &ref.speed_, sizeof ride.speed_);
+                assert_int_equal(ride.laps_, ref.laps_);
             }
             assert_true(alpha >= 0 && alpha < 1);
         }
@@ -288,7 +288,7 @@ static void vertical_loop_is_finite(void **state)
             gmax = fmaxf(gmax, s.g_vert);
         }
         /* classic stalls on climbs steeper than its bands (the report's limit) */
-        if (mode != COASTER_MODE_CLASSIC) assert_true(ride.laps >= 1);
+        if (mode != COASTER_MODE_CLASSIC) assert_true(ride.laps_ >= 1);
         if (mode == COASTER_MODE_PHYSICS) assert_true(gmax > 2.0f); /* the loop's bottom presses */
     }
 }
@@ -325,7 +325,7 @@ static void random_tracks(void **state)
         assert_float_equal(tr.cp[0][3].y, top, 0); /* the lift climbs to the highest point */
         coaster_ride_init(&ride, &tr, &d);
         coaster_ride_advance(&ride, &tr, 180.0, NULL);
-        if (ride.laps < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance, tr.length);
+        if (ride.laps_ < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance_, tr.length_);
     }
 }
 
@@ -353,8 +353,8 @@ static void morph_storm_stays_finite_and_smooth(void **state)
         coaster_vec3 before[COASTER_MAX_SEGMENTS][4];
         assert_int_equal(coaster_track_random(&tr2, (uint64_t)m * 7919u + 1u, NULL), COASTER_OK);
         assert_int_equal(coaster_morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
-        assert_int_equal(morph.count, tr.count > tr2.count ? tr.count : tr2.count);
-        memcpy(before, morph.from, sizeof before);
+        assert_int_equal(morph.count_, tr.count > tr2.count ? tr.count : tr2.count);
+        memcpy(before, morph.from_, sizeof before);
         for (f = 0, done = 0; !done; f++) {
             assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 60, &done, NULL), COASTER_OK);
             coaster_ride_advance(&ride, &tr, 1.0 / 60, NULL);
@@ -370,7 +370,7 @@ static void morph_storm_stays_finite_and_smooth(void **state)
             prev = s;
             assert_true(f < 100);
         }
-        assert_memory_equal(tr.cp[0], morph.to[0], sizeof tr.cp[0]);
+        assert_memory_equal(tr.cp[0], morph.to_[0], sizeof tr.cp[0]);
     }
 }
 
@@ -414,14 +414,14 @@ static void editing_while_riding(void **state)
     load_default(&tr);
     coaster_ride_init(&ride, &tr, &d);
     coaster_ride_advance(&ride, &tr, 8.0, NULL);
-    frac = ride.distance / tr.length;
+    frac = ride.distance_ / tr.length_;
     p = tr.cp[1][2];
     p.y += 3;
     assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, NULL), COASTER_OK);
     coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL);
     coaster_ride_query(&ride, &tr, 0, &s);
     assert_true(state_finite(&s));
-    assert_float_equal(ride.distance / tr.length, frac, 0.01);
+    assert_float_equal(ride.distance_ / tr.length_, frac, 0.01);
 }
 
 int main(void)

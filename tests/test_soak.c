@@ -29,7 +29,7 @@ static void ten_hours_each_mode(void **state)
         d.mode = (coaster_mode)mode;
         coaster_ride_init(&ride, &tr, &d);
         n = (long)(hours / coaster_ride_tick_seconds(&ride) + 0.5);
-        elimit = 9.8 * tr.bbox_max.y + 0.5 * 16.0 * 16.0; /* the top, plus lift / floor speed, per kg */
+        elimit = 9.8 * tr.bbox_max_.y + 0.5 * 16.0 * 16.0; /* the top, plus lift / floor speed, per kg */
         for (i = 0; i < n; i++) {
             coaster_ride_tick(&ride, &tr);
             if (i % 997 == 0) {
@@ -41,7 +41,7 @@ static void ten_hours_each_mode(void **state)
         coaster_ride_query(&ride, &tr, 0, &s);
         assert_float_equal(s.time_s, hours, 1e-6);
         if (mode == COASTER_MODE_CONSTANT) {
-            double expect = floor(10.0 * hours / tr.length);
+            double expect = floor(10.0 * hours / tr.length_);
             assert_true(fabs((double)s.lap - expect) <= 1.0);
         } else {
             assert_true(s.lap > 100);
@@ -102,14 +102,14 @@ static void ride_all_modes(const coaster_track *t)
 static void check_tables(const coaster_track *t)
 {
     int s, i;
-    assert_true(isfinite(t->length) && t->length > 0);
+    assert_true(isfinite(t->length_) && t->length_ > 0);
     for (s = 0; s < t->count; s++) {
-        for (i = 0; i < COASTER_STEPS; i++) assert_true(isfinite(t->arc[s][i]));
-        for (i = 0; i < COASTER_FRAME_KEYS; i++) assert_true(isfinite(t->up_key[s][i].x) && isfinite(t->up_key[s][i].y));
+        for (i = 0; i < COASTER_STEPS; i++) assert_true(isfinite(t->arc_[s][i]));
+        for (i = 0; i < COASTER_FRAME_KEYS; i++) assert_true(isfinite(t->up_key_[s][i].x) && isfinite(t->up_key_[s][i].y));
     }
     for (i = 0; i <= 400; i++) {
         coaster_point p;
-        coaster_track_at_distance(t, t->length * (float)i / 400, &p);
+        coaster_track_at_distance(t, t->length_ * (float)i / 400, &p);
         assert_true(isfinite(p.pos.x) && isfinite(p.up.y) && isfinite(p.curvature.x) && isfinite(p.slope_k));
         assert_float_equal(vlen(p.up), 1, 1e-3);
     }
@@ -156,7 +156,7 @@ static void hostile_shapes_stay_finite(void **state)
     coaster_track_add_segment(&tr, good[1], 0, 0, NULL);
     coaster_track_close(&tr);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    assert_float_equal(tr.arc[1][COASTER_STEPS - 1], 0, 0);
+    assert_float_equal(tr.arc_[1][COASTER_STEPS - 1], 0, 0);
     check_tables(&tr);
     ride_all_modes(&tr);
     /* and coordinates past the limit are refused, not ridden */

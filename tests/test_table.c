@@ -33,17 +33,17 @@ static void straight_segment_equals_chord(void **state)
     coaster_track_add_segment(&tr, b, 0, 0, NULL);
     coaster_track_close(&tr);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    assert_float_equal(tr.length, 2 * sqrt(81 + 9 + 9), 1e-4);
-    assert_float_equal(tr.seg_start[1], sqrt(99), 1e-4);
+    assert_float_equal(tr.length_, 2 * sqrt(81 + 9 + 9), 1e-4);
+    assert_float_equal(tr.seg_start_[1], sqrt(99), 1e-4);
 }
 
 static void circle_circumference(void **state)
 {
     (void)state;
     make_circle(&tr, 20.0f, 5.0f);
-    assert_true(fabs(tr.length - 2 * M_PI * 20) / (2 * M_PI * 20) < 1e-3);
+    assert_true(fabs(tr.length_ - 2 * M_PI * 20) / (2 * M_PI * 20) < 1e-3);
     make_circle(&tr, 1000.0f, 5.0f);
-    assert_true(fabs(tr.length - 2 * M_PI * 1000) / (2 * M_PI * 1000) < 1e-3);
+    assert_true(fabs(tr.length_ - 2 * M_PI * 1000) / (2 * M_PI * 1000) < 1e-3);
 }
 
 static void distance_lookup_inverts_arc_length(void **state)
@@ -67,9 +67,9 @@ static void distance_lookup_inverts_arc_length(void **state)
     {
         coaster_point a, b;
         coaster_track_at_distance(&tr, 10.0f, &a);
-        coaster_track_at_distance(&tr, 10.0f + 3 * tr.length, &b);
+        coaster_track_at_distance(&tr, 10.0f + 3 * tr.length_, &b);
         assert_true(vlen(vsub(a.pos, b.pos)) < 1e-2f);
-        coaster_track_at_distance(&tr, 10.0f - tr.length, &b);
+        coaster_track_at_distance(&tr, 10.0f - tr.length_, &b);
         assert_true(vlen(vsub(a.pos, b.pos)) < 1e-2f);
     }
 }
@@ -80,7 +80,7 @@ static void cursor_agrees_with_random_access(void **state)
     float d;
     (void)state;
     load_default(&tr);
-    for (d = 0; d < 3 * tr.length; d += 0.173f) {
+    for (d = 0; d < 3 * tr.length_; d += 0.173f) {
         int seg;
         float t;
         coaster_point pt;
@@ -90,7 +90,7 @@ static void cursor_agrees_with_random_access(void **state)
         assert_float_equal(t, pt.t, 1e-6);
     }
     /* and backwards */
-    for (d = tr.length; d > 0; d -= 0.31f) {
+    for (d = tr.length_; d > 0; d -= 0.31f) {
         int seg;
         float t;
         coaster_point pt;
@@ -166,15 +166,15 @@ static void move_point_moves_joint_and_rebuilds(void **state)
     coaster_status st;
     (void)state;
     load_default(&tr);
-    before = tr.length;
+    before = tr.length_;
     assert_int_equal(coaster_track_move_point(&tr, 0, 0, p, &st), COASTER_OK);
     assert_memory_equal(&tr.cp[2][3], &p, sizeof p);
     assert_memory_equal(&tr.cp[0][0], &p, sizeof p);
-    assert_true(tr.length != before);
+    assert_true(tr.length_ != before);
     p.x = NAN;
-    before = tr.length;
+    before = tr.length_;
     assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, &st), COASTER_ERANGE);
-    assert_float_equal(tr.length, before, 0);
+    assert_float_equal(tr.length_, before, 0);
     assert_int_equal(coaster_track_move_point(&tr, 5, 2, p, &st), COASTER_EINVAL);
 }
 
@@ -191,7 +191,7 @@ static void open_track_rejected(void **state)
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_EOPEN);
     assert_int_equal(st.segment, 1);
     assert_non_null(strstr(st.message, "not closed"));
-    assert_int_equal(tr.built, 0);
+    assert_int_equal(tr.built_, 0);
     assert_int_equal(coaster_track_close(&tr), COASTER_OK); /* the report's rule joins them */
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
 }

@@ -26,8 +26,10 @@ int camera_parse(const char *s, cam_mode *m)
 
 void camera_init(camera *c, cam_mode mode, const coaster_track *track)
 {
-    coaster_vec3 lo = track->bbox_min, hi = track->bbox_max, mid;
-    float ext = fmaxf(hi.x - lo.x, hi.z - lo.z);
+    coaster_vec3 lo, hi, mid;
+    float ext;
+    coaster_track_bounds(track, &lo, &hi);
+    ext = fmaxf(hi.x - lo.x, hi.z - lo.z);
     memset(c, 0, sizeof *c);
     c->mode = mode;
     mid.x = 0.5f * (lo.x + hi.x);

@@ -89,7 +89,7 @@ static void box(v3 c, v3 ax, v3 ay, v3 az) /* half-extent axes */
  * coarser, which at its size no screen can tell. */
 static int samples(const coaster_track *tr, float step, int cap)
 {
-    float n = ceilf(tr->length / step);
+    float n = ceilf(coaster_track_length(tr) / step);
     return n < 1.0f ? 1 : n > (float)cap ? cap : (int)n;
 }
 
@@ -104,7 +104,7 @@ static void emit_rails(const coaster_track *tr)
                 coaster_point p;
                 v3 c, d1, d2, nn;
                 float a0 = (float)k * 1.5707963f + 0.7853982f, a1 = a0 + 1.5707963f;
-                coaster_track_at_distance(tr, (float)(i % n) * tr->length / (float)n, &p);
+                coaster_track_at_distance(tr, (float)(i % n) * coaster_track_length(tr) / (float)n, &p);
                 c = add(add(p.pos, mul(p.lateral, side * RAIL_HALF)), mul(p.up, 0.2f));
                 d1 = add(mul(p.up, cosf(a0) * RAIL_SIZE), mul(p.lateral, sinf(a0) * RAIL_SIZE));
                 d2 = add(mul(p.up, cosf(a1) * RAIL_SIZE), mul(p.lateral, sinf(a1) * RAIL_SIZE));
@@ -120,18 +120,18 @@ static void emit_rails(const coaster_track *tr)
 
 static void emit_ties_and_posts(const coaster_track *tr)
 {
-    int nties = tr->length > (float)TIES_MAX ? TIES_MAX : (int)floorf(tr->length), i; /* a tie a metre */
+    int nties = coaster_track_length(tr) > (float)TIES_MAX ? TIES_MAX : (int)floorf(coaster_track_length(tr)), i; /* a tie a metre */
     glBegin(GL_QUADS);
     glColor3f(0.45f, 0.32f, 0.22f);
     for (i = 0; i < nties; i++) {
         coaster_point p;
-        coaster_track_at_distance(tr, (float)i * tr->length / (float)nties, &p);
+        coaster_track_at_distance(tr, (float)i * coaster_track_length(tr) / (float)nties, &p);
         box(add(p.pos, mul(p.up, 0.1f)), mul(p.lateral, RAIL_HALF + 0.15f), mul(p.up, 0.05f), mul(p.tangent, 0.12f));
     }
     glColor3f(0.6f, 0.6f, 0.63f);
     for (i = 0; i < nties; i += 6) {
         coaster_point p;
-        coaster_track_at_distance(tr, (float)i * tr->length / (float)nties, &p);
+        coaster_track_at_distance(tr, (float)i * coaster_track_length(tr) / (float)nties, &p);
         if (p.pos.y > 1.5f && p.up.y > 0.3f) { /* high parts that face up stand on a post */
             float top = p.pos.y + 0.05f * p.up.y;
             box(mk(p.pos.x, top * 0.5f, p.pos.z), mk(0.14f, 0, 0), mk(0, top * 0.5f, 0), mk(0, 0, 0.14f));

@@ -105,6 +105,20 @@ enum { O_SECONDS = 2000, O_LOG, O_LOG_EVERY, O_REALTIME, O_CHIP, O_LINES, O_TRAC
        O_MAX_SPEED, O_PWM_HZ, O_BLINK_HZ, O_QUIET, O_CHECK, O_HELP, O_VERSION, O_FAIL_WRITE, O_BUSY };
 #define EXIT_ENVELOPE 3
 
+static void config_defaults(config *c)
+{
+    memset(c, 0, sizeof *c);
+    c->seconds = 60;
+    c->log_every = 1;
+    c->lines[0] = 17;
+    c->nlines = 1;
+    c->led = LED_PWM;
+    c->max_speed = 25;
+    c->pwm_hz = 100;
+    c->blink_hz = 8;
+    c->faults.busy_line = -1;
+}
+
 static void parse_args(config *c, int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -131,16 +145,7 @@ static void parse_args(config *c, int argc, char **argv)
         {0, 0, 0, 0},
     };
     int opt;
-    memset(c, 0, sizeof *c);
-    c->seconds = 60;
-    c->log_every = 1;
-    c->lines[0] = 17;
-    c->nlines = 1;
-    c->led = LED_PWM;
-    c->max_speed = 25;
-    c->pwm_hz = 100;
-    c->blink_hz = 8;
-    c->faults.busy_line = -1;
+    config_defaults(c);
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
         if (cli_track_option(&c->track, opt, optarg)) continue;
@@ -312,8 +317,8 @@ static void do_tick(session *r)
         log_row(r->log.f, &r->s);
         if (r->log.is_stdout && r->c.realtime) fflush(stdout);
     }
-    if (ride.speed > r->top) r->top = ride.speed;
-    if (r->have_gpio) led_set_speed(&r->led, ride.speed, r->t_now);
+    if (coaster_ride_speed(&ride) > r->top) r->top = coaster_ride_speed(&ride);
+    if (r->have_gpio) led_set_speed(&r->led, coaster_ride_speed(&ride), r->t_now);
 }
 
 /* Events in time order: simulation ticks and LED edges between them. 0 when done. */
@@ -378,8 +383,8 @@ int main(int argc, char **argv)
     finish_or_die(&r);
     if (!r.c.quiet) {
         fprintf(stderr, "coaster-ride: %.1f s simulated (%s, bank %s), %llu laps, top speed %.1f m/s%s%s%s\n",
-                (double)r.tick * r.dt, coaster_mode_name(ride.desc.mode), coaster_bank_name(track.bank_mode),
-                (unsigned long long)ride.laps, r.top, r.have_log ? ", log " : "", r.have_log ? r.c.log : "",
+                (double)r.tick * r.dt, coaster_mode_name(coaster_ride_mode(&ride)), coaster_bank_name(coaster_track_bank(&track)),
+                (unsigned long long)coaster_ride_laps(&ride), r.top, r.have_log ? ", log " : "", r.have_log ? r.c.log : "",
                 stop_signal ? " (stopped by signal)" : "");
         report_forces(&r.env, &track);
     }

@@ -109,8 +109,8 @@ static void track_edited(void)
 static void rebank(coaster_bank mode)
 {
     app.c.track.bank = mode;
-    coaster_track_set_bank(&app.track, mode, &app.ride.desc);
-    coaster_track_set_bank(&app.base, mode, &app.ride.desc);
+    coaster_track_set_bank(&app.track, mode, &app.c.track.desc);
+    coaster_track_set_bank(&app.base, mode, &app.c.track.desc);
     track_edited();
 }
 
@@ -142,7 +142,7 @@ static void move_selected(coaster_vec3 d)
     coaster_vec3 p;
     coaster_status st;
     if (app.sc.sel_seg < 0 || app.sc.sel_seg >= app.track.count) return;
-    app.morph.active = 0; /* an edit ends a morph where it stands */
+    coaster_morph_stop(&app.morph); /* an edit ends a morph where it stands */
     p = app.track.cp[app.sc.sel_seg][app.sc.sel_pt];
     p.x += d.x; p.y += d.y; p.z += d.z;
     if (coaster_track_move_point(&app.track, app.sc.sel_seg, app.sc.sel_pt, p, &st) == COASTER_OK) track_edited();
@@ -180,19 +180,10 @@ static void screenshot(const char *path)
     say("screenshot %s", path);
 }
 
-static void keyboard(int key, int mods, int down)
+/* R T O: another track morphs in; M B: the ride's mode and the track's bank. */
+static void track_key(int key)
 {
-    coaster_vec3 f, r, d = {0, 0, 0};
-    if (key >= 0 && key < 512) app.held[key] = down;
-    if (!down) return;
-    if ((mods & GLUT_MOD_CTRL) && key == 'S') { save_track(); return; }
     switch (key) {
-    case GLUT_KEY_ESCAPE: glut_leave_main_loop(); return;
-    case 'C': app.cam.mode = (cam_mode)((app.cam.mode + 1) % CAM_COUNT); return;
-    case '1': app.cam.mode = CAM_FREE; return;
-    case '2': app.cam.mode = CAM_FOLLOW; return;
-    case '3': app.cam.mode = CAM_RIDE; return;
-    case GLUT_KEY_TAB: glut_capture_cursor(!glut_cursor_captured()); return;
     case 'R':
         if (coaster_track_random(&app.target, app.next_seed++, NULL) == COASTER_OK &&
             coaster_morph_start(&app.morph, &app.track, &app.target, MORPH_SECONDS, NULL) == COASTER_OK)
@@ -217,11 +208,11 @@ static void keyboard(int key, int mods, int down)
         return;
     }
     case 'M': {
-        coaster_mode m = app.ride.desc.mode == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
-                         : app.ride.desc.mode == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
+        coaster_mode m = coaster_ride_mode(&app.ride) == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
+                         : coaster_ride_mode(&app.ride) == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
         coaster_ride_set_mode(&app.ride, &app.track, m);
         app.c.track.desc.mode = m;
-        rebank(app.c.track.bank); /* also restarts the envelope */ /* auto-bank follows the ride's speed: constant mode banks for --speed */
+        rebank(app.c.track.bank); /* auto-bank follows the ride's speed (constant mode: --speed); restarts the envelope */
         say("mode %s", coaster_mode_name(m));
         return;
     }
@@ -229,6 +220,23 @@ static void keyboard(int key, int mods, int down)
         rebank(app.c.track.bank == COASTER_BANK_AUTO ? COASTER_BANK_NONE : COASTER_BANK_AUTO);
         say("bank %s", coaster_bank_name(app.c.track.bank));
         return;
+    }
+}
+
+static void keyboard(int key, int mods, int down)
+{
+    coaster_vec3 f, r, d = {0, 0, 0};
+    if (key >= 0 && key < 512) app.held[key] = down;
+    if (!down) return;
+    if ((mods & GLUT_MOD_CTRL) && key == 'S') { save_track(); return; }
+    switch (key) {
+    case GLUT_KEY_ESCAPE: glut_leave_main_loop(); return;
+    case 'C': app.cam.mode = (cam_mode)((app.cam.mode + 1) % CAM_COUNT); return;
+    case '1': app.cam.mode = CAM_FREE; return;
+    case '2': app.cam.mode = CAM_FOLLOW; return;
+    case '3': app.cam.mode = CAM_RIDE; return;
+    case GLUT_KEY_TAB: glut_capture_cursor(!glut_cursor_captured()); return;
+    case 'R': case 'T': case 'O': case 'M': case 'B': track_key(key); return;
     case 'K':
         app.sc.show_controls = !app.sc.show_controls;
         if (!app.sc.show_controls) app.sc.sel_seg = app.sc.sel_pt = -1;
@@ -361,7 +369,7 @@ static void idle(void)
     script_run(&app.scr, app.frame);
     fly((float)dt);
     sim = app.paused ? 0.0f : (float)dt * app.time_scale;
-    if (app.morph.active && sim > 0) {
+    if (coaster_morph_active(&app.morph) && sim > 0) {
         int done = 0;
         if (coaster_morph_advance(&app.morph, &app.track, sim, &done, NULL) == COASTER_OK) track_edited();
     }
@@ -388,7 +396,7 @@ static void display(void)
     camera_view(&app.cam, st, &app.v);
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(app.cam.mode);
-    hud.bank = coaster_bank_name(app.track.bank_mode);
+    hud.bank = coaster_bank_name(coaster_track_bank(&app.track));
     hud.envelope = &app.env;
     hud.fps = app.fps;
     hud.paused = app.paused;

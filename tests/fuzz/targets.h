@@ -26,7 +26,7 @@ static void fuzz_parse_one(const char *data, size_t n)
     coaster_track_close(&fuzz_a);
     if (coaster_track_build(&fuzz_a, &st) == COASTER_OK) {
         coaster_point p;
-        if (coaster_track_at_distance(&fuzz_a, fuzz_a.length * 0.37f, &p) != COASTER_OK) abort();
+        if (coaster_track_at_distance(&fuzz_a, fuzz_a.length_ * 0.37f, &p) != COASTER_OK) abort();
         if (!(p.pos.x == p.pos.x) || !(p.up.y == p.up.y) || !(p.slope_k == p.slope_k)) abort();
     }
 }

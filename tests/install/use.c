@@ -13,5 +13,5 @@ int main(void)
     if (coaster_track_parse(&track, "inline", text, sizeof text - 1, &st) != COASTER_OK) return 2;
     coaster_track_close(&track);
     if (coaster_track_build(&track, &st) != COASTER_OK) return 3;
-    return track.length > 0.0f ? 0 : 4;
+    return coaster_track_length(&track) > 0.0f ? 0 : 4;
 }

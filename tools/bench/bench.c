@@ -46,7 +46,7 @@ static void report_bernstein(void)
 static void ours(void)
 {
     coaster_track_build(&track, NULL); /* builds again from the control points */
-    sink = track.length;
+    sink = coaster_track_length(&track);
 }
 
 /* ---- setup ----------------------------------------------------------------------- */
@@ -117,7 +117,11 @@ static void bench_accuracy(void)
     int s, i, k;
     double worst = 0, ext = 0;
     for (k = 0; k < 3; k++) {
-        double lo = (&track.bbox_min.x)[k], hi = (&track.bbox_max.x)[k];
+        coaster_vec3 bmin, bmax;
+        double lo, hi;
+        coaster_track_bounds(&track, &bmin, &bmax);
+        lo = (&bmin.x)[k];
+        hi = (&bmax.x)[k];
         if (hi - lo > ext) ext = hi - lo;
     }
     for (s = 0; s < track.count; s++)
@@ -153,7 +157,7 @@ int main(int argc, char **argv)
         d.mode = argv[1][6] == 'p' ? COASTER_MODE_PHYSICS : COASTER_MODE_CLASSIC;
         coaster_ride_init(&ride, &track, &d);
         for (i = 0; i < n; i++) coaster_ride_tick(&ride, &track);
-        sink = ride.distance;
+        sink = coaster_ride_speed(&ride);
     } else if (argc > 1 && strcmp(argv[1], "accuracy") == 0) bench_accuracy();
     else { fprintf(stderr, "usage: bench time|count-table N|count-physics N|count-classic N|accuracy\n"); return 2; }
     return 0;
