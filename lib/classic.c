@@ -35,13 +35,12 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
 {
     const float dt = 1.0f / COASTER_CLASSIC_RATE;
     int seg = ride->segment_, i;
-    float k, run, moved, advance, dist, pspeed;
+    float k, moved, advance, dist, pspeed;
     vec3 d1;
     /* k of the fixed-step table sample under the car */
     i = (int)(ride->t_ * (float)(COASTER_STEPS - 1));
     coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
-    run = sqrtf(d1.x * d1.x + d1.z * d1.z);
-    k = fabsf(d1.y) < run * 1e6f ? d1.y / run : (d1.y >= 0.0f ? 1e6f : -1e6f);
+    k = coaster_priv_slope(d1);
     ride->step_ = coaster_classic_step(ride->step_, k, ride->desc_.mass, ride->desc_.gravity, dt);
     /* Where the bands would leave the car stopped (a climb steeper than they were tuned
      * for), do what the report did off its default curve: constant velocity, here the

@@ -79,6 +79,23 @@ static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
     return km > 1e6f ? v_scale(k, 1000.0f / sqrtf(km)) : k;
 }
 
+/* Slope k = rise over horizontal run of a direction d, held to +-1e6 where d is vertical. */
+static inline float coaster_priv_slope(vec3 d)
+{
+    float run = sqrtf(d.x * d.x + d.z * d.z);
+    return fabsf(d.y) < run * 1e6f ? d.y / run : (d.y >= 0.0f ? 1e6f : -1e6f);
+}
+
+/* t of a segment-local arc length within table span i (arc[i] <= local < arc[i + 1]). */
+static inline float coaster_priv_span_t(const float *arc, int i, float local)
+{
+    float span = arc[i + 1] - arc[i];
+    return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
+}
+
+/* Decimal digits of v, at least `width` of them, into out (no NUL); returns how many. */
+size_t coaster_priv_digits(char *out, unsigned long v, int width);
+
 /* Energy lost per metre, per unit mass: rolling friction on the normal load
  * (centripetal plus gravity's part across the track) and quadratic air drag. */
 static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, vec3 t, vec3 k, float v)

@@ -42,16 +42,17 @@ int coaster_priv_parse_number(const char *s, size_t n, double *out)
     return 1;
 }
 
-static size_t put_digits(char *tmp, unsigned long v, int width)
+size_t coaster_priv_digits(char *out, unsigned long v, int width)
 {
     size_t k = 0;
     char rev[24];
     int i;
-    do { rev[k++] = (char)('0' + v % 10); v /= 10; } while (v);
-    while ((int)k < width) rev[k++] = '0';
-    for (i = 0; i < (int)k; i++) tmp[i] = rev[k - 1 - i];
+    do { rev[k++] = (char)('0' + v % 10); v /= 10; } while (v && k < sizeof rev);
+    while ((int)k < width && k < sizeof rev) rev[k++] = '0';
+    for (i = 0; i < (int)k; i++) out[i] = rev[k - 1 - i];
     return k;
 }
+#define put_digits coaster_priv_digits
 
 /* %.{prec}g-like rendering of a finite float into tmp (no NUL); returns length. */
 static size_t render(float f, int prec, char *tmp)

@@ -26,12 +26,10 @@ static inline void locate(coaster_ride *ride, const coaster_track *tr)
         const float *arc = tr->arc_[seg];
         float local = (float)(ride->distance_ - (double)tr->seg_start_[seg]);
         if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
-            float span;
             while (arc[i + 1] <= local) i++;
-            span = arc[i + 1] - arc[i];
             ride->cursor_.sample = i;
             ride->segment_ = seg;
-            ride->t_ = ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
+            ride->t_ = coaster_priv_span_t(arc, i, local);
             return;
         }
     }

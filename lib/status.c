@@ -21,13 +21,8 @@ coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int li
         at = put(st->message, at, cap, a);
         at = put(st->message, at, cap, b);
         if (n >= 0) {
-            char num[24];
-            int k = 0, i;
-            char tmp[24];
-            long v = n;
-            do { tmp[k++] = (char)('0' + v % 10); v /= 10; } while (v && k < 23);
-            for (i = 0; i < k; i++) num[i] = tmp[k - 1 - i];
-            num[k] = '\0';
+            char num[25];
+            num[coaster_priv_digits(num, (unsigned long)n, 1)] = '\0';
             at = put(st->message, at, cap, num);
         }
         put(st->message, at, cap, c);

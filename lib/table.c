@@ -29,10 +29,7 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_
     out->curvature = coaster_priv_curvature(d1, d2, tan);
     run = sqrtf(tan.x * tan.x + tan.z * tan.z);
     out->pitch = coaster_priv_atan2(tan.y, run);
-    if (fabsf(tan.y) < run * 1e6f)
-        out->slope_k = tan.y / run;
-    else
-        out->slope_k = tan.y >= 0.0f ? 1e6f : -1e6f;
+    out->slope_k = coaster_priv_slope(tan);
 }
 
 static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built_ && seg >= 0 && seg < tr->count; }
@@ -72,7 +69,6 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 {
     const float *arc = tr->arc_[seg];
     int i;
-    float span;
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
     if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
     if (hint && *hint >= 0 && *hint < LAST) {
@@ -88,8 +84,7 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
         i = lo;
     }
     if (hint) *hint = i;
-    span = arc[i + 1] - arc[i];
-    return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) / (float)LAST;
+    return coaster_priv_span_t(arc, i, local);
 }
 
 static float wrap(const coaster_track *tr, float d)
