@@ -6,7 +6,7 @@
 #include "glut.h"
 
 static GLFWwindow *win;
-static glut_callbacks cbs;
+static glw_callbacks cbs;
 static int running, captured, fullscreen, saved_x, saved_y, saved_w, saved_h;
 static double last_cx, last_cy;
 static int have_last;
@@ -21,17 +21,17 @@ static int map_key(int k)
     case GLFW_KEY_RIGHT_BRACKET: return ']';
     case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: return '+';
     case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return '-';
-    case GLFW_KEY_ESCAPE: return GLUT_KEY_ESCAPE;
-    case GLFW_KEY_ENTER: return GLUT_KEY_ENTER;
-    case GLFW_KEY_TAB: return GLUT_KEY_TAB;
-    case GLFW_KEY_LEFT: return GLUT_KEY_LEFT;
-    case GLFW_KEY_RIGHT: return GLUT_KEY_RIGHT;
-    case GLFW_KEY_UP: return GLUT_KEY_UP;
-    case GLFW_KEY_DOWN: return GLUT_KEY_DOWN;
-    case GLFW_KEY_PAGE_UP: return GLUT_KEY_PAGE_UP;
-    case GLFW_KEY_PAGE_DOWN: return GLUT_KEY_PAGE_DOWN;
-    case GLFW_KEY_F1: return GLUT_KEY_F1;
-    case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: return GLUT_KEY_SHIFT;
+    case GLFW_KEY_ESCAPE: return GLW_KEY_ESCAPE;
+    case GLFW_KEY_ENTER: return GLW_KEY_ENTER;
+    case GLFW_KEY_TAB: return GLW_KEY_TAB;
+    case GLFW_KEY_LEFT: return GLW_KEY_LEFT;
+    case GLFW_KEY_RIGHT: return GLW_KEY_RIGHT;
+    case GLFW_KEY_UP: return GLW_KEY_UP;
+    case GLFW_KEY_DOWN: return GLW_KEY_DOWN;
+    case GLFW_KEY_PAGE_UP: return GLW_KEY_PAGE_UP;
+    case GLFW_KEY_PAGE_DOWN: return GLW_KEY_PAGE_DOWN;
+    case GLFW_KEY_F1: return GLW_KEY_F1;
+    case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: return GLW_KEY_SHIFT;
     }
     return -1;
 }
@@ -41,9 +41,9 @@ static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
     int k = map_key(key), m = 0;
     (void)w; (void)scancode;
     if (k < 0 || !cbs.keyboard) return;
-    if (mods & GLFW_MOD_SHIFT) m |= GLUT_MOD_SHIFT;
-    if (mods & GLFW_MOD_CONTROL) m |= GLUT_MOD_CTRL;
-    if (mods & GLFW_MOD_ALT) m |= GLUT_MOD_ALT;
+    if (mods & GLFW_MOD_SHIFT) m |= GLW_MOD_SHIFT;
+    if (mods & GLFW_MOD_CONTROL) m |= GLW_MOD_CTRL;
+    if (mods & GLFW_MOD_ALT) m |= GLW_MOD_ALT;
     cbs.keyboard(k, m, action != GLFW_RELEASE);
 }
 
@@ -52,8 +52,8 @@ static void on_button(GLFWwindow *w, int button, int action, int mods)
     double x, y;
     (void)mods;
     glfwGetCursorPos(w, &x, &y);
-    if (cbs.mouse) cbs.mouse(button == GLFW_MOUSE_BUTTON_RIGHT ? GLUT_RIGHT_BUTTON : button == GLFW_MOUSE_BUTTON_MIDDLE ? GLUT_MIDDLE_BUTTON : GLUT_LEFT_BUTTON,
-                             action == GLFW_PRESS ? GLUT_DOWN : GLUT_UP, (int)x, (int)y);
+    if (cbs.mouse) cbs.mouse(button == GLFW_MOUSE_BUTTON_RIGHT ? GLW_RIGHT_BUTTON : button == GLFW_MOUSE_BUTTON_MIDDLE ? GLW_MIDDLE_BUTTON : GLW_LEFT_BUTTON,
+                             action == GLFW_PRESS ? GLW_DOWN : GLW_UP, (int)x, (int)y);
 }
 
 static void on_cursor(GLFWwindow *w, double x, double y)
@@ -77,17 +77,19 @@ static void on_resize(GLFWwindow *w, int fw, int fh)
 
 static char last_error[256];
 static int initialised;
+static const char *prog_name = "glw"; /* the program's name in messages, given to glw_init */
 
 /* Before the window exists, keep GLFW's reason for the one-line error; after, report it. */
 static void on_error(int code, const char *msg)
 {
     if (!initialised) snprintf(last_error, sizeof last_error, "%s", msg);
-    else fprintf(stderr, "coaster-view: GLFW error %d: %s\n", code, msg);
+    else fprintf(stderr, "%s: GLFW error %d: %s\n", prog_name, code, msg);
 }
 
-int glut_init(int w, int h, const char *title, int fs, char *err, unsigned long errlen)
+int glw_init(const char *prog, int w, int h, const char *title, int fs, char *err, unsigned long errlen)
 {
     GLFWmonitor *mon = NULL;
+    if (prog) prog_name = prog;
     glfwSetErrorCallback(on_error);
     if (!glfwInit()) {
         snprintf(err, errlen, "cannot open a window: no display? (DISPLAY='%s'; GLFW: %s)",
@@ -122,9 +124,9 @@ int glut_init(int w, int h, const char *title, int fs, char *err, unsigned long 
     return 0;
 }
 
-void glut_set_callbacks(const glut_callbacks *cb) { cbs = *cb; }
+void glw_set_callbacks(const glw_callbacks *cb) { cbs = *cb; }
 
-void glut_main_loop(void)
+void glw_main_loop(void)
 {
     int fw, fh;
     running = 1;
@@ -138,11 +140,11 @@ void glut_main_loop(void)
     }
 }
 
-void glut_leave_main_loop(void) { running = 0; }
-void glut_swap_buffers(void) { glfwSwapBuffers(win); }
-double glut_time(void) { return glfwGetTime(); }
+void glw_leave_main_loop(void) { running = 0; }
+void glw_swap_buffers(void) { glfwSwapBuffers(win); }
+double glw_time(void) { return glfwGetTime(); }
 
-void glut_to_framebuffer(double x, double y, float *fx, float *fy)
+void glw_to_framebuffer(double x, double y, float *fx, float *fy)
 {
     int ww, wh, fw, fh;
     glfwGetWindowSize(win, &ww, &wh);
@@ -151,20 +153,20 @@ void glut_to_framebuffer(double x, double y, float *fx, float *fy)
     *fy = (float)(y * (wh > 0 ? (double)fh / wh : 1.0));
 }
 
-void glut_capture_cursor(int on)
+void glw_capture_cursor(int on)
 {
     captured = on;
     have_last = 0;
     glfwSetInputMode(win, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
 }
 
-int glut_cursor_captured(void) { return captured; }
+int glw_cursor_captured(void) { return captured; }
 
-void glut_toggle_fullscreen(void)
+void glw_toggle_fullscreen(void)
 {
     GLFWmonitor *mon = glfwGetPrimaryMonitor();
-    if (!fullscreen && mon) {
-        const GLFWvidmode *mode = glfwGetVideoMode(mon);
+    const GLFWvidmode *mode = mon ? glfwGetVideoMode(mon) : NULL;
+    if (!fullscreen && mode) {
         glfwGetWindowPos(win, &saved_x, &saved_y);
         glfwGetWindowSize(win, &saved_w, &saved_h);
         glfwSetWindowMonitor(win, mon, 0, 0, mode->width, mode->height, mode->refreshRate);
@@ -176,7 +178,7 @@ void glut_toggle_fullscreen(void)
 }
 
 
-void glut_shutdown(void)
+void glw_shutdown(void)
 {
     if (win) glfwDestroyWindow(win);
     win = NULL;

@@ -1,19 +1,21 @@
 /* glut.h - a small GLUT-like layer over GLFW: the viewer registers display,
  * reshape, keyboard, mouse, motion and idle callbacks as a GLUT program does,
- * and scripts inject events through the same entry points. */
-#ifndef COASTER_GLUT_H
-#define COASTER_GLUT_H
+ * and scripts inject events through the same entry points. Its names have their
+ * own prefix (glw_, GLW_): the values are not GLUT's (GLW_DOWN is 1, GLUT_DOWN is 0),
+ * so they must not pass for GLUT's, and the header can sit beside <GL/glut.h>. */
+#ifndef COASTER_GLW_H
+#define COASTER_GLW_H
 
 /* Key codes: printable keys are their upper-case ASCII; the rest below. */
 enum {
-    GLUT_KEY_ESCAPE = 256, GLUT_KEY_ENTER, GLUT_KEY_TAB, GLUT_KEY_LEFT, GLUT_KEY_RIGHT, GLUT_KEY_UP,
-    GLUT_KEY_DOWN, GLUT_KEY_PAGE_UP, GLUT_KEY_PAGE_DOWN, GLUT_KEY_F1, GLUT_KEY_SHIFT
+    GLW_KEY_ESCAPE = 256, GLW_KEY_ENTER, GLW_KEY_TAB, GLW_KEY_LEFT, GLW_KEY_RIGHT, GLW_KEY_UP,
+    GLW_KEY_DOWN, GLW_KEY_PAGE_UP, GLW_KEY_PAGE_DOWN, GLW_KEY_F1, GLW_KEY_SHIFT
 };
-enum { GLUT_MOD_SHIFT = 1, GLUT_MOD_CTRL = 2, GLUT_MOD_ALT = 4 };
-enum { GLUT_LEFT_BUTTON = 0, GLUT_RIGHT_BUTTON = 1, GLUT_MIDDLE_BUTTON = 2 };
-enum { GLUT_DOWN = 1, GLUT_UP = 0 };
+enum { GLW_MOD_SHIFT = 1, GLW_MOD_CTRL = 2, GLW_MOD_ALT = 4 };
+enum { GLW_LEFT_BUTTON = 0, GLW_RIGHT_BUTTON = 1, GLW_MIDDLE_BUTTON = 2 };
+enum { GLW_DOWN = 1, GLW_UP = 0 };
 
-typedef struct glut_callbacks {
+typedef struct glw_callbacks {
     void (*display)(void);
     void (*reshape)(int fb_w, int fb_h);
     void (*keyboard)(int key, int mods, int down);   /* down: 1 press/repeat, 0 release */
@@ -21,18 +23,19 @@ typedef struct glut_callbacks {
     void (*motion)(int x, int y);                   /* pointer moved (buttons held or not) */
     void (*look)(double dx, double dy);             /* relative motion while the cursor is captured */
     void (*idle)(void);                             /* once per loop, before display */
-} glut_callbacks;
+} glw_callbacks;
 
-int glut_init(int w, int h, const char *title, int fullscreen, char *err, unsigned long errlen);
-void glut_set_callbacks(const glut_callbacks *cb);
-void glut_main_loop(void);
-void glut_leave_main_loop(void);
-void glut_swap_buffers(void);
-double glut_time(void);
+/* prog names the program in the messages GLFW's later errors print on stderr. */
+int glw_init(const char *prog, int w, int h, const char *title, int fullscreen, char *err, unsigned long errlen);
+void glw_set_callbacks(const glw_callbacks *cb);
+void glw_main_loop(void);
+void glw_leave_main_loop(void);
+void glw_swap_buffers(void);
+double glw_time(void);
 /* Window coordinates to framebuffer pixels (high-DPI). */
-void glut_to_framebuffer(double x, double y, float *fx, float *fy);
-void glut_capture_cursor(int on);
-int glut_cursor_captured(void);
-void glut_toggle_fullscreen(void);
-void glut_shutdown(void);
+void glw_to_framebuffer(double x, double y, float *fx, float *fy);
+void glw_capture_cursor(int on);
+int glw_cursor_captured(void);
+void glw_toggle_fullscreen(void);
+void glw_shutdown(void);
 #endif

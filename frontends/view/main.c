@@ -87,7 +87,7 @@ static struct app {
 static void say(const char *fmt, const char *arg)
 {
     snprintf(app.message, sizeof app.message, fmt, arg);
-    app.message_until = glut_time() + 4.0;
+    app.message_until = glw_time() + 4.0;
 }
 
 /* An output could not be written: said on stderr and the HUD, and the exit status is 1. */
@@ -228,14 +228,14 @@ static void keyboard(int key, int mods, int down)
     coaster_vec3 f, r, d = {0, 0, 0};
     if (key >= 0 && key < 512) app.held[key] = down;
     if (!down) return;
-    if ((mods & GLUT_MOD_CTRL) && key == 'S') { save_track(); return; }
+    if ((mods & GLW_MOD_CTRL) && key == 'S') { save_track(); return; }
     switch (key) {
-    case GLUT_KEY_ESCAPE: glut_leave_main_loop(); return;
+    case GLW_KEY_ESCAPE: glw_leave_main_loop(); return;
     case 'C': app.cam.mode = (cam_mode)((app.cam.mode + 1) % CAM_COUNT); return;
     case '1': app.cam.mode = CAM_FREE; return;
     case '2': app.cam.mode = CAM_FOLLOW; return;
     case '3': app.cam.mode = CAM_RIDE; return;
-    case GLUT_KEY_TAB: glut_capture_cursor(!glut_cursor_captured()); return;
+    case GLW_KEY_TAB: glw_capture_cursor(!glw_cursor_captured()); return;
     case 'R': case 'T': case 'O': case 'M': case 'B': track_key(key); return;
     case 'K':
         app.sc.show_controls = !app.sc.show_controls;
@@ -247,8 +247,8 @@ static void keyboard(int key, int mods, int down)
     case ' ': app.paused = !app.paused; return;
     case '+': if (app.time_scale < 16) app.time_scale *= 2; return;
     case '-': if (app.time_scale > 1.0f / 16) app.time_scale /= 2; return;
-    case 'H': case GLUT_KEY_F1: app.show_help = !app.show_help; return;
-    case 'F': glut_toggle_fullscreen(); return;
+    case 'H': case GLW_KEY_F1: app.show_help = !app.show_help; return;
+    case 'F': glw_toggle_fullscreen(); return;
     case 'P': {
         char name[64];
         time_t now = time(NULL);
@@ -259,12 +259,12 @@ static void keyboard(int key, int mods, int down)
     }
     ground_axes(&f, &r);
     switch (key) {
-    case GLUT_KEY_LEFT: d.x = -r.x * 0.5f; d.z = -r.z * 0.5f; break;
-    case GLUT_KEY_RIGHT: d.x = r.x * 0.5f; d.z = r.z * 0.5f; break;
-    case GLUT_KEY_UP: d.x = f.x * 0.5f; d.z = f.z * 0.5f; break;
-    case GLUT_KEY_DOWN: d.x = -f.x * 0.5f; d.z = -f.z * 0.5f; break;
-    case GLUT_KEY_PAGE_UP: d.y = 0.5f; break;
-    case GLUT_KEY_PAGE_DOWN: d.y = -0.5f; break;
+    case GLW_KEY_LEFT: d.x = -r.x * 0.5f; d.z = -r.z * 0.5f; break;
+    case GLW_KEY_RIGHT: d.x = r.x * 0.5f; d.z = r.z * 0.5f; break;
+    case GLW_KEY_UP: d.x = f.x * 0.5f; d.z = f.z * 0.5f; break;
+    case GLW_KEY_DOWN: d.x = -f.x * 0.5f; d.z = -f.z * 0.5f; break;
+    case GLW_KEY_PAGE_UP: d.y = 0.5f; break;
+    case GLW_KEY_PAGE_DOWN: d.y = -0.5f; break;
     default: return;
     }
     move_selected(d);
@@ -290,13 +290,13 @@ static int pick(float x, float y)
 static void mouse(int button, int state, int x, int y)
 {
     float fx, fy;
-    glut_to_framebuffer(x, y, &fx, &fy);
-    if (button == GLUT_RIGHT_BUTTON && state == GLUT_DOWN) {
-        glut_capture_cursor(!glut_cursor_captured());
+    glw_to_framebuffer(x, y, &fx, &fy);
+    if (button == GLW_RIGHT_BUTTON && state == GLW_DOWN) {
+        glw_capture_cursor(!glw_cursor_captured());
         return;
     }
-    if (button != GLUT_LEFT_BUTTON) return;
-    if (state == GLUT_UP) { app.dragging = 0; return; }
+    if (button != GLW_LEFT_BUTTON) return;
+    if (state == GLW_UP) { app.dragging = 0; return; }
     if (app.sc.show_controls && pick(fx, fy)) {
         app.dragging = 1;
         app.drag_x = fx;
@@ -310,7 +310,7 @@ static void motion(int x, int y)
     float fx, fy, dx, dy, dist, m;
     coaster_vec3 p, f, r, u, d;
     if (!app.dragging || app.sc.sel_seg < 0) return;
-    glut_to_framebuffer(x, y, &fx, &fy);
+    glw_to_framebuffer(x, y, &fx, &fy);
     dx = fx - app.drag_x;
     dy = fy - app.drag_y;
     app.drag_x = fx;
@@ -346,7 +346,7 @@ static void reshape(int w, int h)
 
 static void fly(float dt)
 {
-    float sp = (app.held[GLUT_KEY_SHIFT] ? 60.0f : 20.0f) * dt, fw = 0, rt = 0, up = 0;
+    float sp = (app.held[GLW_KEY_SHIFT] ? 60.0f : 20.0f) * dt, fw = 0, rt = 0, up = 0;
     if (app.cam.mode != CAM_FREE) return;
     if (app.held['W']) fw += sp;
     if (app.held['S']) fw -= sp;
@@ -359,7 +359,7 @@ static void fly(float dt)
 
 static void idle(void)
 {
-    double now = glut_time(), dt = app.c.frame_dt > 0 ? app.c.frame_dt : now - app.last;
+    double now = glw_time(), dt = app.c.frame_dt > 0 ? app.c.frame_dt : now - app.last;
     float sim;
     app.last = now;
     if (dt > 0.25) dt = 0.25; /* after a stall, do not jump */
@@ -402,7 +402,7 @@ static void display(void)
     hud.paused = app.paused;
     hud.time_scale = app.time_scale;
     hud.help = app.show_help ? keys_text : NULL;
-    hud.message = glut_time() < app.message_until || app.c.frame_dt > 0 ? app.message : NULL;
+    hud.message = glw_time() < app.message_until || app.c.frame_dt > 0 ? app.message : NULL;
     scene_draw(&app.sc, &app.track, st, &app.v, app.fb_w, app.fb_h, &hud);
     if (app.c.print_controls && app.frame == 1) {
         int s, i;
@@ -416,14 +416,14 @@ static void display(void)
     if (app.shot[0]) { screenshot(app.shot); app.shot[0] = '\0'; }
     if (app.c.frames > 0 && app.frame >= app.c.frames) {
         if (app.c.screenshot) screenshot(app.c.screenshot);
-        glut_leave_main_loop();
+        glw_leave_main_loop();
     }
-    glut_swap_buffers();
+    glw_swap_buffers();
 }
 
 /* Script actions reach the program through the same callbacks as the window's events. */
 static void script_shot(const char *path) { snprintf(app.shot, sizeof app.shot, "%s", path); }
-static void script_quit(void) { glut_leave_main_loop(); }
+static void script_quit(void) { glw_leave_main_loop(); }
 
 enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION };
 
@@ -472,7 +472,7 @@ int main(int argc, char **argv)
 {
     char err[512];
     int rc;
-    glut_callbacks cb;
+    glw_callbacks cb;
     script_hooks hooks;
     cli_prog = "coaster-view";
     guard_signals_hold(); /* before GLFW and Mesa start threads */
@@ -494,7 +494,7 @@ int main(int argc, char **argv)
     app.time_scale = 1;
     camera_init(&app.cam, app.c.camera, &app.track);
     scene_init(&app.sc, &app.pot);
-    if (glut_init(app.c.w, app.c.h, "coaster", app.c.fullscreen, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
+    if (glw_init(cli_prog, app.c.w, app.c.h, "coaster", app.c.fullscreen, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     memset(&cb, 0, sizeof cb);
     cb.display = display;
     cb.reshape = reshape;
@@ -503,10 +503,10 @@ int main(int argc, char **argv)
     cb.motion = motion;
     cb.look = look;
     cb.idle = idle;
-    glut_set_callbacks(&cb);
-    app.last = app.fps_t = glut_time();
-    glut_main_loop();
+    glw_set_callbacks(&cb);
+    app.last = app.fps_t = glw_time();
+    glw_main_loop();
     scene_free(&app.sc);
-    glut_shutdown();
+    glw_shutdown();
     return app.failed ? EXIT_RUNTIME : 0;
 }

@@ -12,15 +12,15 @@ enum { V_KEY, V_KEYDOWN, V_KEYUP, V_PRESS, V_RELEASE, V_MOVE, V_SHOT, V_QUIT };
 static int parse_key(const char *name, int *key, int *mods)
 {
     static const struct { const char *n; int k; } named[] = {
-        {"esc", GLUT_KEY_ESCAPE}, {"tab", GLUT_KEY_TAB}, {"enter", GLUT_KEY_ENTER}, {"left", GLUT_KEY_LEFT},
-        {"right", GLUT_KEY_RIGHT}, {"up", GLUT_KEY_UP}, {"down", GLUT_KEY_DOWN}, {"pageup", GLUT_KEY_PAGE_UP},
-        {"pagedown", GLUT_KEY_PAGE_DOWN}, {"f1", GLUT_KEY_F1}, {"space", ' '}, {"shift", GLUT_KEY_SHIFT},
+        {"esc", GLW_KEY_ESCAPE}, {"tab", GLW_KEY_TAB}, {"enter", GLW_KEY_ENTER}, {"left", GLW_KEY_LEFT},
+        {"right", GLW_KEY_RIGHT}, {"up", GLW_KEY_UP}, {"down", GLW_KEY_DOWN}, {"pageup", GLW_KEY_PAGE_UP},
+        {"pagedown", GLW_KEY_PAGE_DOWN}, {"f1", GLW_KEY_F1}, {"space", ' '}, {"shift", GLW_KEY_SHIFT},
     };
     size_t i;
     *mods = 0;
     for (;;) {
-        if (strncmp(name, "ctrl+", 5) == 0) { *mods |= GLUT_MOD_CTRL; name += 5; }
-        else if (strncmp(name, "shift+", 6) == 0) { *mods |= GLUT_MOD_SHIFT; name += 6; }
+        if (strncmp(name, "ctrl+", 5) == 0) { *mods |= GLW_MOD_CTRL; name += 5; }
+        else if (strncmp(name, "shift+", 6) == 0) { *mods |= GLW_MOD_SHIFT; name += 6; }
         else break;
     }
     for (i = 0; i < sizeof named / sizeof named[0]; i++)
@@ -67,8 +67,8 @@ static int pointer(script_event *e, const char *verb, char *rest, const char *na
     if (*end) return bad(err, errlen, name, line, "not a pixel x:", w[0]);
     e->y = (int)strtol(w[1], &end, 10);
     if (*end) return bad(err, errlen, name, line, "not a pixel y:", w[1]);
-    e->button = GLUT_LEFT_BUTTON;
-    if (n == 3 && strcmp(w[2], "right") == 0) e->button = GLUT_RIGHT_BUTTON;
+    e->button = GLW_LEFT_BUTTON;
+    if (n == 3 && strcmp(w[2], "right") == 0) e->button = GLW_RIGHT_BUTTON;
     else if (n == 3 && strcmp(w[2], "left") != 0) return bad(err, errlen, name, line, "button is not left or right:", w[2]);
     return 0;
 }
@@ -170,8 +170,8 @@ void script_run(script *s, long frame)
         case V_KEY: s->hooks.key(e->key, e->mods, 1); s->hooks.key(e->key, e->mods, 0); break;
         case V_KEYDOWN: s->hooks.key(e->key, e->mods, 1); break;
         case V_KEYUP: s->hooks.key(e->key, e->mods, 0); break;
-        case V_PRESS: s->hooks.motion(e->x, e->y); s->hooks.mouse(e->button, GLUT_DOWN, e->x, e->y); break;
-        case V_RELEASE: s->hooks.motion(e->x, e->y); s->hooks.mouse(e->button, GLUT_UP, e->x, e->y); break;
+        case V_PRESS: s->hooks.motion(e->x, e->y); s->hooks.mouse(e->button, GLW_DOWN, e->x, e->y); break;
+        case V_RELEASE: s->hooks.motion(e->x, e->y); s->hooks.mouse(e->button, GLW_UP, e->x, e->y); break;
         case V_MOVE: s->hooks.motion(e->x, e->y); break;
         case V_SHOT: s->hooks.screenshot(e->path); break;
         case V_QUIT: s->hooks.quit(); break;
