@@ -2,13 +2,12 @@
 #include <math.h>
 #include <string.h>
 #include "camera.h"
+#include "vec.h"
 
 #define FOLLOW_BACK 9.0f
 #define FOLLOW_UP 4.0f
 #define FOLLOW_TAU 0.35f /* seconds: how quickly the follow camera catches up */
 
-static coaster_vec3 add(coaster_vec3 a, coaster_vec3 b) { coaster_vec3 r = {a.x + b.x, a.y + b.y, a.z + b.z}; return r; }
-static coaster_vec3 scale(coaster_vec3 a, float s) { coaster_vec3 r = {a.x * s, a.y * s, a.z * s}; return r; }
 
 const char *camera_name(cam_mode m)
 {
@@ -77,19 +76,19 @@ void camera_view(const camera *c, const coaster_ride_state *s, view *v)
     case CAM_FREE: {
         coaster_vec3 f = {sinf(c->yaw) * cosf(c->pitch), sinf(c->pitch), -cosf(c->yaw) * cosf(c->pitch)};
         v->eye = c->pos;
-        v->target = add(c->pos, f);
+        v->target = vec_add(c->pos, f);
         v->up = wup;
         return;
     }
     case CAM_FOLLOW:
         v->eye = c->follow_valid ? c->follow : follow_goal(s);
-        v->target = add(s->pos, scale(wup, 1.0f));
+        v->target = vec_add(s->pos, vec_scale(wup, 1.0f));
         v->up = wup;
         return;
     default:
         /* in the seat: up the frame's up, looking along the track; banks and loops with it */
-        v->eye = add(add(s->pos, scale(s->up, 1.5f)), scale(s->tangent, 1.4f)); /* just ahead of the spout */
-        v->target = add(v->eye, add(s->tangent, scale(s->up, -0.12f)));
+        v->eye = vec_add(vec_add(s->pos, vec_scale(s->up, 1.5f)), vec_scale(s->tangent, 1.4f)); /* just ahead of the spout */
+        v->target = vec_add(v->eye, vec_add(s->tangent, vec_scale(s->up, -0.12f)));
         v->up = s->up;
         return;
     }
@@ -99,7 +98,7 @@ void camera_move(camera *c, float forward, float right, float up)
 {
     coaster_vec3 f = {sinf(c->yaw) * cosf(c->pitch), sinf(c->pitch), -cosf(c->yaw) * cosf(c->pitch)};
     coaster_vec3 r = {cosf(c->yaw), 0, sinf(c->yaw)};
-    c->pos = add(c->pos, add(scale(f, forward), add(scale(r, right), (coaster_vec3){0, up, 0})));
+    c->pos = vec_add(c->pos, vec_add(vec_scale(f, forward), vec_add(vec_scale(r, right), (coaster_vec3){0, up, 0})));
 }
 
 void camera_look(camera *c, float dyaw, float dpitch)

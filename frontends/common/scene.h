@@ -6,20 +6,11 @@
 #include <GL/gl.h>
 #include "camera.h"
 #include "teapot.h"
+#include "hud.h"
 
 #define SCENE_HISTORY 240       /* speed chart samples */
 #define SCENE_HISTORY_DT 0.05   /* seconds per sample: 12 s of history */
 
-typedef struct hud_info {
-    const char *camera;
-    const char *bank;           /* the track's bank mode */
-    const coaster_envelope *envelope; /* loads met so far, shown under the chart, or NULL */
-    float fps;                  /* < 0: not shown */
-    const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
-    const char *help;           /* the help overlay's text, or NULL */
-    int paused;
-    float time_scale;
-} hud_info;
 
 typedef struct scene {
     const teapot *pot;

@@ -1,0 +1,117 @@
+/* hud.c - the heads-up display: mode, bank, camera, speed, loads, the speed chart, the
+ * force envelope, messages and help, in stb_easy_font's vector glyphs. */
+#include <stdio.h>
+#include <string.h>
+#include <stb/stb_easy_font.h>
+#include "hud.h"
+#include "scene.h"
+
+/* stb_easy_font needs ~270 bytes of quads per character: draw line by line. */
+static void text(float x, float y, float sc, const char *str, float r, float g, float b)
+{
+    static char buf[200000];
+    char line[512];
+    int row = 0;
+    glColor3f(r, g, b);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    while (*str) {
+        size_t n = strcspn(str, "\n"), i;
+        int quads;
+        if (n >= sizeof line) n = sizeof line - 1;
+        memcpy(line, str, n);
+        line[n] = '\0';
+        /* the font has glyphs for 32..126 only: anything else (UTF-8, a tab) shows as '?' */
+        for (i = 0; i < n; i++)
+            if ((unsigned char)line[i] < 32 || (unsigned char)line[i] > 126) line[i] = '?';
+        quads = stb_easy_font_print(0, 0, line, NULL, buf, sizeof buf);
+        glPushMatrix();
+        glTranslatef(x, y + (float)row * 11.0f * sc, 0);
+        glScalef(sc, sc, 1);
+        glVertexPointer(2, GL_FLOAT, 16, buf);
+        glDrawArrays(GL_QUADS, 0, quads * 4);
+        glPopMatrix();
+        str += n;
+        if (*str == '\n') str++;
+        row++;
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+static void panel(float x0, float y0, float x1, float y1)
+{
+    glColor4f(0.05f, 0.07f, 0.1f, 0.6f);
+    glBegin(GL_QUADS);
+    glVertex2f(x0, y0); glVertex2f(x1, y0); glVertex2f(x1, y1); glVertex2f(x0, y1);
+    glEnd();
+}
+
+void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud)
+{
+    char line[512];
+    float sc = h >= 600 ? 2.0f : 1.0f, lh = 11.0f * sc, x = 10, y = 10;
+    int i;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, h, 0, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_FOG);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    panel(x - 6, y - 6, x + 300 * sc, y + lh * (hud->envelope ? 6 : 5) + 50 * sc + 8);
+    snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
+             hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
+    text(x, y, sc, line, 1, 1, 1);
+    /* lift: a chain or the floor speed adds energy; in classic, the report's constant velocity */
+    snprintf(line, sizeof line, "speed %5.1f m/s  %5.1f km/h%s", st->speed, st->speed * 3.6f,
+             !st->lift ? "" : st->mode == COASTER_MODE_CLASSIC ? "  constant v" : "  lift");
+    text(x, y + lh, sc, line, 1, 0.9f, 0.5f);
+    snprintf(line, sizeof line, "height %5.1f m   lap %llu", st->height, (unsigned long long)st->lap);
+    text(x, y + 2 * lh, sc, line, 1, 1, 1);
+    snprintf(line, sizeof line, "g vertical %+5.2f  lateral %+5.2f", st->g_vert, st->g_lat);
+    text(x, y + 3 * lh, sc, line, 0.7f, 1, 0.7f);
+    if (hud->fps >= 0) snprintf(line, sizeof line, "%.0f fps   time x%.2g   H: help", hud->fps, hud->time_scale);
+    else snprintf(line, sizeof line, "t = %.2f s", st->time_s);
+    text(x, y + 4 * lh, sc, line, 0.8f, 0.8f, 0.9f);
+    /* speed over the last seconds */
+    {
+        float cx = x, cy = y + 5 * lh + 4, cw = 290 * sc, ch = 44 * sc, top = 1.0f;
+        for (i = 0; i < s->hist_count; i++) if (s->hist[i] > top) top = s->hist[i];
+        glColor4f(1, 1, 1, 0.25f);
+        glBegin(GL_LINE_LOOP);
+        glVertex2f(cx, cy); glVertex2f(cx + cw, cy); glVertex2f(cx + cw, cy + ch); glVertex2f(cx, cy + ch);
+        glEnd();
+        glColor3f(1, 0.85f, 0.3f);
+        glBegin(GL_LINE_STRIP);
+        for (i = 0; i < s->hist_count; i++) {
+            int k = (s->hist_head - s->hist_count + i + SCENE_HISTORY) % SCENE_HISTORY;
+            glVertex2f(cx + cw * (float)i / (SCENE_HISTORY - 1), cy + ch - ch * s->hist[k] / top);
+        }
+        glEnd();
+        snprintf(line, sizeof line, "%.0f m/s", top);
+        text(cx + cw + 4, cy, 1, line, 1, 0.85f, 0.3f);
+    }
+    if (hud->envelope && hud->envelope->seconds > 0) {
+        const coaster_envelope *e = hud->envelope;
+        snprintf(line, sizeof line, "g %+.1f..%+.1f  lat %.2f  air %.1fs %s", e->vert_min, e->vert_max, e->lat_max,
+                 e->airtime, e->outside ? "OUTSIDE" : "ok");
+        text(x, y + 5 * lh + 50 * sc + 2, sc, line, e->outside ? 1.0f : 0.7f, e->outside ? 0.5f : 1.0f, 0.7f);
+    }
+    if (hud->message && *hud->message) {
+        panel(x - 6, (float)h - lh - 16, x + (float)strlen(hud->message) * 6 * sc + 6, (float)h - 4);
+        text(x, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);
+    }
+    if (hud->help) {
+        int lines = 1;
+        const char *p;
+        for (p = hud->help; *p; p++) lines += *p == '\n';
+        panel((float)w * 0.5f - 240 * sc, 40, (float)w * 0.5f + 240 * sc, 52 + lines * lh);
+        text((float)w * 0.5f - 232 * sc, 48, sc, hud->help, 1, 1, 1);
+    }
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+}
+

@@ -1,0 +1,21 @@
+/* hud.h - the heads-up display drawn over the scene (see hud.c). */
+#ifndef COASTER_HUD_H
+#define COASTER_HUD_H
+#include "coaster.h"
+
+struct scene;
+
+typedef struct hud_info {
+    const char *camera;
+    const char *bank;           /* the track's bank mode */
+    const coaster_envelope *envelope; /* loads met so far, shown under the chart, or NULL */
+    float fps;                  /* < 0: not shown */
+    const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
+    const char *help;           /* the help overlay's text, or NULL */
+    int paused;
+    float time_scale;
+} hud_info;
+
+/* Draw the HUD over the scene s's w x h frame. */
+void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud);
+#endif
