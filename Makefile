@@ -192,27 +192,8 @@ check-fuzz-regress: $(BUILD)/fuzz-regress
 # libFuzzer (clang): the parser, and parse -> format -> parse. Crashes are kept in
 # $(BUILD)/fuzz/ and should be copied to tests/fuzz/regressions/ once fixed.
 FUZZ_SECONDS ?= 60
-FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib
 fuzz:
-	@mkdir -p $(BUILD)/fuzz
-	@set -e; for t in parse roundtrip; do \
-	    clang $(FUZZ_FLAGS) tests/fuzz/fuzz_$$t.c $(LIB_SRC) -o $(BUILD)/fuzz/fuzz_$$t -lm; \
-	    rm -rf $(BUILD)/fuzz/corpus-$$t; mkdir -p $(BUILD)/fuzz/corpus-$$t; \
-	    cp $(FUZZ_FILES) $(BUILD)/fuzz/corpus-$$t/; \
-	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
-	    ./$(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -rss_limit_mb=2048 \
-	        -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus-$$t 2>$(BUILD)/fuzz/$$t.log || \
-	        { tail -n 40 $(BUILD)/fuzz/$$t.log; echo "fuzz: $$t FAILED (artifacts in $(BUILD)/fuzz/)"; exit 1; }; \
-	    grep -E "^Done|stat::number_of_executed_units" $(BUILD)/fuzz/$$t.log | tail -n 1; \
-	done
-	@clang $(FUZZ_FLAGS) -D_POSIX_C_SOURCE=200809L -Ifrontends/view -Ifrontends/common tests/fuzz/fuzz_script.c frontends/view/script.c -o $(BUILD)/fuzz/fuzz_script
-	@rm -rf $(BUILD)/fuzz/corpus-script; mkdir -p $(BUILD)/fuzz/corpus-script; cp tests/fuzz/script-seeds/* $(BUILD)/fuzz/corpus-script/
-	@echo "fuzz: script for $(FUZZ_SECONDS) s"
-	@./$(BUILD)/fuzz/fuzz_script -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=16384 -rss_limit_mb=2048 \
-	    -artifact_prefix=$(BUILD)/fuzz/script- $(BUILD)/fuzz/corpus-script 2>$(BUILD)/fuzz/script.log || \
-	    { tail -n 40 $(BUILD)/fuzz/script.log; echo "fuzz: script FAILED (artifacts in $(BUILD)/fuzz/)"; exit 1; }
-	@grep -E "^Done|stat::number_of_executed_units" $(BUILD)/fuzz/script.log | tail -n 1
-	@echo "fuzz: no crash, leak, timeout or round-trip mismatch"
+	BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz
 
 # The library, the programs and every test with AddressSanitizer and UBSan; any report fails.
 SAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -263,20 +244,7 @@ uninstall:
 check-install:
 	@rm -rf $(BUILD)/stage
 	$(MAKE) --no-print-directory NO_DEPS=1 install DESTDIR=$(CURDIR)/$(BUILD)/stage PREFIX=/usr
-	@set -e; st=$(CURDIR)/$(BUILD)/stage; \
-	export PKG_CONFIG_SYSROOT_DIR=$$st PKG_CONFIG_PATH=$$st/usr/lib/pkgconfig; \
-	flags=$$($(PKG_CONFIG) --cflags --libs coaster); \
-	$(CC) $(WARN) tests/install/use.c -o $(BUILD)/stage/use_c $$flags; \
-	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -x c++ tests/install/use.c -o $(BUILD)/stage/use_cxx $$flags; \
-	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_c && LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/use_cxx; \
-	$(CC) $(WARN) -DCOASTER_STEPS=100 -I$$st/usr/include tests/install/mismatch.c -o $(BUILD)/stage/mismatch \
-	    $$($(PKG_CONFIG) --libs coaster); \
-	LD_LIBRARY_PATH=$$st/usr/lib $(BUILD)/stage/mismatch > $(BUILD)/stage/mismatch.out || \
-	    { echo "check-install: a program built with COASTER_STEPS=100 was not refused clearly (exit $$?)"; exit 1; }; \
-	grep -q "other capacities" $(BUILD)/stage/mismatch.out; \
-	test -f $$st/usr/share/coaster/track-1.txt; \
-	cd /tmp && $$st/usr/bin/coaster-ride --seconds 1 --quiet 2>&1 | grep -q "/usr/share/coaster" ; \
-	echo "check-install: C and C++ programs built and ran against the installed tree; one built with COASTER_STEPS=100 was refused with COASTER_EMISMATCH"
+	BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" tools/check-install $(CURDIR)/$(BUILD)/stage
 
 # ---- embedded and benchmarks ----------------------------------------------------------
 cross:

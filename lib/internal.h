@@ -38,9 +38,21 @@ static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
 static inline int coaster_priv_caps_ok(const coaster_track *t) { return t && t->caps_ == COASTER_CAPS; }
 #define COASTER_MISMATCH_TEXT "track set up with other capacities than the library (COASTER_MAX_SEGMENTS, COASTER_STEPS, COASTER_FRAME_KEYS)"
 
-/* Status helpers: set code and compose a one-line message without stdio. */
+/* Status helpers: set code and compose a one-line message without stdio. The general form:
+ * text a, then b, then the number n (when n >= 0), then c. */
 coaster_result coaster_priv_fail(coaster_status *st, coaster_result code, int line, int segment,
                                  const char *a, const char *b, long n, const char *c);
+/* A message with no place and no number. */
+static inline coaster_result coaster_priv_error(coaster_status *st, coaster_result code, const char *text)
+{
+    return coaster_priv_fail(st, code, 0, -1, text, 0, -1, 0);
+}
+/* A message at a line and segment, with a number between two texts. */
+static inline coaster_result coaster_priv_error_at(coaster_status *st, coaster_result code, int line, int segment,
+                                                   const char *before, long n, const char *after)
+{
+    return coaster_priv_fail(st, code, line, segment, before, 0, n, after);
+}
 
 /* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)

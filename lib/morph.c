@@ -46,10 +46,10 @@ coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32
     int nf, nt;
     if (!morph || size != sizeof *morph || caps != COASTER_CAPS || (from && !coaster_priv_caps_ok(from)) ||
         (to && !coaster_priv_caps_ok(to)))
-        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
     if (!morph || !from || !to || from->count < 1 || to->count < 1 || from->count > COASTER_MAX_SEGMENTS ||
         to->count > COASTER_MAX_SEGMENTS || !(seconds >= 0.0f) || !f_finite(seconds))
-        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "morph needs two non-empty tracks and a duration >= 0", 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EINVAL, "morph needs two non-empty tracks and a duration >= 0");
     memset(morph, 0, sizeof *morph);
     morph->caps_ = COASTER_CAPS;
     nf = from->count;
@@ -107,10 +107,10 @@ coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
     float f0, f;
     coaster_result r;
     if (!morph || !track || !(dt >= 0.0f) || !f_finite(dt))
-        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "bad morph arguments", 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EINVAL, "bad morph arguments");
     if (!morph->active_) { if (done) *done = 1; return COASTER_OK; } /* also a zeroed, never started one */
     if (morph->caps_ != COASTER_CAPS || !coaster_priv_caps_ok(track))
-        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
     f0 = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;
     morph->elapsed_ += dt;
     f = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;

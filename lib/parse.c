@@ -203,10 +203,10 @@ coaster_result coaster_track_parse(coaster_track *track, const char *name, const
 {
     int nseg = 0;
     coaster_result r;
-    if (!track || (!text && len)) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL argument", 0, -1, 0);
-    if (!coaster_priv_caps_ok(track)) return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
+    if (!track || (!text && len)) return coaster_priv_error(st, COASTER_EINVAL, "NULL argument");
+    if (!coaster_priv_caps_ok(track)) return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
     if (track->count < 0 || track->count > COASTER_MAX_SEGMENTS)
-        return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "track not initialised", 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EINVAL, "track not initialised");
     r = pass(NULL, track->count, name, text ? text : "", len, st, &nseg);
     if (r != COASTER_OK) return r;
     pass(track, track->count, name, text, len, NULL, &nseg);

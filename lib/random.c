@@ -204,11 +204,11 @@ coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint3
     layout L;
     family fam;
     int a, k;
-    if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (!track) return coaster_priv_error(st, COASTER_EINVAL, "NULL track");
     if (size != sizeof *track || caps != COASTER_CAPS)
-        return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
+        return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
     if (COASTER_MAX_SEGMENTS < NMIN)
-        return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "random tracks need COASTER_MAX_SEGMENTS >= ", 0, NMIN, "");
+        return coaster_priv_error_at(st, COASTER_ECAPACITY, 0, -1, "random tracks need COASTER_MAX_SEGMENTS >= ", NMIN, "");
     coaster_rng_seed(&rng, seed);
     fam = (family)(coaster_rng_next(&rng) % (uint32_t)F_COUNT);
     for (a = 0; a < ATTEMPTS; a++) {
@@ -227,5 +227,5 @@ coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint3
     L.a = 70.0f;
     L.b = 55.0f;
     if (attempt(track, &L, &rng, 0.25f) == COASTER_OK && !crowded(track) && rides_well(track)) return COASTER_OK;
-    return coaster_priv_fail(st, COASTER_ERANGE, 0, -1, "no random track met the envelope", 0, -1, 0);
+    return coaster_priv_error(st, COASTER_ERANGE, "no random track met the envelope");
 }

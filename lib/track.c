@@ -14,7 +14,7 @@ coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_
 
 static coaster_result mismatch(coaster_status *st)
 {
-    return coaster_priv_fail(st, COASTER_EMISMATCH, 0, -1, COASTER_MISMATCH_TEXT, 0, -1, 0);
+    return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
 }
 
 static int point_ok(vec3 p)
@@ -27,7 +27,7 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
                                          float lift_speed, coaster_status *st)
 {
     int i;
-    if (!track || !cp) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL argument", 0, -1, 0);
+    if (!track || !cp) return coaster_priv_error(st, COASTER_EINVAL, "NULL argument");
     if (!coaster_priv_caps_ok(track)) return mismatch(st);
     if (track->count >= COASTER_MAX_SEGMENTS)
         return coaster_priv_fail(st, COASTER_ECAPACITY, 0, track->count, "more than ", 0,
@@ -137,11 +137,11 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
 {
     int s, i, same = 1;
     float total = 0.0f;
-    if (!track) return coaster_priv_fail(st, COASTER_EINVAL, 0, -1, "NULL track", 0, -1, 0);
+    if (!track) return coaster_priv_error(st, COASTER_EINVAL, "NULL track");
     if (!coaster_priv_caps_ok(track)) return mismatch(st);
-    if (track->count < 1) return coaster_priv_fail(st, COASTER_EEMPTY, 0, -1, "track has no segments", 0, -1, 0);
+    if (track->count < 1) return coaster_priv_error(st, COASTER_EEMPTY, "track has no segments");
     if (track->count > COASTER_MAX_SEGMENTS)
-        return coaster_priv_fail(st, COASTER_ECAPACITY, 0, -1, "segment count beyond capacity", 0, -1, 0);
+        return coaster_priv_error(st, COASTER_ECAPACITY, "segment count beyond capacity");
     for (s = 0; s < track->count; s++)
         for (i = 0; i < 4; i++) {
             if (!point_ok(track->cp[s][i]))
