@@ -86,30 +86,28 @@ $(BUILD)/coaster-ride: $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A)
 # The scene is compiled into each program against the one GL it links (OSMesa or libGL,
 # never both: with libGL loaded first, OSMesa renders black without an error).
 SCENE_SRC := frontends/common/scene.c frontends/common/scene_mesh.c frontends/common/hud.c frontends/common/camera.c frontends/common/teapot.c frontends/common/png_write.c
-RENDER_OBJ := $(BUILD)/fe/render/main.o $(SCENE_SRC:frontends/common/%.c=$(BUILD)/fe/render/%.o)
 OSMESA_CFLAGS := $(shell $(PKG_CONFIG) --cflags osmesa libpng 2>/dev/null)
 OSMESA_LIBS := $(shell $(PKG_CONFIG) --libs osmesa libpng 2>/dev/null)
-$(BUILD)/fe/render/%.o: frontends/common/%.c $(wildcard frontends/common/*.h) lib/coaster.h
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(FE_FLAGS) $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/fe/render/main.o: frontends/render/main.c $(wildcard frontends/common/*.h) lib/coaster.h
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(FE_FLAGS) $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/coaster-render: $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(RENDER_OBJ) $(COMMON_OBJ) $(LIB_A) $(OSMESA_LIBS) -lm
-
-VIEW_SRC := frontends/view/main.c frontends/view/glut.c frontends/view/script.c
-VIEW_OBJ := $(VIEW_SRC:frontends/view/%.c=$(BUILD)/fe/view/%.o) $(SCENE_SRC:frontends/common/%.c=$(BUILD)/fe/view/%.o)
 GL_CFLAGS := $(shell $(PKG_CONFIG) --cflags glfw3 gl libpng 2>/dev/null)
 GL_LIBS := $(shell $(PKG_CONFIG) --libs glfw3 gl libpng 2>/dev/null)
-$(BUILD)/fe/view/%.o: frontends/common/%.c $(wildcard frontends/common/*.h) lib/coaster.h
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(FE_FLAGS) $(GL_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/fe/view/%.o: frontends/view/%.c $(wildcard frontends/common/*.h frontends/view/*.h) lib/coaster.h
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(FE_FLAGS) $(GL_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/coaster-view: $(VIEW_OBJ) $(COMMON_OBJ) $(LIB_A)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(COMMON_OBJ) $(LIB_A) $(GL_LIBS) -lm
+RENDER_SRC := frontends/render/main.c
+VIEW_SRC := frontends/view/main.c frontends/view/glut.c frontends/view/script.c
+
+# One rule for both GL programs: $(1) the name (render, view), $(2) its own sources,
+# $(3) the GL's compile flags, $(4) its libraries.
+define gl_program
+$(1)_OBJ := $$(patsubst frontends/$(1)/%.c,$$(BUILD)/fe/$(1)/%.o,$(2)) $$(SCENE_SRC:frontends/common/%.c=$$(BUILD)/fe/$(1)/%.o)
+$$(BUILD)/fe/$(1)/%.o: frontends/common/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS) $$(FE_FLAGS) $(3) -MMD -MP -c $$< -o $$@
+$$(BUILD)/fe/$(1)/%.o: frontends/$(1)/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS) $$(FE_FLAGS) $(3) -MMD -MP -c $$< -o $$@
+$$(BUILD)/coaster-$(1): $$($(1)_OBJ) $$(COMMON_OBJ) $$(LIB_A)
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$($(1)_OBJ) $$(COMMON_OBJ) $$(LIB_A) $(4) -lm
+endef
+$(eval $(call gl_program,render,$(RENDER_SRC),$(OSMESA_CFLAGS),$(OSMESA_LIBS)))
+$(eval $(call gl_program,view,$(VIEW_SRC),$(GL_CFLAGS),$(GL_LIBS)))
 
 PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view
 programs: $(PROGRAMS)
