@@ -129,31 +129,12 @@ tests: $(TEST_BIN)
 # on a probe object that does allocate, so it cannot silently pass.
 check-noalloc: $(LIB_OBJ) $(LIB_SO)
 	tools/check-noalloc $(LIB_OBJ) -- $(LIB_SO)
-	@mkdir -p $(BUILD)/probe
-	@printf '#include <stdlib.h>\nstatic int counter;\nvoid *coaster_probe(void) { counter++; return malloc(4); }\n' > $(BUILD)/probe/alloc.c
-	@$(CC) -c $(BUILD)/probe/alloc.c -o $(BUILD)/probe/alloc.o
-	@if tools/check-noalloc $(LIB_OBJ) $(BUILD)/probe/alloc.o > $(BUILD)/probe/out.txt; then \
-	    echo "check-noalloc: the check passed a library that calls malloc"; exit 1; fi
-	@grep -q malloc $(BUILD)/probe/out.txt && grep -q counter $(BUILD)/probe/out.txt && \
-	    echo "check-noalloc: and it catches an added malloc and a mutable global"
+	CC="$(CC)" tools/check-noalloc --self-test $(LIB_OBJ)
 
 # The house rules, each proven on a probe that breaks it: no program or tool reads a private
 # field; the library's files call one another one way; no function over the size guide.
 check-house: $(LIB_OBJ)
-	tools/check-private
-	@mkdir -p $(BUILD)/probe
-	@printf '#include "coaster.h"\nfloat f(const coaster_track *t) { return t->length_; }\n' > $(BUILD)/probe/private.c
-	@if tools/check-private $(BUILD)/probe/private.c > /dev/null; then echo "check-private passed a probe that reads length_"; exit 1; fi
-	tools/check-layers $(LIB_OBJ)
-	@printf 'int coaster_probe_b(void);\nint coaster_probe_a(void) { return coaster_probe_b(); }\n' > $(BUILD)/probe/a.c
-	@printf 'int coaster_probe_a(void);\nint coaster_probe_b(void) { return coaster_probe_a(); }\n' > $(BUILD)/probe/b.c
-	@$(CC) -c $(BUILD)/probe/a.c -o $(BUILD)/probe/a.o && $(CC) -c $(BUILD)/probe/b.c -o $(BUILD)/probe/b.o
-	@if tools/check-layers $(BUILD)/probe/a.o $(BUILD)/probe/b.o > /dev/null; then echo "check-layers passed a probe cycle"; exit 1; fi
-	tools/check-funclen
-	@mkdir -p $(BUILD)/probe/lib
-	@{ echo 'int f(void)'; echo '{'; for i in $$(seq 60); do echo '    (void)0;'; done; echo '}'; } > $(BUILD)/probe/lib/long.c
-	@if tools/check-funclen $(BUILD)/probe/lib/long.c > /dev/null; then echo "check-funclen passed a 62-line function"; exit 1; fi
-	@echo "check-house: and each check fails on its probe"
+	CC="$(CC)" tools/check-house $(LIB_OBJ)
 
 # The README's example is compiled and run, so it cannot rot.
 $(BUILD)/readme_example.c: README.md
