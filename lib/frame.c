@@ -16,16 +16,19 @@
 
 #define rotate_between coaster_priv_rotate_between
 
+/* v with its component along unit t removed */
+static vec3 project_out(vec3 v, vec3 t) { return v_sub(v, v_scale(t, v_dot(v, t))); }
+
 static vec3 any_perpendicular(vec3 t)
 {
     vec3 a = fabsf(t.y) < 0.9f ? v3(0, 1, 0) : v3(1, 0, 0);
-    return coaster_priv_normalize(v_sub(a, v_scale(t, v_dot(a, t))), v3(0, 0, 1));
+    return coaster_priv_normalize(project_out(a, t), v3(0, 0, 1));
 }
 
 /* up made perpendicular to t and unit; any perpendicular only if up was parallel to t */
 static vec3 ortho_or_any(vec3 up, vec3 t)
 {
-    vec3 r = v_sub(up, v_scale(t, v_dot(up, t)));
+    vec3 r = project_out(up, t);
     float l2 = v_dot(r, r);
     if (l2 > 1e-20f) return v_scale(r, 1.0f / sqrtf(l2));
     return any_perpendicular(t);
