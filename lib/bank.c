@@ -54,19 +54,23 @@ static float key_step(const coaster_track *tr, int k, int n)
     return b > a ? b - a : 0.0f;     /* a joint's two keys may round a hair apart */
 }
 
+/* What the roll is computed from at a key, evaluated once per build. */
+typedef struct key_geo { vec3 tan, curv; float y; } key_geo;
+
 /* Height (above the track's start), unit tangent and curvature vector at key k. */
-static float key_sense(const coaster_track *tr, int k, vec3 *tan, vec3 *curv)
+static void key_sense(const coaster_track *tr, int k, key_geo *g)
 {
     vec3 d1, d2;
     coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), NULL, &d1, &d2);
-    *tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
-    *curv = coaster_priv_curvature(d1, d2, *tan);
-    return coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
+    g->tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+    g->curv = coaster_priv_curvature(d1, d2, g->tan);
+    g->y = coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
 }
 
 /* The ride's speed at every key: constant mode's speed, or the physics ride's energy
  * walked key to key for two laps from the ride's start (the second lap is kept). */
-static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int n, float *v)
+static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int n, float *v, const float *step,
+                       const key_geo *geo)
 {
     int k0 = 0, i;
     double e = 0.0;
@@ -77,24 +81,23 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
     while (k0 < n - 1 && key_distance(tr, k0) < d->start_distance) k0++;
     for (i = 0; i <= 2 * n; i++) {
         int k = (k0 + i) % n;
-        vec3 tan, curv;
-        float y = key_sense(tr, k, &tan, &curv), fl = coaster_priv_floor_speed(tr, k / KEYS, d), sp;
+        vec3 tan = geo[k].tan, curv = geo[k].curv;
+        float y = geo[k].y, fl = coaster_priv_floor_speed(tr, k / KEYS, d), sp;
         double v2 = i == 0 ? (double)d->start_speed * d->start_speed : 2.0 * (e - (double)d->gravity * y);
         if (!(v2 >= (double)fl * fl)) v2 = (double)fl * fl;
         e = 0.5 * v2 + (double)d->gravity * y;
         sp = (float)sqrt(v2);
         v[k] = sp;
-        e -= (double)coaster_priv_loss_per_m(d, tan, curv, sp) * key_step(tr, k, n);
+        e -= (double)coaster_priv_loss_per_m(d, tan, curv, sp) * step[k];
     }
 }
 
 /* Roll (radians) that puts the felt load a = v^2 kappa + g up through the seat. */
-static float heartline(const coaster_track *tr, int k, float v, float g)
+static float heartline(const coaster_track *tr, int k, float v, float g, const key_geo *geo)
 {
-    vec3 tan, curv, up = tr->up_key_[k / KEYS][k % KEYS], a;
+    vec3 tan = geo[k].tan, up = tr->up_key_[k / KEYS][k % KEYS], a;
     float aup, alat, lim = COASTER_BANK_MAX * DEG, phi;
-    key_sense(tr, k, &tan, &curv);
-    a = v_add(v_scale(curv, v * v), v3(0.0f, g, 0.0f));
+    a = v_add(v_scale(geo[k].curv, v * v), v3(0.0f, g, 0.0f));
     aup = v_dot(a, up);
     alat = v_dot(a, v_cross(tan, up));
     /* near weightless the angle is ill-defined: bank as for at least half a g */
@@ -105,15 +108,13 @@ static float heartline(const coaster_track *tr, int k, float v, float g)
 /* How far the base frame itself rolls from key k-1 to key k (radians, about the
  * tangent, against carrying the previous up along without twist): the smoothing
  * and the rate limit work on the rider's whole roll, base and bank together. */
-static void base_roll(const coaster_track *tr, int n, float *delta)
+static void base_roll(const coaster_track *tr, int n, float *delta, const key_geo *geo)
 {
     int k;
     for (k = 0; k < n; k++) {
         int p = (k + n - 1) % n;
-        vec3 tp, tk, cp, ck, up = tr->up_key_[p / KEYS][p % KEYS], uk = tr->up_key_[k / KEYS][k % KEYS], carried;
-        key_sense(tr, p, &tp, &cp);
-        key_sense(tr, k, &tk, &ck);
-        carried = coaster_priv_rotate_between(up, tp, tk);
+        vec3 tp = geo[p].tan, tk = geo[k].tan, up = tr->up_key_[p / KEYS][p % KEYS], uk = tr->up_key_[k / KEYS][k % KEYS];
+        vec3 carried = coaster_priv_rotate_between(up, tp, tk);
         delta[k] = coaster_priv_atan2(v_dot(v_cross(carried, uk), tk), v_dot(carried, uk));
     }
 }
@@ -121,25 +122,24 @@ static void base_roll(const coaster_track *tr, int n, float *delta)
 /* Step i of a walk twice round the loop, forwards (dir 0) or backwards: key k, the key
  * nb before it in the walk, the metres between them, and the shift that re-expresses
  * a roll at nb against k's base frame. */
-static int walk_step(const coaster_track *tr, int n, const float *delta, int dir, int i, int *nb, float *shift,
-                     float *ds)
+static int walk_step(const float *step, int n, const float *delta, int dir, int i, int *nb, float *shift, float *ds)
 {
     int k = dir ? (2 * n - 1 - i) % n : i % n;
     *nb = dir ? (k + 1) % n : (k + n - 1) % n;
     *shift = dir ? delta[*nb] : -delta[k];
-    *ds = key_step(tr, dir ? k : *nb, n);
+    *ds = step[dir ? k : *nb];
     return k;
 }
 
 /* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop). */
-static void smooth(const coaster_track *tr, int n, float *phi, const float *delta)
+static void smooth(const float *step, int n, float *phi, const float *delta)
 {
     int dir, i, k, nb;
     float shift, ds;
     for (dir = 0; dir < 2; dir++) {
         float y = phi[dir ? 0 : n - 1];
         for (i = 0; i < 2 * n; i++) {
-            k = walk_step(tr, n, delta, dir, i, &nb, &shift, &ds);
+            k = walk_step(step, n, delta, dir, i, &nb, &shift, &ds);
             y += shift;
             y += (phi[k] - y) * (ds / (COASTER_BANK_SMOOTH_M + ds));
             if (i >= n) phi[k] = y;
@@ -148,14 +148,14 @@ static void smooth(const coaster_track *tr, int n, float *phi, const float *delt
 }
 
 /* Hold the rider's roll rate to the per-metre and per-second limits at the ride's speed. */
-static void limit_rate(const coaster_track *tr, int n, float *phi, const float *v, const float *delta)
+static void limit_rate(const float *step, int n, float *phi, const float *v, const float *delta)
 {
     int dir, i, k, nb;
     float shift, ds;
     for (dir = 0; dir < 2; dir++)
         for (i = 0; i < 2 * n; i++) {
             float vmax, rate = COASTER_ROLL_RATE_M * DEG, lim, from;
-            k = walk_step(tr, n, delta, dir, i, &nb, &shift, &ds);
+            k = walk_step(step, n, delta, dir, i, &nb, &shift, &ds);
             vmax = v[k] > v[nb] ? v[k] : v[nb];
             if (vmax > 0.0f && COASTER_ROLL_RATE_S * DEG / vmax < rate) rate = COASTER_ROLL_RATE_S * DEG / vmax;
             lim = rate * ds;
@@ -177,17 +177,22 @@ static float with_fixed(const coaster_track *tr, int k, float automatic)
 
 void coaster_priv_apply_bank(coaster_track *tr)
 {
-    float phi[NKEYS], v[NKEYS], delta[NKEYS];
+    float phi[NKEYS], v[NKEYS], delta[NKEYS], step[NKEYS];
+    key_geo geo[NKEYS];
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
     int n = tr->count * KEYS, k, any_fixed = 0;
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
     if (tr->bank_mode_ == COASTER_BANK_AUTO) {
-        key_speeds(tr, &d, n, v);
-        for (k = 0; k < n; k++) phi[k] = heartline(tr, k, v[k], d.gravity);
-        base_roll(tr, n, delta);
-        smooth(tr, n, phi, delta);
-        limit_rate(tr, n, phi, v, delta);
+        for (k = 0; k < n; k++) { /* metres to the next key, and the geometry, once */
+            step[k] = key_step(tr, k, n);
+            key_sense(tr, k, &geo[k]);
+        }
+        key_speeds(tr, &d, n, v, step, geo);
+        for (k = 0; k < n; k++) phi[k] = heartline(tr, k, v[k], d.gravity, geo);
+        base_roll(tr, n, delta, geo);
+        smooth(step, n, phi, delta);
+        limit_rate(step, n, phi, v, delta);
     } else {
         memset(phi, 0, sizeof(float) * (size_t)n);
     }
