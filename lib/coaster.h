@@ -187,7 +187,9 @@ COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_sta
  * speed (two laps from its start, so lifts and losses settle). The raw heartline
  * angle is smoothed over COASTER_BANK_SMOOTH_M metres and its roll rate held to
  * COASTER_ROLL_RATE_M degrees per metre and COASTER_ROLL_RATE_S degrees per second
- * (at 120 Hz no tick rolls more than 0.92 deg); |bank| <= COASTER_BANK_MAX deg. */
+ * (at 120 Hz a tick rolls the rider by 0.93 deg at most); the heartline angle is held
+ * to |COASTER_BANK_MAX| deg (where the base frame itself rolls fast, near vertical, the bank
+ * may pass it so that the rider's roll stays smooth). */
 COASTER_API coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode,
                                                   const coaster_ride_desc *ride);
 #define COASTER_BANK_SMOOTH_M 0.5f

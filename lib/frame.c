@@ -80,52 +80,85 @@ static vec3 transport(vec3 xp, vec3 tp, vec3 rp, vec3 x, vec3 t)
     return ortho_or_any(c2 > 1e-20f ? v_sub(rl, v_scale(v2, 2.0f * v_dot(v2, rl) / c2)) : rl, t);
 }
 
-/* Rotate every key by -twist times its share of the loop's rotation-minimizing
- * length (or of the whole length, if the loop has none), so the end meets the start. */
-static void spread_twist(coaster_track *tr, float twist)
+/* Keys in loop order from the starting key k0: the m-th is (k0 + m) mod n. */
+#define NKEYS (COASTER_MAX_SEGMENTS * KEYS)
+static vec3 *key_up(coaster_track *tr, int k) { return &tr->up_key_[k / KEYS][k % KEYS]; }
+
+/* The lowest key where the frame is fully upright (else 0). The rider is the right way up
+ * there (the bottom of a loop, a station, never the top of a loop), and the seam is on a
+ * level part, so what is left over when the frame comes round is 0 or a half turn. */
+static int start_key(const coaster_track *tr, int n)
 {
-    float total[2] = {0.0f, 0.0f}, done[2] = {0.0f, 0.0f};
-    int pass, s, j, by;
-    for (pass = 0; pass < 2; pass++) {
-        vec3 xp, tp = v3(1, 0, 0);
-        key_eval(tr, 0, 0, tp, &xp);
-        for (s = 0; s < tr->count; s++)
-            for (j = 0; j < KEYS; j++) {
-                vec3 x, t = key_eval(tr, s, j, tp, &x);
-                float ds = coaster_priv_len(v_sub(x, xp)), sn, cs;
-                vec3 *up = &tr->up_key_[s][j];
-                xp = x; tp = t;
-                if (pass == 0) { total[0] += (1.0f - upright_weight(t)) * ds; total[1] += ds; continue; }
-                by = total[0] > 1e-3f ? 0 : 1;
-                done[by] += (by == 0 ? 1.0f - upright_weight(t) : 1.0f) * ds;
-                coaster_priv_sincos(-twist * done[by] / total[by], &sn, &cs);
-                *up = ortho_or_any(v_add(v_scale(*up, cs), v_scale(v_cross(t, *up), sn)), t);
-            }
+    int k, best = -1;
+    float low = 0.0f;
+    vec3 x, t = v3(1, 0, 0);
+    for (k = 0; k < n; k++) {
+        t = key_eval(tr, k / KEYS, k % KEYS, t, &x);
+        if (upright_weight(t) >= 1.0f && (best < 0 || x.y < low)) { best = k; low = x.y; }
+    }
+    return best < 0 ? 0 : best;
+}
+
+/* Rotate keys by -twist: ramped over the longest near-vertical stretch (by its rotation-
+ * minimizing length), and the whole of it on every key after that stretch, up to the start.
+ * A half turn keeps level keys level (it turns the rider over), so straights stay level;
+ * with no near-vertical stretch at all, the twist is spread by distance. */
+static void spread_twist(coaster_track *tr, int k0, int n, float twist)
+{
+    int m, best_a = -1, best_b = -1, a = -1;
+    float best = 0.0f, run = 0.0f, total = 0.0f, done = 0.0f;
+    vec3 xp, tp = v3(1, 0, 0), x, t;
+    float w[NKEYS], ds[NKEYS];
+    key_eval(tr, k0 / KEYS, k0 % KEYS, tp, &xp);
+    for (m = 0; m < n; m++) { /* weights and steps in loop order */
+        int k = (k0 + m) % n;
+        t = key_eval(tr, k / KEYS, k % KEYS, tp, &x);
+        w[m] = 1.0f - upright_weight(t);
+        ds[m] = coaster_priv_len(v_sub(x, xp));
+        total += ds[m];
+        xp = x; tp = t;
+        if (w[m] > 0.0f) { if (a < 0) { a = m; run = 0.0f; } run += w[m] * ds[m]; }
+        if ((w[m] <= 0.0f || m == n - 1) && a >= 0) {
+            if (run > best) { best = run; best_a = a; best_b = w[m] > 0.0f ? m : m - 1; }
+            a = -1;
+        }
+    }
+    for (m = 0; m < n; m++) {
+        int k = (k0 + m) % n;
+        float f, sn, cs;
+        vec3 *up = key_up(tr, k);
+        if (best_a < 0) { done += ds[m]; f = done / total; }      /* no stretch: by distance */
+        else if (m < best_a) f = 0.0f;
+        else if (m <= best_b) { done += w[m] * ds[m]; f = done / best; }
+        else f = 1.0f;
+        if (f == 0.0f) continue;
+        t = coaster_priv_unit_tangent(tr, k / KEYS, (float)(k % KEYS) / (float)(KEYS - 1));
+        coaster_priv_sincos(-twist * f, &sn, &cs);
+        *up = ortho_or_any(v_add(v_scale(*up, cs), v_scale(v_cross(t, *up), sn)), t);
     }
 }
 
 coaster_result coaster_priv_build_frames(coaster_track *tr)
 {
-    int s, j;
+    int n = tr->count * KEYS, k0 = start_key(tr, n), m;
     vec3 x0, t0, r0, xp, tp, rp, r_end;
     float phi;
-    t0 = key_eval(tr, 0, 0, v3(1, 0, 0), &x0);
+    t0 = key_eval(tr, k0 / KEYS, k0 % KEYS, v3(1, 0, 0), &x0);
     r0 = upright_weight(t0) > 0.0f ? ortho_or_any(v3(0, 1, 0), t0) : any_perpendicular(t0); /* right way up */
+    *key_up(tr, k0) = r0;
     xp = x0; tp = t0; rp = r0;
-    for (s = 0; s < tr->count; s++)
-        for (j = 0; j < KEYS; j++) {
-            vec3 x, t, r;
-            if (s == 0 && j == 0) { tr->up_key_[0][0] = r0; continue; }
-            t = key_eval(tr, s, j, tp, &x);
-            r = pull_upright(transport(xp, tp, rp, x, t), t, upright_weight(t));
-            tr->up_key_[s][j] = r;
-            xp = x; tp = t; rp = r;
-        }
-    /* carry the last frame across the seam and measure what is left over */
-    r_end = pull_upright(ortho_or_any(rotate_between(rp, tp, t0), t0), t0, upright_weight(t0));
+    for (m = 1; m < n; m++) {
+        int k = (k0 + m) % n;
+        vec3 x, t = key_eval(tr, k / KEYS, k % KEYS, tp, &x), r;
+        r = pull_upright(transport(xp, tp, rp, x, t), t, upright_weight(t));
+        *key_up(tr, k) = r;
+        xp = x; tp = t; rp = r;
+    }
+    /* carry the last frame round to the start and measure what is left over */
+    r_end = pull_upright(transport(xp, tp, rp, x0, t0), t0, upright_weight(t0));
     phi = coaster_priv_atan2(v_dot(v_cross(r0, r_end), t0), v_dot(r0, r_end));
     tr->twist_ = phi;
-    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, phi);
+    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, k0, n, phi);
     return COASTER_OK;
 }
 

@@ -89,9 +89,40 @@ static void twisted_loop_closes(void **state)
     }
 }
 
+/* Review cases: a loop listed from its near-vertical climb starts the rider the right way
+ * up, and a top hat whose vertical parts leave a half-turn at the seam keeps every part that
+ * can be level, level (the half-turn goes on one near-vertical stretch). */
+static void upright_whatever_the_start(void **state)
+{
+    static const char *files[] = {"tests/tracks/loop-from-the-climb.txt", "tests/tracks/top-hat.txt"};
+    static char buf[8192];
+    size_t f;
+    (void)state;
+    for (f = 0; f < 2; f++) {
+        coaster_status st;
+        float d, worst = 0, flat_up = 1;
+        long n = read_file(files[f], buf, sizeof buf);
+        assert_true(n > 0);
+        coaster_track_init(&tr);
+        assert_int_equal(coaster_track_parse(&tr, files[f], buf, (size_t)n, &st), COASTER_OK);
+        coaster_track_close(&tr);
+        assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
+        coaster_track_set_bank(&tr, COASTER_BANK_NONE, NULL);
+        for (d = 0; d < coaster_track_length(&tr); d += 0.25f) {
+            coaster_point p;
+            coaster_track_at_distance(&tr, d, &p);
+            if (sqrtf(p.tangent.x * p.tangent.x + p.tangent.z * p.tangent.z) < 0.5f) continue; /* steeper than 60 deg */
+            worst = fmaxf(worst, fabsf(p.lateral.y));
+            if (fabsf(p.tangent.y) < 0.05f && p.pos.y < 2.5f) flat_up = fminf(flat_up, p.up.y); /* the ground-level flats */
+        }
+        if (worst > 1e-3f || flat_up < 0.99f) fail_msg("%s: lateral.y up to %.4f, up.y on the flats %.3f", files[f], worst, flat_up);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(upright_whatever_the_start),
         cmocka_unit_test(default_track_frames),
         cmocka_unit_test(flat_circle_keeps_world_up),
         cmocka_unit_test(twisted_loop_closes),
