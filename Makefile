@@ -20,7 +20,7 @@ WARN    := -std=c99 -pedantic -Wall -Wextra -Werror
 # programs and the tests are built with them, and coaster.pc hands them to every user.
 CAPS ?=
 PC_CAPS := $(if $(strip $(CAPS)),$(CAPS),$(shell sed -n 's/^\#define \(COASTER_MAX_SEGMENTS\|COASTER_STEPS\|COASTER_FRAME_KEYS\) \([0-9]*\).*/-D\1=\2/p' lib/coaster.h | tr '\n' ' '))
-LIBFLAGS := $(WARN) -fno-math-errno -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib $(CAPS)
+LIBFLAGS := $(WARN) -fno-math-errno -ffp-contract=off -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib $(CAPS)
 
 LIB_SRC := $(wildcard lib/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)

@@ -78,7 +78,10 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
         for (i = 0; i < n; i++) v[i] = d->speed;
         return;
     }
-    while (k0 < n - 1 && key_distance(tr, k0) < d->start_distance) k0++;
+    {
+        float start = (float)fmod((double)d->start_distance, (double)tr->length_); /* as the ride places the car */
+        while (k0 < n - 1 && key_distance(tr, k0) < start) k0++;
+    }
     for (i = 0; i <= 2 * n; i++) {
         int k = (k0 + i) % n;
         vec3 tan = geo[k].tan, curv = geo[k].curv;

@@ -1,12 +1,11 @@
 /* trig.c - sine, cosine and arctangent from + - * / only, so a frame, a bank
  * angle or a random track comes out bit-identical on every IEEE-754 target
- * (glibc, newlib and others round their libm differently). Float accuracy:
- * within 2e-7 absolute over the ranges the library uses. */
+ * (glibc, newlib and others round their libm differently). Accuracy, measured
+ * against libm in double: sine and cosine within 2e-7 absolute for |x| <= 1e3,
+ * arctangent within 3.2e-7 rad. */
 #include "internal.h"
 
 #define PI_F 3.14159265358979f
-#define PIO2_HI 1.5707963705062866f   /* float(pi/2) */
-#define PIO2_LO -4.3711388286737929e-08f /* pi/2 - PIO2_HI */
 
 /* |r| <= pi/4: Taylor series to r^9 / r^10 (remainders below 2e-9). */
 static float sin_poly(float r)
@@ -25,10 +24,11 @@ void coaster_priv_sincos(float x, float *s, float *c)
     float q, r, sr, cr;
     long k;
     if (!f_finite(x) || x > 1e6f || x < -1e6f) { *s = 0.0f; *c = 1.0f; return; }
-    /* x = k * pi/2 + r, Cody-Waite in two parts */
+    /* x = k * pi/2 + r, the remainder in double (exact enough for |x| <= 1e6; IEEE double
+     * arithmetic is the same on every target, so this stays deterministic) */
     q = x * (2.0f / PI_F);
     k = (long)(q >= 0.0f ? q + 0.5f : q - 0.5f);
-    r = (x - (float)k * PIO2_HI) - (float)k * PIO2_LO;
+    r = (float)((double)x - (double)k * 1.5707963267948966);
     sr = sin_poly(r);
     cr = cos_poly(r);
     switch (k & 3) {

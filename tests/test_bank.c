@@ -3,9 +3,9 @@
  * fallback, and distances that neither stall nor drift at high tick rates. */
 #include "helpers.h"
 #ifndef RANDOM_HASH_1
-#define RANDOM_HASH_1 0x28937e71dc2ed706ULL
-#define RANDOM_HASH_42 0x9387087870c0849bULL
-#define RANDOM_HASH_99 0xa33bef4f5343a2e8ULL
+#define RANDOM_HASH_1 0x0652ddc400cb02b9ULL
+#define RANDOM_HASH_42 0x642c7f5816d6881eULL
+#define RANDOM_HASH_99 0x41ab797a602e6696ULL
 #endif
 
 static coaster_track tr;

@@ -82,10 +82,16 @@ int outfile_same(const char *a, const char *b)
     return strcmp(ra, rb) == 0 && strcmp(na, nb) == 0;
 }
 
-/* Open the file itself for writing (devices, FIFOs). */
+/* Open the file itself for writing (devices, FIFOs). Non-blocking at first: a FIFO nobody
+ * reads is an error now, not a hang that no signal can end. */
 static int open_in_place(outfile *o, const char *shown, char *err, size_t errlen)
 {
-    int fd = open(o->path, O_WRONLY | O_NOCTTY);
+    int fd = open(o->path, O_WRONLY | O_NOCTTY | O_NONBLOCK), flags;
+    if (fd < 0 && errno == ENXIO) {
+        snprintf(err, errlen, "%s: a FIFO that nobody is reading", shown);
+        return -1;
+    }
+    if (fd >= 0 && (flags = fcntl(fd, F_GETFL)) >= 0) fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
     if (fd < 0 || !(o->f = fdopen(fd, "wb"))) {
         snprintf(err, errlen, "%s: cannot write: %s", shown, strerror(errno));
         if (fd >= 0) close(fd);
@@ -137,12 +143,17 @@ int outfile_open(outfile *o, const char *path, char *err, size_t errlen)
     return open_beside(o, path, err, errlen);
 }
 
-/* Copy the finished temporary into the (hard-linked) file. */
+/* Copy the finished temporary into the (hard-linked) file: the space is reserved first, so a
+ * full disk fails before the old content is touched. */
 static int copy_into(const char *from, const char *to)
 {
     char buf[65536];
     ssize_t n;
-    int in = open(from, O_RDONLY), out = in < 0 ? -1 : open(to, O_WRONLY | O_TRUNC), bad = in < 0 || out < 0;
+    struct stat st;
+    int in = open(from, O_RDONLY), out = in < 0 ? -1 : open(to, O_WRONLY), bad = in < 0 || out < 0;
+    if (!bad && (fstat(in, &st) != 0 || (st.st_size > 0 && (errno = posix_fallocate(out, 0, st.st_size)) != 0)))
+        bad = 1;
+    if (!bad && ftruncate(out, st.st_size) != 0) bad = 1;
     while (!bad && (n = read(in, buf, sizeof buf)) != 0) {
         ssize_t done = 0;
         if (n < 0) { bad = errno != EINTR; continue; }
@@ -171,7 +182,14 @@ int outfile_commit(outfile *o, char *err, size_t errlen)
     if (!bad && !o->in_place && fsync(fileno(o->f)) != 0) bad = 1;
     if (fclose(o->f) != 0) bad = 1;
     o->f = NULL;
-    if (!bad && !o->in_place && (o->copy_back ? copy_into(o->tmp, o->path) : rename(o->tmp, o->path)) != 0) bad = 1;
+    if (!bad && !o->in_place && o->copy_back && copy_into(o->tmp, o->path) != 0) {
+        /* the old content may be gone now: keep the complete new one, and say where */
+        snprintf(err, errlen, "%s: cannot write: %s (the whole output is in %s)", o->path, strerror(errno ? errno : EIO), o->tmp);
+        remember(o->tmp, 0);
+        o->tmp[0] = '\0';
+        return -1;
+    }
+    if (!bad && !o->in_place && !o->copy_back && rename(o->tmp, o->path) != 0) bad = 1;
     if (bad) snprintf(err, errlen, "%s: cannot write: %s", o->path, strerror(errno ? errno : EIO));
     if (o->tmp[0] && (bad || o->copy_back)) unlink(o->tmp);
     remember(o->tmp, 0);

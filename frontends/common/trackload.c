@@ -60,7 +60,12 @@ int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *e
     /* O_NONBLOCK: a FIFO must not hang the open; only a regular file is a track */
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) { snprintf(err, errlen, "%s: %s", path, strerror(errno)); return -1; }
-    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+    if (fstat(fd, &sb) != 0) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        close(fd);
+        return -1;
+    }
+    if (!S_ISREG(sb.st_mode)) {
         snprintf(err, errlen, "%s: %s", path, S_ISDIR(sb.st_mode) ? "is a directory" : "not a regular file (a FIFO, device or socket)");
         close(fd);
         return -1;

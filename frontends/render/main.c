@@ -145,16 +145,17 @@ static void frame_name(const config *c, long f, char *name, size_t n)
     }
 }
 
-/* Before any work: the ride's ticks are bounded, the first and last frames can be written
- * and are not inputs; temporaries go if a signal ends the run. */
+/* Before any work: the ride's ticks are bounded, and every frame's file can be written and
+ * is not an input (a pattern like t-%d.txt could name one). */
 static void check_or_die(const config *c, double tick_seconds)
 {
     char name[4096];
+    long f;
     guard_ticks_or_die("--time", c->time + (double)c->frames / c->fps, tick_seconds);
-    frame_name(c, 0, name, sizeof name);
-    guard_output_or_die("--out", name, &c->track);
-    frame_name(c, c->frames - 1, name, sizeof name);
-    guard_output_or_die("--out", name, &c->track);
+    for (f = 0; f < c->frames; f++) {
+        frame_name(c, f, name, sizeof name);
+        guard_output_or_die("--out", name, &c->track);
+    }
 }
 
 /* Write frame f; a failure names the frames already written, so a sequence is never

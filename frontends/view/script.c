@@ -60,13 +60,16 @@ static int bad(char *err, size_t errlen, const char *name, int line, const char 
 static int pointer(script_event *e, const char *verb, char *rest, const char *name, int line, char *err, size_t errlen)
 {
     char *w[3], *end;
+    long v;
     int n = split(rest, w, 3);
     e->verb = verb[0] == 'p' ? V_PRESS : verb[0] == 'r' ? V_RELEASE : V_MOVE;
     if (n < 2 || n > (e->verb == V_MOVE ? 2 : 3)) return bad(err, errlen, name, line, "expected X Y (and left or right) after", verb);
-    e->x = (int)strtol(w[0], &end, 10);
-    if (*end) return bad(err, errlen, name, line, "not a pixel x:", w[0]);
-    e->y = (int)strtol(w[1], &end, 10);
-    if (*end) return bad(err, errlen, name, line, "not a pixel y:", w[1]);
+    v = strtol(w[0], &end, 10);
+    if (*end || v < -100000 || v > 100000) return bad(err, errlen, name, line, "not a pixel x:", w[0]);
+    e->x = (int)v;
+    v = strtol(w[1], &end, 10);
+    if (*end || v < -100000 || v > 100000) return bad(err, errlen, name, line, "not a pixel y:", w[1]);
+    e->y = (int)v;
     e->button = GLW_LEFT_BUTTON;
     if (n == 3 && strcmp(w[2], "right") == 0) e->button = GLW_RIGHT_BUTTON;
     else if (n == 3 && strcmp(w[2], "left") != 0) return bad(err, errlen, name, line, "button is not left or right:", w[2]);
@@ -102,11 +105,12 @@ static int event(script_event *e, char *verb, char *rest, const char *name, int 
 /* One line: FRAME VERB ARGS, or blank, or a comment. */
 static int one_line(script *s, char *text, long *last, const char *name, int line, char *err, size_t errlen)
 {
-    char *p, *hash = strchr(text, '#'), *end, *verb;
+    char *p, *end, *verb;
     long frame;
     script_event *e;
     size_t n;
-    if (hash) *hash = '\0';
+    for (p = text; *p; p++) /* a comment starts with a '#' at the start of a word: shot#1.png is a name */
+        if (*p == '#' && (p == text || blank(p[-1]))) { *p = '\0'; break; }
     for (n = strlen(text); n > 0 && blank(text[n - 1]); n--) text[n - 1] = '\0';
     p = skip(text);
     if (!*p) return 0;
@@ -133,7 +137,7 @@ int script_parse(script *s, const char *name, const char *text, size_t len, cons
                  size_t errlen)
 {
     static char line[SCRIPT_MAX_LINE + 1];
-    size_t at = 0;
+    size_t at = 0, end;
     int n = 0;
     long last = 0;
     s->count = s->next = 0; /* not the whole struct: the events are written as they are parsed */
@@ -145,9 +149,10 @@ int script_parse(script *s, const char *name, const char *text, size_t len, cons
             at++;
         }
         n++;
-        if (at - start > SCRIPT_MAX_LINE) return bad(err, errlen, name, n, "line longer than 4096 bytes", NULL);
-        memcpy(line, text + start, at - start);
-        line[at - start] = '\0';
+        end = at > start && text[at - 1] == '\r' ? at - 1 : at; /* CRLF counts like LF */
+        if (end - start > SCRIPT_MAX_LINE) return bad(err, errlen, name, n, "line longer than 4096 bytes", NULL);
+        memcpy(line, text + start, end - start);
+        line[end - start] = '\0';
         if (at < len) at++;
         if (one_line(s, line, &last, name, n, err, errlen) != 0) return -1;
     }

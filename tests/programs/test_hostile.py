@@ -60,6 +60,30 @@ def test_fifo_target_gets_the_log():
     assert stat.S_ISFIFO(os.stat(fifo).st_mode)
 
 
+def test_fifo_nobody_reads_is_an_error_not_a_hang():
+    d = tmpdir()
+    fifo = os.path.join(d, "pipe")
+    os.mkfifo(fifo)
+    t0 = time.monotonic()
+    one_line_error(run([RIDE, "--seconds", "2", "--quiet", "--log", fifo], timeout=20), 1, "nobody is reading")
+    one_line_error(run([RENDER, "--size", "64x36", "--out", fifo], timeout=20), 1, "nobody is reading")
+    assert time.monotonic() - t0 < 15
+
+
+def test_every_frame_name_is_checked_against_inputs():
+    d = tmpdir()
+    inputs = []
+    for i in range(3):
+        path = os.path.join(d, f"t-{i}.txt")
+        with open(DEFAULT[i]) as src, open(path, "w") as f:
+            f.write(src.read())
+        inputs += ["--track", path]
+    r = run([RENDER, *inputs, "--size", "64x36", "--frames", "3", "--fps", "30", "--out", os.path.join(d, "t-%d.txt")])
+    one_line_error(r, 2, "t-0.txt", "an input")
+    with open(os.path.join(d, "t-1.txt")) as f, open(DEFAULT[1]) as g:
+        assert f.read() == g.read()
+
+
 def test_links_and_modes_are_kept():
     d = tmpdir()
     target = os.path.join(d, "log.csv")
@@ -174,7 +198,7 @@ def test_slow_pipe_and_sigint():
 
 def test_failed_sequence_says_which_frames_were_written():
     d = tmpdir()
-    os.mkdir(os.path.join(d, "f0001.png"))  # frame 1 cannot be written
+    os.mkfifo(os.path.join(d, "f0001.png"))  # frame 1 cannot be written (a FIFO nobody reads), found only then
     r = run([RENDER, "--size", "64x36", "--frames", "3", "--fps", "30", "--out", os.path.join(d, "f%04d.png")])
     one_line_error(r, 1, "frames 0..0 were written")
     assert os.path.exists(os.path.join(d, "f0000.png")) and not leftovers(d)
@@ -264,6 +288,7 @@ def test_script_errors_name_file_and_line():
         ("1 key K\n" + "2 key " + "K" * 5000 + "\n", 2, "longer than"),
         ("1 press 10 20 middle\n", 1, "not left or right"),
         ("0 key K\n", 1, "from 1"),
+        ("1 press 99999999999 0\n", 1, "not a pixel x"),
     ]
     with Xvfb() as x:
         env = view_env(x.display)
@@ -277,9 +302,9 @@ def test_script_errors_name_file_and_line():
         # a screenshot's file is the rest of the line, spaces and all
         path = os.path.join(d, "shot.txt")
         with open(path, "w") as f:
-            f.write(f"1 screenshot {d}/my shot.png\n")
+            f.write(f"1 screenshot {d}/my shot#1.png  # a '#' inside a word is part of the name\r\n")
         r = run([VIEW, "--frames", "2", "--script", path], env=env)
-        assert r.returncode == 0 and os.path.exists(os.path.join(d, "my shot.png")), r.stderr
+        assert r.returncode == 0 and os.path.exists(os.path.join(d, "my shot#1.png")), (r.stderr, os.listdir(d))
 
 
 if __name__ == "__main__":
