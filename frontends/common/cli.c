@@ -76,6 +76,21 @@ void cli_size(const char *flag, const char *arg, int maxw, int maxh, int *w, int
     *h = (int)b;
 }
 
+void cli_png_name(const char *flag, const char *path)
+{
+    static const char *other[] = {"jpg", "jpeg", "gif", "bmp", "tif", "tiff", "webp", "ppm", "pgm", "tga", "exr", "avif", "heic"};
+    const char *base = strrchr(path, '/'), *dot;
+    char ext[8];
+    size_t i, n;
+    base = base ? base + 1 : path;
+    dot = strrchr(base, '.');
+    if (!dot || dot == base || (n = strlen(dot + 1)) >= sizeof ext) return;
+    for (i = 0; i <= n; i++) ext[i] = (char)(dot[1 + i] >= 'A' && dot[1 + i] <= 'Z' ? dot[1 + i] + 32 : dot[1 + i]);
+    for (i = 0; i < sizeof other / sizeof other[0]; i++)
+        if (strcmp(ext, other[i]) == 0)
+            cli_die(EXIT_USAGE, "%s %s: only PNG is written, not %s; give the name a .png ending", flag, path, other[i]);
+}
+
 coaster_mode cli_mode(const char *arg)
 {
     if (strcmp(arg, "physics") == 0) return COASTER_MODE_PHYSICS;

@@ -21,6 +21,9 @@ long cli_long(const char *flag, const char *arg, long lo, long hi);
 uint64_t cli_u64(const char *flag, const char *arg);
 void cli_size(const char *flag, const char *arg, int maxw, int maxh, int *w, int *h);
 coaster_mode cli_mode(const char *arg);
+/* Exit 2 if a picture's file name ends in another image format's extension (.jpg, .bmp...):
+ * PNG is what is written, and a .jpg holding a PNG would mislead. */
+void cli_png_name(const char *flag, const char *path);
 
 /* Flags the three programs share (interface spec). */
 #define CLI_MAX_TRACKS 32

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 #include "outfile.h"
 
@@ -82,13 +83,19 @@ int outfile_same(const char *a, const char *b)
     return strcmp(ra, rb) == 0 && strcmp(na, nb) == 0;
 }
 
-/* Open the file itself for writing (devices, FIFOs). Non-blocking at first: a FIFO nobody
- * reads is an error now, not a hang that no signal can end. */
+/* Open the file itself for writing (devices, FIFOs). Non-blocking: a FIFO's reader gets
+ * three seconds to turn up, then it is an error, not a hang that no signal could end. */
 static int open_in_place(outfile *o, const char *shown, char *err, size_t errlen)
 {
-    int fd = open(o->path, O_WRONLY | O_NOCTTY | O_NONBLOCK), flags;
+    int fd = -1, flags, tries;
+    for (tries = 0; tries < 60; tries++) {
+        struct timespec pause = {0, 50000000L};
+        fd = open(o->path, O_WRONLY | O_NOCTTY | O_NONBLOCK);
+        if (fd >= 0 || errno != ENXIO) break;
+        nanosleep(&pause, NULL);
+    }
     if (fd < 0 && errno == ENXIO) {
-        snprintf(err, errlen, "%s: a FIFO that nobody is reading", shown);
+        snprintf(err, errlen, "%s: a FIFO that nobody is reading (waited 3 s)", shown);
         return -1;
     }
     if (fd >= 0 && (flags = fcntl(fd, F_GETFL)) >= 0) fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);

@@ -103,7 +103,7 @@ static void parse_args(config *c, int argc, char **argv)
             break;
         case O_TIME: c->time = cli_double("--time", optarg, 0, 1e6); break;
         case O_SIZE: cli_size("--size", optarg, MAX_SIDE, MAX_SIDE, &c->w, &c->h); break;
-        case O_OUT: c->out = optarg; break;
+        case O_OUT: c->out = optarg; cli_png_name("--out", optarg); break;
         case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 1000000); break;
         case O_FPS: c->fps = cli_double("--fps", optarg, 0.001, 10000); break;
         case O_PRINT: c->print_car = 1; break;

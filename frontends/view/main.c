@@ -455,7 +455,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_FULL: c->fullscreen = 1; break;
         case O_SAVE: c->save = optarg; break;
         case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 100000000L); break;
-        case O_SHOT: c->screenshot = optarg; break;
+        case O_SHOT: c->screenshot = optarg; cli_png_name("--screenshot", optarg); break;
         case O_SCRIPT: c->script = optarg; break;
         case O_DT: c->frame_dt = cli_double("--frame-dt", optarg, 1e-4, 1.0); break;
         case O_PRINT: c->print_controls = 1; break;

@@ -74,13 +74,13 @@ def test_every_frame_name_is_checked_against_inputs():
     d = tmpdir()
     inputs = []
     for i in range(3):
-        path = os.path.join(d, f"t-{i}.txt")
+        path = os.path.join(d, f"t-{i}.png")  # track files may have any name
         with open(DEFAULT[i]) as src, open(path, "w") as f:
             f.write(src.read())
         inputs += ["--track", path]
-    r = run([RENDER, *inputs, "--size", "64x36", "--frames", "3", "--fps", "30", "--out", os.path.join(d, "t-%d.txt")])
-    one_line_error(r, 2, "t-0.txt", "an input")
-    with open(os.path.join(d, "t-1.txt")) as f, open(DEFAULT[1]) as g:
+    r = run([RENDER, *inputs, "--size", "64x36", "--frames", "3", "--fps", "30", "--out", os.path.join(d, "t-%d.png")])
+    one_line_error(r, 2, "t-0.png", "an input")
+    with open(os.path.join(d, "t-1.png")) as f, open(DEFAULT[1]) as g:
         assert f.read() == g.read()
 
 
@@ -134,6 +134,11 @@ def test_outputs_never_overwrite_inputs():
     tracks = ["--track", mine, "--track", DEFAULT[1], "--track", DEFAULT[2]]
     one_line_error(run([RIDE, *tracks, "--log", mine]), 2, "an input")
     one_line_error(run([RENDER, *tracks, "--out", mine]), 2, "an input")
+    named = os.path.join(d, "t.png")  # a track file that happens to end in .png
+    with open(named, "w") as f:
+        f.write(text)
+    one_line_error(run([RENDER, "--track", named, "--track", DEFAULT[1], "--track", DEFAULT[2], "--out", named]), 2,
+                   "an input")
     one_line_error(run([RIDE, "--log", DEFAULT[1]]), 2, "default track")
     x = os.path.join(d, "x.csv")
     one_line_error(run([RIDE, "--log", x, "--gpio-chip", "stub", "--gpio-trace", x]), 2, "same file")
@@ -270,6 +275,15 @@ def test_random_seeds_are_decimal():
     one_line_error(run([RIDE, "--random", " -1"]), 2, "not a decimal whole number")
     one_line_error(run([RIDE, "--random", "0x10"]), 2, "not a decimal")
     one_line_error(run([RIDE, "--random", "18446744073709551616"]), 2, "too big")
+
+
+def test_pictures_are_png_by_name():
+    d = tmpdir()
+    one_line_error(run([RENDER, "--out", os.path.join(d, "x.jpg")]), 2, "only PNG")
+    assert not os.path.exists(os.path.join(d, "x.jpg"))
+    assert run([RENDER, "--size", "64x36", "--out", os.path.join(d, "x.PNG")]).returncode == 0
+    with Xvfb() as x:
+        one_line_error(run([VIEW, "--frames", "1", "--screenshot", os.path.join(d, "y.bmp")], env=view_env(x.display)), 2, "only PNG")
 
 
 def test_gpio_chip_that_is_a_file():
