@@ -210,11 +210,14 @@ install: all $(BUILD)/coaster.pc
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
 	install -m 755 $(PROGRAMS) $(DESTDIR)$(BINDIR)/
 	install -m 644 $(PROGRAMS:$(BUILD)/%=man/%.1) $(DESTDIR)$(MANDIR)/man1/
+	install -d $(DESTDIR)$(MANDIR)/man5
+	install -m 644 man/coaster-track.5 $(DESTDIR)$(MANDIR)/man5/
 
 uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/coaster.h $(DESTDIR)$(LIBDIR)/libcoaster.a $(DESTDIR)$(LIBDIR)/libcoaster.so.0 \
 	      $(DESTDIR)$(LIBDIR)/libcoaster.so $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
-	rm -f $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(BINDIR)/%) $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(MANDIR)/man1/%.1)
+	rm -f $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(BINDIR)/%) $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(MANDIR)/man1/%.1) \
+	      $(DESTDIR)$(MANDIR)/man5/coaster-track.5
 	rm -f $(DESTDIR)$(DATADIR)/track-1.txt $(DESTDIR)$(DATADIR)/track-2.txt $(DESTDIR)$(DATADIR)/track-3.txt \
 	      $(DESTDIR)$(DATADIR)/teapot.bpt
 	-rmdir $(DESTDIR)$(DATADIR) 2>/dev/null
@@ -237,12 +240,14 @@ bench: $(BUILD)/bench/bench programs
 	BUILD=$(BUILD) tools/bench/run
 
 # Build and run the viewer; with no display, render a picture and a short log instead.
+# The viewer exits 1 when it cannot open a window (a DISPLAY that does not answer, too): then
+# the same scene is drawn offscreen instead.
 run: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all
-	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then ./$(BUILD)/coaster-view; else \
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ] && ./$(BUILD)/coaster-view; then :; else \
 	    ./$(BUILD)/coaster-render --camera follow --time 16 --out $(BUILD)/coaster.png && \
 	    ./$(BUILD)/coaster-ride --seconds 60 --log $(BUILD)/ride.csv --quiet && \
-	    echo "run: no display (DISPLAY and WAYLAND_DISPLAY are unset), so the scene was drawn offscreen:" && \
+	    echo "run: no window (no display, or it did not answer), so the scene was drawn offscreen:" && \
 	    echo "run:   picture  $(CURDIR)/$(BUILD)/coaster.png" && \
 	    echo "run:   ride log $(CURDIR)/$(BUILD)/ride.csv (60 s of the default track)"; fi
 

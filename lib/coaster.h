@@ -97,7 +97,7 @@ COASTER_API coaster_result coaster_patch_eval(const coaster_vec3 cp[16], float u
                                               coaster_vec3 *dv);
 
 /* ---- ride settings (used by the track's auto-bank and by the ride) ------------ */
-/* How the track rolls (interface spec, --bank). Both keep the track upright: level
+/* How the track rolls (docs/reference.md, --bank). Both keep the track upright: level
  * on straights, continuous through inversions. AUTO also rolls it into its turns by
  * the heartline angle that cancels the lateral load at the ride's speed there. A
  * segment's `bank` line fixes the roll at its start in either mode. */
@@ -249,7 +249,7 @@ typedef struct coaster_cursor { int segment; int sample; } coaster_cursor;
 COASTER_API coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur,
                                                float distance, int *segment, float *t);
 
-/* ---- track text format (see the interface spec) ------------------------------ */
+/* ---- track text format (coaster-track(5), docs/reference.md) ------------------ */
 /* Parse one file's text and append its segments. `name` is used in messages.
  * On any error the track is left exactly as it was. Does not close or build. */
 COASTER_API coaster_result coaster_track_parse(coaster_track *track, const char *name,
@@ -389,7 +389,7 @@ COASTER_API const coaster_band *coaster_classic_bands(int *count);
 COASTER_API float coaster_classic_step(float step, float k, float mass, float gravity, float dt);
 
 /* ---- the force envelope (a designer's force report) ------------------------------- */
-/* Comfort limits (interface spec): vertical load in g within [vert_min, vert_max],
+/* Comfort limits (docs/reference.md): vertical load in g within [vert_min, vert_max],
  * |lateral| <= lat_max, an excursion counting only when held for hold_s seconds. */
 typedef struct coaster_limits { float vert_min, vert_max, lat_max, hold_s; } coaster_limits;
 COASTER_API coaster_limits coaster_limits_default(void); /* -1.0, +4.5, 0.5 g, 0.2 s */

@@ -1,4 +1,4 @@
-/* parse.c - the track text format (interface spec): validate the whole text
+/* parse.c - the track text format (coaster-track(5), docs/reference.md): validate the whole text
  * first, then append, so a bad file never changes the destination. */
 #include <math.h>
 #include <string.h>

@@ -25,7 +25,7 @@ coaster_mode cli_mode(const char *arg);
  * PNG is what is written, and a .jpg holding a PNG would mislead. */
 void cli_png_name(const char *flag, const char *path);
 
-/* Flags the three programs share (interface spec). */
+/* Flags the three programs share (docs/reference.md). */
 #define CLI_MAX_TRACKS 32
 typedef struct cli_track_opts {
     const char *tracks[CLI_MAX_TRACKS];
