@@ -165,10 +165,12 @@ int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_
             snprintf(err, errlen, "--random %llu: %s", (unsigned long long)o->seed, st.message);
             return EXIT_USAGE;
         }
+        coaster_track_set_bank(&staged, o->bank, &o->desc); /* it was checked with the default ride */
     } else {
         n = track_files(o, files);
         if ((rc = parse_files(&staged, files, n, first_seg, err, errlen)) != 0) return rc;
         coaster_track_close(&staged);
+        coaster_track_set_bank(&staged, o->bank, &o->desc); /* before the build: the roll is computed once */
         if (coaster_track_build(&staged, &st) != COASTER_OK) {
             /* name the file holding the segment the library points at */
             int f = file_of_segment(first_seg, n, st.segment < 0 ? 0 : st.segment);
@@ -176,7 +178,6 @@ int trackload_load(coaster_track *out, const cli_track_opts *o, char *err, size_
             return EXIT_USAGE;
         }
     }
-    coaster_track_set_bank(&staged, o->bank, &o->desc); /* roll it for this ride */
     warn_kinks(&staged, o, files, first_seg, n);
     memcpy(out, &staged, sizeof staged);
     return 0;

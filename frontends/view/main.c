@@ -105,12 +105,12 @@ static void track_edited(void)
     coaster_envelope_init(&app.env, NULL);
 }
 
-/* Roll the running track (and the tracks a morph or reload brings) for the ride now. */
+/* Roll the running track for the ride now. A morph only brings control points, so the
+ * tracks it morphs to need no bank of their own; a reload banks by app.c.track. */
 static void rebank(coaster_bank mode)
 {
     app.c.track.bank = mode;
     coaster_track_set_bank(&app.track, mode, &app.c.track.desc);
-    coaster_track_set_bank(&app.base, mode, &app.c.track.desc);
     track_edited();
 }
 
