@@ -232,9 +232,10 @@ check-install:
 cross:
 	BUILD=$(BUILD) tools/cross
 
-$(BUILD)/bench/bench: tools/bench/bench.c tests/report.h $(LIB_A)
+# The peer (SISL, libsisl-dev) is linked into the same binary: one run, same flags.
+$(BUILD)/bench/bench: tools/bench/bench.c tools/bench/peer.c tools/bench/bench.h tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -Ilib -Itests $< -o $@ $(LIB_A) -lm
+	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -Ilib -Itests tools/bench/bench.c tools/bench/peer.c -o $@ $(LIB_A) -lsisl -lm
 
 bench: $(BUILD)/bench/bench programs
 	BUILD=$(BUILD) tools/bench/run

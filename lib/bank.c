@@ -19,7 +19,7 @@ coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, c
     if (!track || (mode != COASTER_BANK_AUTO && mode != COASTER_BANK_NONE)) return COASTER_EINVAL;
     track->bank_mode_ = mode;
     if (ride) track->bank_ride_ = *ride; else memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
-    if (track->built_) {
+    if (track->built_ == COASTER_BUILT_FRAMES) {
         coaster_priv_build_frames(track);
         coaster_priv_apply_bank(track);
     }
@@ -91,7 +91,7 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
         e = 0.5 * v2 + (double)d->gravity * y;
         sp = (float)sqrt(v2);
         v[k] = sp;
-        e -= (double)coaster_priv_loss_per_m(d, tan, curv, sp) * step[k];
+        e -= (double)coaster_priv_loss_per_m(d, d->drag / d->mass, tan, curv, sp) * step[k];
     }
 }
 

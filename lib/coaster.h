@@ -131,12 +131,12 @@ typedef struct coaster_ride_desc {
 /* The resolved values of a desc (zero replaced by defaults, disabled by 0). */
 /* ---- the track -------------------------------------------------------------- */
 /*
- * Storage choice (see README, Performance): per sample the table keeps only
- * the cumulative arc length (one float). Position, unit tangent and slope at
- * a sample are evaluated exactly from per-segment power-basis coefficients
- * with t = i / (COASTER_STEPS - 1) taken from the sample's integer index, so
- * they never drift and cost no RAM. Frames are kept at COASTER_FRAME_KEYS keys
- * per segment. With the defaults a whole track is ~156 KiB.
+ * Storage (docs/reference.md, "Tables"): per segment and fixed step i (t = i / (COASTER_STEPS
+ * - 1)) the track holds, in float and structure-of-arrays order, the point the report's
+ * ComputeBezier cascade gives (bit for bit), its unit tangent and the segment-local arc
+ * length: 28 bytes a sample. Reading a sample is a table read. Frames are kept at
+ * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 925,856 bytes
+ * on x86-64 (docs/reference.md, "Tables", lists the parts); keep it in static storage.
  */
 typedef struct coaster_track {
     uint32_t caps_;                              /* private: COASTER_CAPS it was set up with */
@@ -152,6 +152,9 @@ typedef struct coaster_track {
     /* private, derived by coaster_track_build() (read them through the calls below): */
     int built_;
     float coef_[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
+    float dcoef_[COASTER_MAX_SEGMENTS][3][4];     /* x,y,z: c1, 2 c2, 3 c3, 6 c3 (the derivatives' own) */
+    float pos_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* x, y, z: the report's de Casteljau point at sample i */
+    float tan_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* unit tangent at sample i */
     float arc_[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
     float seg_start_[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
     float length_;                                /* whole loop, metres */
@@ -177,8 +180,14 @@ COASTER_API coaster_result coaster_track_close(coaster_track *track);
 /* Optional: make the closed track C1 at every joint by mirroring handles
  * (each incoming handle becomes the reflection of the outgoing one). */
 COASTER_API coaster_result coaster_track_make_c1(coaster_track *track);
-/* Build coefficients, arc-length table, frames. Fails on an empty or zero-length track. */
+/* Build the tables, then the frames and their bank. Fails on an empty, open or zero-length
+ * track (the track is then not built). */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
+/* Build only the fixed-step tables (points, tangents, arc length) and what evaluation needs,
+ * not the frames: for programs that use the track as a curve. Everything but the calls that
+ * need a frame works on such a track; those (a full point's up and lateral, a ride) return
+ * COASTER_EINVAL until coaster_track_build. */
+COASTER_API coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st);
 /* How the track rolls: the bank mode and, for AUTO, the ride whose speed it banks
  * for (NULL or zeroed: the default physics ride; a constant-mode desc banks for its
  * speed). Kept in the track for every later build (edits, morphs); rebuilds the
@@ -231,15 +240,49 @@ typedef struct coaster_point {
     float pitch;               /* atan2(dy, horizontal run), positive climbing */
 } coaster_point;
 
-/* Evaluate at (segment, t), t in [0,1]. */
+/* Evaluate at (segment, t), t in [0,1]: every field. */
 COASTER_API coaster_result coaster_track_eval(const coaster_track *track, int segment, float t,
                                               coaster_point *out);
-/* Sample i (0..COASTER_STEPS-1) of the fixed-step table of a segment. */
+/* The same with only the parts asked for (segment, t, distance, pos and tangent always; the
+ * fields of a part not asked for are zero). coaster_track_eval is COASTER_POINT_ALL. */
+#define COASTER_POINT_FRAME 1u      /* up, lateral (needs coaster_track_build) */
+#define COASTER_POINT_CURVATURE 2u  /* curvature */
+#define COASTER_POINT_PITCH 4u      /* pitch, slope_k */
+#define COASTER_POINT_ALL 7u
+COASTER_API coaster_result coaster_track_eval_parts(const coaster_track *track, int segment, float t,
+                                                    unsigned parts, coaster_point *out);
+/* Sample i (0..COASTER_STEPS-1) of the fixed-step table of a segment, as a full point
+ * (pos, tangent and distance read from the table). */
 COASTER_API coaster_result coaster_track_sample(const coaster_track *track, int segment, int i,
                                                 coaster_point *out);
 /* Random access by loop distance (wrapped into [0, length)). */
 COASTER_API coaster_result coaster_track_at_distance(const coaster_track *track, float distance,
                                                      coaster_point *out);
+
+/* The lean queries: position, unit tangent and loop distance, nothing else. */
+typedef struct coaster_sample { coaster_vec3 pos, tangent; float distance; } coaster_sample;
+/* Sample i of a segment's table: a table read. */
+COASTER_API coaster_result coaster_track_read(const coaster_track *track, int segment, int i,
+                                              coaster_sample *out);
+/* At any (segment, t), by the same cascade as the table: at t = i / (COASTER_STEPS - 1) it
+ * gives the table's sample bit for bit; between samples the exact point and tangent, the
+ * distance linear between the samples' arc lengths. */
+COASTER_API coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, float t,
+                                                   coaster_sample *out);
+/* At a loop distance (wrapped into [0, length)). */
+COASTER_API coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance,
+                                                          coaster_sample *out);
+
+/* A segment's whole table, for reading in place (valid until the track changes):
+ * sample i is (x[i], y[i], z[i]), tangent (tx[i], ty[i], tz[i]), loop distance
+ * start + arc[i]; count is COASTER_STEPS. */
+typedef struct coaster_table {
+    const float *x, *y, *z, *tx, *ty, *tz, *arc;
+    float start;
+    int count;
+} coaster_table;
+COASTER_API coaster_result coaster_track_table(const coaster_track *track, int segment, coaster_table *out);
+
 /* Loop distance of (segment, t), linear between table samples. */
 COASTER_API coaster_result coaster_track_distance_of(const coaster_track *track, int segment,
                                                      float t, float *distance);
@@ -326,6 +369,8 @@ typedef struct coaster_ride {
     float track_length_;       /* length the distance refers to (rescaled on edits) */
     int track_count_;          /* segments the position refers to (a morph may split them) */
     int lift_;                 /* energy added on the last tick (classic: the floor carried the car) */
+    float drag_per_kg_, dt_;   /* physics: drag / mass; constant and physics: 1 / rate */
+    int ok_;                   /* set by coaster_ride_init: a zeroed ride is refused */
     coaster_vec3 tangent_, curvature_; /* physics: at the car, for the next tick's load */
     coaster_cursor cursor_;
 } coaster_ride;

@@ -54,21 +54,54 @@ static inline coaster_result coaster_priv_error_at(coaster_status *st, coaster_r
     return coaster_priv_fail(st, code, line, segment, before, 0, n, after);
 }
 
+/* For the few small functions of the physics tick, where a call costs as much as the body. */
+#if defined(__GNUC__)
+#define COASTER_HOT_INLINE static inline __attribute__((always_inline))
+#else
+#define COASTER_HOT_INLINE static inline
+#endif
+
+/* What coaster_track_build_table (tables) and coaster_track_build (tables and frames) leave. */
+#define COASTER_BUILT_TABLE 1
+#define COASTER_BUILT_FRAMES 2
+
+/* The report's ComputeBezier for one coordinate, in its own order: Lerp(a, b, t) is
+ * a + (b - a) t, which is not exact at t = 1, and the table keeps the report's points. *d is
+ * bccd - abbc, a third of the derivative (scaling it would round the tangent differently). */
+static inline float coaster_priv_cascade(float a, float b, float c, float d, float t, float *d3)
+{
+    float ab = a + (b - a) * t, bc = b + (c - b) * t, cd = c + (d - c) * t;
+    float abbc = ab + (bc - ab) * t, bccd = bc + (cd - bc) * t;
+    *d3 = bccd - abbc;
+    return abbc + (bccd - abbc) * t;
+}
+
+/* Point and unit tangent of a built segment by that cascade; the tangent is zero where the
+ * derivative vanishes (the caller then takes coaster_priv_unit_tangent). */
+static inline void coaster_priv_point(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *tan)
+{
+    const vec3 *c = tr->cp[seg];
+    vec3 d;
+    float l2;
+    p->x = coaster_priv_cascade(c[0].x, c[1].x, c[2].x, c[3].x, t, &d.x);
+    p->y = coaster_priv_cascade(c[0].y, c[1].y, c[2].y, c[3].y, t, &d.y);
+    p->z = coaster_priv_cascade(c[0].z, c[1].z, c[2].z, c[3].z, t, &d.z);
+    l2 = v_dot(d, d);
+    *tan = l2 > 1e-30f ? v_scale(d, 1.0f / sqrtf(l2)) : v3(0, 0, 0);
+}
+
 /* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
-    const float(*c)[4] = tr->coef_[seg];
+    const float(*c)[4] = tr->coef_[seg], (*e)[4] = tr->dcoef_[seg];
     if (p)
         *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
                 c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
                 c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
     if (d1)
-        *d1 = v3(c[0][1] + t * (2.0f * c[0][2] + 3.0f * t * c[0][3]),
-                 c[1][1] + t * (2.0f * c[1][2] + 3.0f * t * c[1][3]),
-                 c[2][1] + t * (2.0f * c[2][2] + 3.0f * t * c[2][3]));
-    if (d2)
-        *d2 = v3(2.0f * c[0][2] + 6.0f * t * c[0][3], 2.0f * c[1][2] + 6.0f * t * c[1][3],
-                 2.0f * c[2][2] + 6.0f * t * c[2][3]);
+        *d1 = v3(e[0][0] + t * (e[0][1] + t * e[0][2]), e[1][0] + t * (e[1][1] + t * e[1][2]),
+                 e[2][0] + t * (e[2][1] + t * e[2][2]));
+    if (d2) *d2 = v3(e[0][1] + t * e[0][3], e[1][1] + t * e[1][3], e[2][1] + t * e[2][3]);
 }
 /* Smallest rotation taking unit a to unit b, applied to v. */
 static inline vec3 coaster_priv_rotate_between(vec3 v, vec3 a, vec3 b)
@@ -79,16 +112,19 @@ static inline vec3 coaster_priv_rotate_between(vec3 v, vec3 a, vec3 b)
     return v_add(v_add(v_scale(v, c), v_cross(k, v)), v_scale(k, v_dot(k, v) / (1.0f + c)));
 }
 
-/* Curvature vector (towards the centre, 1/radius) from the derivatives and the unit
- * tangent; a cusp is held to a 1 mm radius. */
+/* Curvature vector (towards the centre, 1/radius) from the second derivative, the unit
+ * tangent and 1/|d1|^2; a cusp is held to a 1 mm radius. */
+static inline vec3 coaster_priv_curvature_inv(vec3 d2, vec3 tan, float inv_s2)
+{
+    vec3 k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), inv_s2);
+    float km = v_dot(k, k);
+    return km > 1e6f ? v_scale(k, 1000.0f / sqrtf(km)) : k;
+}
 static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
 {
-    float s2 = v_dot(d1, d1), km;
-    vec3 k;
+    float s2 = v_dot(d1, d1);
     if (!(s2 > 1e-12f)) return v3(0, 0, 0);
-    k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), 1.0f / s2);
-    km = v_dot(k, k);
-    return km > 1e6f ? v_scale(k, 1000.0f / sqrtf(km)) : k;
+    return coaster_priv_curvature_inv(d2, tan, 1.0f / s2);
 }
 
 /* Slope k = rise over horizontal run of a direction d, held to +-1e6 where d is vertical. */
@@ -109,12 +145,13 @@ static inline float coaster_priv_span_t(const float *arc, int i, float local)
 size_t coaster_priv_digits(char *out, unsigned long v, int width);
 
 /* Energy lost per metre, per unit mass: rolling friction on the normal load
- * (centripetal plus gravity's part across the track) and quadratic air drag. */
-static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, vec3 t, vec3 k, float v)
+ * (centripetal plus gravity's part across the track) and quadratic air drag
+ * (drag_per_kg = drag / mass, divided once per ride). */
+static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, float drag_per_kg, vec3 t, vec3 k, float v)
 {
     const float g = d->gravity;
     vec3 n = v_add(v_scale(k, v * v), v3(-g * t.y * t.x, g - g * t.y * t.y, -g * t.y * t.z));
-    return d->friction * sqrtf(v_dot(n, n)) + d->drag / d->mass * v * v;
+    return d->friction * sqrtf(v_dot(n, n)) + drag_per_kg * v * v;
 }
 
 /* The least speed the physics ride allows on a segment: the floor, or its chain's speed. */
@@ -137,11 +174,14 @@ static inline float coaster_priv_height(const coaster_track *tr, int seg, float 
     return (c[0] - tr->cp[0][0].y) + t * (c[1] + t * (c[2] + t * c[3]));
 }
 
+/* t = i / (COASTER_STEPS - 1) for every sample (divided once per build, not per segment). */
+void coaster_priv_sample_ts(float tt[COASTER_STEPS]);
+void coaster_priv_build_segment(coaster_track *tr, int s, const float tt[COASTER_STEPS]);
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
 coaster_result coaster_priv_build_frames(coaster_track *tr);
 void coaster_priv_apply_bank(coaster_track *tr);
-void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out);
+void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out);
 
 /* Deterministic trigonometry (trig.c): + - * / only, identical on every IEEE-754 target. */
 void coaster_priv_sincos(float x, float *s, float *c);

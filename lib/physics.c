@@ -16,10 +16,16 @@ double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double
     return s;
 }
 
+/* The common case of the above inline: the step stays within the lap. */
+COASTER_HOT_INLINE double advance(coaster_ride *ride, const coaster_track *tr, double d)
+{
+    double s = ride->distance_ + d;
+    return s < (double)tr->length_ && s >= 0.0 ? s : coaster_priv_wrap_add(ride, tr, d);
+}
 
 /* Move the cursor to the car's distance: a step forward within the segment is
  * the common case (a few samples per tick); anything else takes the general walk. */
-static inline void locate(coaster_ride *ride, const coaster_track *tr)
+COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
 {
     int seg = ride->cursor_.segment, i = ride->cursor_.sample;
     if (seg >= 0 && seg < tr->count && i >= 0 && i < COASTER_STEPS - 1) {
@@ -38,14 +44,14 @@ static inline void locate(coaster_ride *ride, const coaster_track *tr)
 
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
 {
-    float dt = 1.0f / ride->desc_.rate;
+    float dt = ride->dt_;
     ride->speed_ = ride->desc_.speed;
-    ride->distance_ = coaster_priv_wrap_add(ride, tr, (double)ride->speed_ * dt);
+    ride->distance_ = advance(ride, tr, (double)ride->speed_ * dt);
     locate(ride, tr);
 }
 
 /* Height, unit tangent and curvature vector at the car's (segment, t). */
-static inline float sense(coaster_ride *ride, const coaster_track *tr)
+COASTER_HOT_INLINE float sense(coaster_ride *ride, const coaster_track *tr)
 {
     const float t = ride->t_;
     float s2;
@@ -53,8 +59,9 @@ static inline float sense(coaster_ride *ride, const coaster_track *tr)
     coaster_priv_eval_raw(tr, ride->segment_, t, NULL, &d1, &d2);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
-        ride->tangent_ = v_scale(d1, 1.0f / sqrtf(s2));
-        ride->curvature_ = coaster_priv_curvature(d1, d2, ride->tangent_);
+        float inv = 1.0f / sqrtf(s2);
+        ride->tangent_ = v_scale(d1, inv);
+        ride->curvature_ = coaster_priv_curvature_inv(d2, ride->tangent_, inv * inv);
     } else {
         ride->tangent_ = coaster_priv_unit_tangent(tr, ride->segment_, t);
         ride->curvature_ = v3(0, 0, 0);
@@ -85,10 +92,10 @@ void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr)
 
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr)
 {
-    const float dt = 1.0f / ride->desc_.rate;
+    const float dt = ride->dt_;
     float v = ride->speed_, ds = v * dt, y;
-    ride->energy_ -= (double)coaster_priv_loss_per_m(&ride->desc_, ride->tangent_, ride->curvature_, v) * ds;
-    ride->distance_ = coaster_priv_wrap_add(ride, tr, ds);
+    ride->energy_ -= (double)coaster_priv_loss_per_m(&ride->desc_, ride->drag_per_kg_, ride->tangent_, ride->curvature_, v) * ds;
+    ride->distance_ = advance(ride, tr, ds);
     locate(ride, tr);
     y = sense(ride, tr);
     floor_speed(ride, tr, y, 2.0 * (ride->energy_ - (double)ride->desc_.gravity * y));

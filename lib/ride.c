@@ -44,8 +44,7 @@ static int known_mode(coaster_mode m)
 /* A built track and an initialised ride (a zeroed one has no rate or mass and is refused). */
 static int ready(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && coaster_priv_caps_ok(tr) && tr->built_ && tr->count > 0 && tr->length_ > 0.0f && ride->desc_.rate > 0.0f &&
-           ride->desc_.mass > 0.0f && known_mode(ride->desc_.mode);
+    return ride && ride->ok_ && coaster_priv_caps_ok(tr) && tr->built_ == COASTER_BUILT_FRAMES;
 }
 
 /* 0 (the default) or within (0, hi]. */
@@ -102,7 +101,7 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
 {
     coaster_result r;
     if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
-    if (!ride || !track || !track->built_ || track->count < 1 || !(track->length_ > 0.0f)) return COASTER_EINVAL;
+    if (!ride || !track || track->built_ != COASTER_BUILT_FRAMES || track->count < 1 || !(track->length_ > 0.0f)) return COASTER_EINVAL;
     if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);
     ride->desc_ = coaster_ride_desc_resolve(desc);
@@ -110,6 +109,9 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
     ride->prev_distance_ = ride->distance_;
     ride->speed_ = ride->desc_.mode == COASTER_MODE_CONSTANT ? ride->desc_.speed : ride->desc_.start_speed;
     ride->step_ = COASTER_CLASSIC_START_STEP;
+    ride->drag_per_kg_ = ride->desc_.drag / ride->desc_.mass; /* divided once, not per tick */
+    ride->dt_ = 1.0f / ride->desc_.rate;
+    ride->ok_ = 1;
     place(ride, track);
     return COASTER_OK;
 }
@@ -184,7 +186,7 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     if (!ready(ride, track) || !out || !(alpha >= 0.0f && alpha <= 1.0f)) return COASTER_EINVAL;
     scale = ride->track_length_ > 0.0f ? track->length_ / ride->track_length_ : 1.0f;
     if (alpha == 0.0f && !track_changed(ride, track)) {
-        coaster_priv_fill_point(track, ride->segment_, ride->t_, &pt);
+        coaster_priv_fill_point(track, ride->segment_, ride->t_, COASTER_POINT_ALL, &pt);
         pt.distance = ride->distance_;
     } else {
         /* alpha of a tick past the current one, along the last tick's motion: 0 is exactly now */

@@ -4,62 +4,144 @@
 
 #define LAST (COASTER_STEPS - 1)
 
-void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, coaster_point *out)
+static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built_ && seg >= 0 && seg < tr->count; }
+
+/* Loop distance of (seg, t), linear between the table's samples. */
+static float distance_of(const coaster_track *tr, int seg, float t)
 {
-    vec3 p, d1, d2, tan, up;
-    float run;
-    coaster_priv_eval_raw(tr, seg, t, &p, &d1, &d2);
-    tan = coaster_priv_unit_tangent(tr, seg, t);
-    if (v_dot(tan, tan) == 0.0f) { /* a segment that is a single point: borrow a neighbour's */
-        int s, k;
-        for (k = 1; k <= tr->count && v_dot(tan, tan) == 0.0f; k++) {
-            s = (seg + tr->count - k) % tr->count;
-            tan = coaster_priv_unit_tangent(tr, s, 1.0f);
-        }
-        if (v_dot(tan, tan) == 0.0f) tan = v3(1, 0, 0);
-    }
-    out->segment = seg;
-    out->t = t;
-    coaster_track_distance_of(tr, seg, t, &out->distance);
-    up = coaster_priv_frame_up(tr, seg, t, tan);
-    out->pos = p;
-    out->tangent = tan;
-    out->up = up;
-    out->lateral = coaster_priv_normalize(v_cross(tan, up), v3(0, 0, 1));
-    out->curvature = coaster_priv_curvature(d1, d2, tan);
-    run = sqrtf(tan.x * tan.x + tan.z * tan.z);
-    out->pitch = coaster_priv_atan2(tan.y, run);
-    out->slope_k = coaster_priv_slope(tan);
+    const float *arc = tr->arc_[seg];
+    float f = t * (float)LAST, fr;
+    int i = (int)f;
+    if (i >= LAST) i = LAST - 1;
+    fr = f - (float)i;
+    return tr->seg_start_[seg] + arc[i] + (arc[i + 1] - arc[i]) * fr;
 }
 
-static int check(const coaster_track *tr, int seg) { return coaster_priv_caps_ok(tr) && tr->built_ && seg >= 0 && seg < tr->count; }
+/* The cascade's tangent, or where the derivative vanishes the limit's direction; a segment
+ * that is a single point borrows the one before it. */
+static vec3 point_at(const coaster_track *tr, int seg, float t, vec3 *pos)
+{
+    vec3 tan;
+    int k;
+    coaster_priv_point(tr, seg, t, pos, &tan);
+    if (v_dot(tan, tan) != 0.0f) return tan;
+    tan = coaster_priv_unit_tangent(tr, seg, t);
+    for (k = 1; k <= tr->count && v_dot(tan, tan) == 0.0f; k++)
+        tan = coaster_priv_unit_tangent(tr, (seg + tr->count - k) % tr->count, 1.0f);
+    return v_dot(tan, tan) != 0.0f ? tan : v3(1, 0, 0);
+}
+
+/* The parts of a point beyond position and tangent, only those asked for. */
+static void fill_parts(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out)
+{
+    const vec3 zero = v3(0, 0, 0), tan = out->tangent;
+    out->up = out->lateral = out->curvature = zero;
+    out->pitch = out->slope_k = 0.0f;
+    if (parts & COASTER_POINT_FRAME) {
+        out->up = coaster_priv_frame_up(tr, seg, t, tan);
+        out->lateral = coaster_priv_normalize(v_cross(tan, out->up), v3(0, 0, 1));
+    }
+    if (parts & COASTER_POINT_CURVATURE) {
+        vec3 d1, d2;
+        coaster_priv_eval_raw(tr, seg, t, NULL, &d1, &d2);
+        out->curvature = coaster_priv_curvature(d1, d2, tan);
+    }
+    if (parts & COASTER_POINT_PITCH) {
+        out->pitch = coaster_priv_atan2(tan.y, sqrtf(tan.x * tan.x + tan.z * tan.z));
+        out->slope_k = coaster_priv_slope(tan);
+    }
+}
+
+void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out)
+{
+    out->segment = seg;
+    out->t = t;
+    out->distance = distance_of(tr, seg, t);
+    out->tangent = point_at(tr, seg, t, &out->pos);
+    fill_parts(tr, seg, t, parts, out);
+}
+
+/* The parts a track built this far can give. */
+static int parts_ok(const coaster_track *tr, unsigned parts)
+{
+    return !(parts & ~COASTER_POINT_ALL) && (!(parts & COASTER_POINT_FRAME) || tr->built_ == COASTER_BUILT_FRAMES);
+}
+
+coaster_result coaster_track_eval_parts(const coaster_track *track, int segment, float t, unsigned parts,
+                                        coaster_point *out)
+{
+    if (!check(track, segment) || !out || !(t >= 0.0f && t <= 1.0f) || !parts_ok(track, parts)) return COASTER_EINVAL;
+    coaster_priv_fill_point(track, segment, t, parts, out);
+    return COASTER_OK;
+}
 
 coaster_result coaster_track_eval(const coaster_track *track, int segment, float t, coaster_point *out)
 {
-    if (!check(track, segment) || !out || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
-    coaster_priv_fill_point(track, segment, t, out);
+    return coaster_track_eval_parts(track, segment, t, COASTER_POINT_ALL, out);
+}
+
+static inline void read_sample(const coaster_track *tr, int seg, int i, coaster_sample *out)
+{
+    out->pos = v3(tr->pos_[seg][0][i], tr->pos_[seg][1][i], tr->pos_[seg][2][i]);
+    out->tangent = v3(tr->tan_[seg][0][i], tr->tan_[seg][1][i], tr->tan_[seg][2][i]);
+    out->distance = tr->seg_start_[seg] + tr->arc_[seg][i];
+}
+
+coaster_result coaster_track_read(const coaster_track *track, int segment, int i, coaster_sample *out)
+{
+    if (!check(track, segment) || !out || i < 0 || i > LAST) return COASTER_EINVAL;
+    read_sample(track, segment, i, out);
     return COASTER_OK;
 }
 
 coaster_result coaster_track_sample(const coaster_track *track, int segment, int i, coaster_point *out)
 {
-    if (!check(track, segment) || !out || i < 0 || i > LAST) return COASTER_EINVAL;
-    coaster_priv_fill_point(track, segment, (float)i / (float)LAST, out);
-    out->distance = track->seg_start_[segment] + track->arc_[segment][i];
+    coaster_sample s;
+    float t = (float)i / (float)LAST;
+    if (!check(track, segment) || !out || i < 0 || i > LAST || !parts_ok(track, COASTER_POINT_ALL)) return COASTER_EINVAL;
+    read_sample(track, segment, i, &s);
+    out->segment = segment;
+    out->t = t;
+    out->distance = s.distance;
+    out->pos = s.pos;
+    out->tangent = s.tangent;
+    if (v_dot(s.tangent, s.tangent) == 0.0f) out->tangent = point_at(track, segment, t, &s.pos);
+    fill_parts(track, segment, t, COASTER_POINT_ALL, out);
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_table(const coaster_track *track, int segment, coaster_table *out)
+{
+    if (!check(track, segment) || !out) return COASTER_EINVAL;
+    out->x = track->pos_[segment][0];
+    out->y = track->pos_[segment][1];
+    out->z = track->pos_[segment][2];
+    out->tx = track->tan_[segment][0];
+    out->ty = track->tan_[segment][1];
+    out->tz = track->tan_[segment][2];
+    out->arc = track->arc_[segment];
+    out->start = track->seg_start_[segment];
+    out->count = COASTER_STEPS;
+    return COASTER_OK;
+}
+
+static void lean(const coaster_track *tr, int seg, float t, coaster_sample *out)
+{
+    out->tangent = point_at(tr, seg, t, &out->pos);
+    out->distance = distance_of(tr, seg, t);
+}
+
+coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, float t, coaster_sample *out)
+{
+    if (!check(track, segment) || !out || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
+    lean(track, segment, t, out);
     return COASTER_OK;
 }
 
 coaster_result coaster_track_distance_of(const coaster_track *track, int segment, float t, float *distance)
 {
-    float f, fr;
-    int i;
     if (!check(track, segment) || !distance || !(t >= 0.0f && t <= 1.0f)) return COASTER_EINVAL;
-    f = t * (float)LAST;
-    i = (int)f;
-    if (i >= LAST) i = LAST - 1;
-    fr = f - (float)i;
-    *distance = track->seg_start_[segment] + track->arc_[segment][i] +
-                (track->arc_[segment][i + 1] - track->arc_[segment][i]) * fr;
+    *distance = distance_of(track, segment, t);
     return COASTER_OK;
 }
 
@@ -106,15 +188,35 @@ static int find_segment(const coaster_track *tr, float d)
     return lo;
 }
 
+/* (segment, t) of a loop distance, wrapped into [0, length). */
+static float find(const coaster_track *tr, float distance, int *seg, float *t)
+{
+    float d = wrap(tr, distance);
+    *seg = find_segment(tr, d);
+    *t = local_t(tr, *seg, d - tr->seg_start_[*seg], NULL);
+    return d;
+}
+
 coaster_result coaster_track_at_distance(const coaster_track *track, float distance, coaster_point *out)
 {
     int seg;
     float t, d;
+    if (!coaster_priv_caps_ok(track) || !track->built_ || !out || !f_finite(distance) ||
+        !parts_ok(track, COASTER_POINT_ALL))
+        return COASTER_EINVAL;
+    d = find(track, distance, &seg, &t);
+    coaster_priv_fill_point(track, seg, t, COASTER_POINT_ALL, out);
+    out->distance = d;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance, coaster_sample *out)
+{
+    int seg;
+    float t, d;
     if (!coaster_priv_caps_ok(track) || !track->built_ || !out || !f_finite(distance)) return COASTER_EINVAL;
-    d = wrap(track, distance);
-    seg = find_segment(track, d);
-    t = local_t(track, seg, d - track->seg_start_[seg], NULL);
-    coaster_priv_fill_point(track, seg, t, out);
+    d = find(track, distance, &seg, &t);
+    lean(track, seg, t, out);
     out->distance = d;
     return COASTER_OK;
 }

@@ -75,53 +75,6 @@ coaster_result coaster_track_make_c1(coaster_track *track)
     return COASTER_OK;
 }
 
-static void build_coefficients(coaster_track *tr, int s)
-{
-    const vec3 *p = tr->cp[s];
-    const float *a = &p[0].x, *b = &p[1].x, *c = &p[2].x, *d = &p[3].x;
-    int k;
-    for (k = 0; k < 3; k++) {
-        float *o = tr->coef_[s][k];
-        o[0] = a[k];
-        o[1] = 3.0f * (b[k] - a[k]);
-        o[2] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
-        o[3] = d[k] - a[k] + 3.0f * (b[k] - c[k]);
-    }
-}
-
-#define CHORDS_VEC (((COASTER_STEPS - 1) / 8) * 8)
-
-static inline float chord(float e[3][3], float t)
-{
-    float dx = e[0][0] + t * (e[0][1] + t * e[0][2]);
-    float dy = e[1][0] + t * (e[1][1] + t * e[1][2]);
-    float dz = e[2][0] + t * (e[2][1] + t * e[2][2]);
-    return sqrtf(dx * dx + dy * dy + dz * dz);
-}
-
-/* Segment-local cumulative chord length at the fixed samples. The chord
- * p(t+h) - p(t) is evaluated as its own quadratic in t, which is exact where
- * subtracting two nearby positions would cancel; the loop has no carried
- * dependency so it vectorises, and the prefix sum runs after it. */
-static void build_arc(coaster_track *tr, int s)
-{
-    const float h = 1.0f / (float)(COASTER_STEPS - 1);
-    float e[3][3];
-    float *arc = tr->arc_[s];
-    int k, i;
-    for (k = 0; k < 3; k++) {
-        const float *c = tr->coef_[s][k];
-        e[k][0] = h * (c[1] + h * (c[2] + h * c[3]));
-        e[k][1] = h * (2.0f * c[2] + 3.0f * h * c[3]);
-        e[k][2] = h * 3.0f * c[3];
-    }
-    arc[0] = 0.0f;
-    /* a trip count that is a multiple of 8 lets even -O2's cheapest vectoriser take the loop */
-    for (i = 0; i < CHORDS_VEC; i++) arc[i + 1] = chord(e, (float)i * h);
-    for (i = CHORDS_VEC; i < COASTER_STEPS - 1; i++) arc[i + 1] = chord(e, (float)i * h);
-    for (i = 1; i < COASTER_STEPS; i++) arc[i] += arc[i - 1];
-}
-
 /* The first segment that does not begin where the one before it ends, or -1 (a loop). */
 static int open_joint(const coaster_track *tr)
 {
@@ -133,8 +86,9 @@ static int open_joint(const coaster_track *tr)
     return -1;
 }
 
-coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
+    float tt[COASTER_STEPS];
     int s, i, same = 1;
     float total = 0.0f;
     if (!track) return coaster_priv_error(st, COASTER_EINVAL, "NULL track");
@@ -157,9 +111,9 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
                                  "track is not closed: a segment does not begin where the one before ends at segment ",
                                  0, s, " (coaster_track_close joins them, as the report's SetupCurves)");
     track->bbox_min_ = track->bbox_max_ = track->cp[0][0];
+    coaster_priv_sample_ts(tt);
     for (s = 0; s < track->count; s++) {
-        build_coefficients(track, s);
-        build_arc(track, s);
+        coaster_priv_build_segment(track, s, tt);
         track->seg_start_[s] = total;
         total += track->arc_[s][COASTER_STEPS - 1];
         for (i = 0; i < 4; i++) {
@@ -178,23 +132,38 @@ coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
         return coaster_priv_fail(st, COASTER_EZEROLEN, track->src_line[0], 0, "track has zero length", 0, -1, 0);
     }
     track->length_ = total;
-    track->built_ = 1;
+    track->built_ = COASTER_BUILT_TABLE;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+{
+    coaster_result r = coaster_track_build_table(track, st);
+    if (r != COASTER_OK) return r;
     coaster_priv_build_frames(track);
     coaster_priv_apply_bank(track);
+    track->built_ = COASTER_BUILT_FRAMES;
     return COASTER_OK;
+}
+
+/* Build again as far as it was built. */
+static coaster_result rebuild(coaster_track *track, int level, coaster_status *st)
+{
+    return level == COASTER_BUILT_FRAMES ? coaster_track_build(track, st) : coaster_track_build_table(track, st);
 }
 
 coaster_result coaster_track_move_point(coaster_track *track, int segment, int index, coaster_vec3 pos,
                                         coaster_status *st)
 {
     vec3 saved[2][4]; /* the segment and the neighbour sharing the point */
-    int n, prev, next, r;
+    int n, prev, next, r, level;
     if (track && !coaster_priv_caps_ok(track)) return mismatch(st);
     if (!track || !track->built_ || segment < 0 || segment >= track->count || index < 0 || index > 3)
         return coaster_priv_fail(st, COASTER_EINVAL, 0, segment, "no such control point", 0, -1, 0);
     if (!point_ok(pos))
         return coaster_priv_fail(st, COASTER_ERANGE, 0, segment, "position not finite or beyond 1e6", 0, -1, 0);
     n = track->count;
+    level = track->built_;
     prev = (segment + n - 1) % n;
     next = (segment + 1) % n;
     memcpy(saved[0], track->cp[segment], sizeof saved[0]);
@@ -202,11 +171,11 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
     track->cp[segment][index] = pos;
     if (index == 0) track->cp[prev][3] = pos;
     if (index == 3) track->cp[next][0] = pos;
-    r = coaster_track_build(track, st);
+    r = rebuild(track, level, st);
     if (r != COASTER_OK) {
         memcpy(track->cp[index == 0 ? prev : next], saved[1], sizeof saved[1]);
         memcpy(track->cp[segment], saved[0], sizeof saved[0]);
-        coaster_track_build(track, NULL);
+        rebuild(track, level, NULL);
     }
     return (coaster_result)r;
 }

@@ -3,7 +3,9 @@
  *   bench count-table N     N table builds   (run under callgrind, --toggle-collect=coaster_track_build)
  *   bench count-physics N   N physics ticks  (--toggle-collect=coaster_ride_tick)
  *   bench count-classic N   N classic ticks
- *   bench accuracy          the table's largest position error against long double de Casteljau */
+ *   bench accuracy          the table's largest position error against long double de Casteljau
+ *   bench peer              SISL (libsisl-dev) against the tables and queries, in the same binary
+ *   bench count-read N      N passes of coaster_track_read over every sample (callgrind) */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -12,13 +14,14 @@
 #include <time.h>
 #include "coaster.h"
 #include "report.h"
+#include "bench.h"
 
 #define SAMPLES 1000
 #define REPS 151
 #define INNER 20
 
 
-static coaster_track track;
+coaster_track track;
 static coaster_ride ride;
 static GLfloatPoint out_pts[3][SAMPLES];
 volatile float sink;
@@ -43,9 +46,17 @@ static void report_bernstein(void)
     sink = out_pts[2][SAMPLES - 1].x;
 }
 
+/* The tables: what the report's loop computed (bit for bit), with tangents and arc length. */
 static void ours(void)
 {
-    coaster_track_build(&track, NULL); /* builds again from the control points */
+    coaster_track_build_table(&track, NULL); /* builds again from the control points */
+    sink = coaster_track_length(&track);
+}
+
+/* The whole build: the tables, then frames and auto-bank. */
+static void ours_full(void)
+{
+    coaster_track_build(&track, NULL);
     sink = coaster_track_length(&track);
 }
 
@@ -89,7 +100,23 @@ static double timed(void (*fn)(void))
     double t0 = now();
     int k;
     for (k = 0; k < INNER; k++) fn();
-    return now() - t0;
+    return (now() - t0) / INNER;
+}
+
+void bench_pair(void (*fa)(void), void (*fb)(void), int reps, double *ma, double *mb)
+{
+    static double a[1001], b[1001];
+    int r;
+    if (reps > 1001) reps = 1001;
+    for (r = 0; r < 3; r++) { fa(); fb(); } /* warm up */
+    for (r = 0; r < reps; r++) {
+        if (r & 1) { a[r] = timed(fa); b[r] = timed(fb); }
+        else { b[r] = timed(fb); a[r] = timed(fa); }
+    }
+    qsort(a, (size_t)reps, sizeof a[0], cmp);
+    qsort(b, (size_t)reps, sizeof b[0], cmp);
+    *ma = a[reps / 2];
+    *mb = b[reps / 2];
 }
 
 static void bench_time(void)
@@ -104,10 +131,15 @@ static void bench_time(void)
     qsort(a, REPS, sizeof a[0], cmp);
     qsort(b, REPS, sizeof b[0], cmp);
     qsort(c, REPS, sizeof c[0], cmp);
-    printf("median_us table_build %.2f report_decasteljau %.2f report_bernstein_powf %.2f\n", a[REPS / 2] / INNER * 1e6,
-           b[REPS / 2] / INNER * 1e6, c[REPS / 2] / INNER * 1e6);
+    printf("median_us table_build %.2f report_decasteljau %.2f report_bernstein_powf %.2f\n", a[REPS / 2] * 1e6,
+           b[REPS / 2] * 1e6, c[REPS / 2] * 1e6);
     printf("ratio table_vs_report_decasteljau %.2f\n", b[REPS / 2] / a[REPS / 2]);
     printf("ratio table_vs_report_bernstein_powf %.2f\n", c[REPS / 2] / a[REPS / 2]);
+    {
+        double full, tab;
+        bench_pair(ours_full, ours, REPS, &full, &tab);
+        printf("median_us track_build_with_frames_and_bank %.2f table_build %.2f\n", full * 1e6, tab * 1e6);
+    }
 }
 
 static long double ld_lerp(long double a, long double b, long double t) { return a + (b - a) * t; }
@@ -144,12 +176,30 @@ static void bench_accuracy(void)
     printf("accuracy max_position_error_m %.3g extent_m %.1f relative %.3g\n", worst, ext, worst / ext);
 }
 
+static void count_read(long n)
+{
+    coaster_sample s;
+    float acc = 0.0f;
+    long k;
+    int seg, i;
+    for (k = 0; k < n; k++)
+        for (seg = 0; seg < track.count; seg++)
+            for (i = 0; i < COASTER_STEPS; i++) {
+                coaster_track_read(&track, seg, i, &s);
+                acc += s.pos.x + s.tangent.y + s.distance;
+            }
+    sink = acc;
+}
+
 int main(int argc, char **argv)
 {
     long n = argc > 2 ? atol(argv[2]) : 1000;
     load_default();
     if (argc > 1 && strcmp(argv[1], "time") == 0) bench_time();
     else if (argc > 1 && strcmp(argv[1], "count-table") == 0) { long i; for (i = 0; i < n; i++) ours(); }
+    else if (argc > 1 && strcmp(argv[1], "count-build") == 0) { long i; for (i = 0; i < n; i++) ours_full(); }
+    else if (argc > 1 && strcmp(argv[1], "count-read") == 0) count_read(n);
+    else if (argc > 1 && strcmp(argv[1], "peer") == 0) bench_peer();
     else if (argc > 1 && (strcmp(argv[1], "count-physics") == 0 || strcmp(argv[1], "count-classic") == 0)) {
         coaster_ride_desc d;
         long i;
@@ -159,6 +209,6 @@ int main(int argc, char **argv)
         for (i = 0; i < n; i++) coaster_ride_tick(&ride, &track);
         sink = coaster_ride_speed(&ride);
     } else if (argc > 1 && strcmp(argv[1], "accuracy") == 0) bench_accuracy();
-    else { fprintf(stderr, "usage: bench time|count-table N|count-physics N|count-classic N|accuracy\n"); return 2; }
+    else { fprintf(stderr, "usage: bench time|peer|count-table N|count-build N|count-read N|count-physics N|count-classic N|accuracy\n"); return 2; }
     return 0;
 }

@@ -1,0 +1,121 @@
+/* table_build.c - a segment's power-basis coefficients and its fixed-step table: the report's
+ * de Casteljau points, their unit tangents and the arc length at every sample. */
+#include <math.h>
+#include "internal.h"
+
+#define LAST (COASTER_STEPS - 1)
+
+static void build_coefficients(coaster_track *tr, int s)
+{
+    const vec3 *p = tr->cp[s];
+    const float *a = &p[0].x, *b = &p[1].x, *c = &p[2].x, *d = &p[3].x;
+    int k;
+    for (k = 0; k < 3; k++) {
+        float *o = tr->coef_[s][k];
+        o[0] = a[k];
+        o[1] = 3.0f * (b[k] - a[k]);
+        o[2] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
+        o[3] = d[k] - a[k] + 3.0f * (b[k] - c[k]);
+        tr->dcoef_[s][k][0] = o[1];
+        tr->dcoef_[s][k][1] = 2.0f * o[2];
+        tr->dcoef_[s][k][2] = 3.0f * o[3];
+        tr->dcoef_[s][k][3] = 6.0f * o[3];
+    }
+}
+
+/* Points and tangents by the cascade of coaster_priv_point, written out per coordinate so the
+ * loop has no branch and no carried dependency and vectorises (the outputs are parameters
+ * because compilers honour restrict there). For the arc length it leaves in arc[] the speed
+ * |p'| and in g[] its rate d|p'|/dt = p'' . tangent, with p''/6 = e0 + (e1 - e0) t.
+ * Returns 1 if some sample's derivative vanished. */
+static int points(const vec3 *c, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z, float *restrict tx,
+                  float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
+{
+    const float ax = c[0].x, bx = c[1].x, cx = c[2].x, dx3 = c[3].x, ay = c[0].y, by = c[1].y, cy = c[2].y,
+                dy3 = c[3].y, az = c[0].z, bz = c[1].z, cz = c[2].z, dz3 = c[3].z;
+    const float ex = ax - 2.0f * bx + cx, fx = bx - 2.0f * cx + dx3 - ex, ey = ay - 2.0f * by + cy,
+                fy = by - 2.0f * cy + dy3 - ey, ez = az - 2.0f * bz + cz, fz = bz - 2.0f * cz + dz3 - ez;
+    int i, bad = 0;
+    for (i = 0; i < COASTER_STEPS; i++) {
+        float t = tt[i], dx, dy, dz, l2, inv;
+        x[i] = coaster_priv_cascade(ax, bx, cx, dx3, t, &dx);
+        y[i] = coaster_priv_cascade(ay, by, cy, dy3, t, &dy);
+        z[i] = coaster_priv_cascade(az, bz, cz, dz3, t, &dz);
+        l2 = dx * dx + dy * dy + dz * dz;
+        inv = 1.0f / sqrtf(l2);
+        tx[i] = dx * inv;
+        ty[i] = dy * inv;
+        tz[i] = dz * inv;
+        arc[i] = 3.0f * (l2 * inv);
+        g[i] = 6.0f * (((ex + fx * t) * dx + (ey + fy * t) * dy + (ez + fz * t) * dz) * inv);
+        bad |= !(l2 > 1e-30f);
+    }
+    return bad;
+}
+
+/* Where the derivative vanishes (coincident control points) the direction of travel is the
+ * limit's, as the point queries take it, and the speed is zero. */
+static void mend_points(coaster_track *tr, int s, float *g)
+{
+    int i;
+    for (i = 0; i < COASTER_STEPS; i++) {
+        vec3 p, tan;
+        coaster_priv_point(tr, s, (float)i / (float)LAST, &p, &tan);
+        if (v_dot(tan, tan) != 0.0f) continue;
+        tan = coaster_priv_unit_tangent(tr, s, (float)i / (float)LAST);
+        tr->tan_[s][0][i] = tan.x;
+        tr->tan_[s][1][i] = tan.y;
+        tr->tan_[s][2][i] = tan.z;
+        tr->arc_[s][i] = g[i] = 0.0f;
+    }
+}
+
+/* Arc length at every sample: the trapezoid rule on the speed with the Euler-Maclaurin end
+ * correction -h^2/12 (g(t) - g(0)), which leaves an error of order h^4 (1e-10 m on the
+ * default track). Summed in double four samples at a time (one carried add per four) and
+ * stored once in float, so the float error is the last rounding; held non-decreasing. */
+/* Samples i .. i+n-1 (n <= 4) from the double sum up to sample i-1; returns the new sum.
+ * *prev is the speed at i-1, *last the arc length there (kept in registers, not reloaded). */
+static inline double arc_block(float *restrict arc, const float *restrict g, int i, int n, double sum, float *prev,
+                               float *last)
+{
+    const double h = 1.0 / LAST, w = 0.5 * h, corr = h * h / 12.0;
+    double part[4], p = 0.0;
+    int k;
+    for (k = 0; k < n; k++) {
+        p += (double)(*prev + arc[i + k]);
+        *prev = arc[i + k];
+        part[k] = p;
+    }
+    for (k = 0; k < n; k++) {
+        float a = (float)((sum + part[k]) * w - corr * (double)(g[i + k] - g[0]));
+        *last = arc[i + k] = a > *last ? a : *last;
+    }
+    return sum + p;
+}
+
+static void integrate_arc(float *restrict arc, const float *restrict g)
+{
+    double sum = 0.0;
+    float prev = arc[0], last = 0.0f;
+    int i;
+    arc[0] = 0.0f;
+    for (i = 1; i + 4 <= COASTER_STEPS; i += 4) sum = arc_block(arc, g, i, 4, sum, &prev, &last);
+    if (i < COASTER_STEPS) arc_block(arc, g, i, COASTER_STEPS - i, sum, &prev, &last);
+}
+
+void coaster_priv_sample_ts(float tt[COASTER_STEPS])
+{
+    int i;
+    for (i = 0; i < COASTER_STEPS; i++) tt[i] = (float)i / (float)LAST; /* the report's t, exactly */
+}
+
+void coaster_priv_build_segment(coaster_track *tr, int s, const float tt[COASTER_STEPS])
+{
+    float g[COASTER_STEPS]; /* d|p'|/dt at each sample, for the arc length's end correction */
+    build_coefficients(tr, s);
+    if (points(tr->cp[s], tt, tr->pos_[s][0], tr->pos_[s][1], tr->pos_[s][2], tr->tan_[s][0], tr->tan_[s][1],
+               tr->tan_[s][2], tr->arc_[s], g))
+        mend_points(tr, s, g);
+    integrate_arc(tr->arc_[s], g);
+}
