@@ -1,0 +1,8 @@
+/* netduino.ld - STM32F405: 1 MiB flash at 0x08000000, 128 KiB SRAM (SRAM1 + SRAM2). */
+MEMORY
+{
+    FLASH (rx) : ORIGIN = 0x08000000, LENGTH = 1024K
+    RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 128K
+}
+STACK_SIZE = 24K;
+INCLUDE sections.ld
