@@ -1,0 +1,78 @@
+/* usecase.c - the three ways a microcontroller uses the library, linked only to measure what
+ * each costs in flash (make target-check prints "flash BOARD USECASE text= data= bss="):
+ *   USECASE_PREBUILT  ride a track built on the host and kept in flash (tools/prebuild)
+ *   USECASE_PARSE     parse the report's three files, build, ride in physics, drive the LED
+ *   USECASE_ALL       everything: every mode, random tracks, morphing, the formatter, envelope
+ * The LED is software PWM: the duty is the speed over 20 m/s, in 1/16 steps, one step a tick. */
+#include <string.h>
+#include "board.h"
+#include "coaster.h"
+
+static coaster_ride ride;
+
+static void led(unsigned tick)
+{
+    float duty = coaster_ride_speed(&ride) * (16.0f / 20.0f);
+    board_led((float)(tick & 15u) < duty);
+}
+
+static int ride_for(const coaster_track *tr, coaster_mode mode, unsigned ticks)
+{
+    coaster_ride_desc d;
+    unsigned i;
+    memset(&d, 0, sizeof d);
+    d.mode = mode;
+    if (coaster_ride_init(&ride, tr, &d) != COASTER_OK) return 1;
+    for (i = 0; i < ticks; i++) {
+        coaster_ride_tick(&ride, tr);
+        led(i);
+    }
+    return 0;
+}
+
+#if defined(USECASE_PREBUILT)
+extern const coaster_track coaster_prebuilt_track;
+
+int main(void) { return ride_for(&coaster_prebuilt_track, COASTER_MODE_PHYSICS, 1200); }
+
+#else
+extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
+static coaster_track track;
+
+static int load(void)
+{
+    const char *files[3] = {coaster_fw_track_1, coaster_fw_track_2, coaster_fw_track_3};
+    int i;
+    coaster_track_init(&track);
+    for (i = 0; i < 3; i++)
+        if (coaster_track_parse(&track, "track", files[i], strlen(files[i]), 0) != COASTER_OK) return 1;
+    coaster_track_close(&track);
+    return coaster_track_build(&track, 0) != COASTER_OK;
+}
+
+#if defined(USECASE_PARSE)
+int main(void) { return load() || ride_for(&track, COASTER_MODE_PHYSICS, 1200); }
+
+#else /* USECASE_ALL */
+static coaster_track other;
+static coaster_morph morph;
+static char text[512];
+
+int main(void)
+{
+    coaster_envelope env;
+    coaster_ride_state s;
+    coaster_status st;
+    if (load() || ride_for(&track, COASTER_MODE_CLASSIC, 600) || ride_for(&track, COASTER_MODE_CONSTANT, 600)) return 1;
+    coaster_envelope_init(&env, 0);
+    coaster_ride_advance(&ride, &track, 1.0, 0);
+    coaster_ride_query(&ride, &track, 0.5f, &s);
+    coaster_envelope_add(&env, &s, 1.0 / 120.0);
+    if (coaster_track_format(&track, text, sizeof text, 0) != COASTER_OK) return 2;
+    if (coaster_track_random(&other, 3, &st) != COASTER_OK) return 3;
+    if (coaster_morph_start(&morph, &track, &other, 1.0f, &st) != COASTER_OK) return 4;
+    coaster_morph_advance(&morph, &track, 0.5f, 0, &st);
+    return ride_for(&track, COASTER_MODE_PHYSICS, 600);
+}
+#endif
+#endif
