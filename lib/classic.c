@@ -64,7 +64,8 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
     ride->segment_ = seg;
     coaster_track_distance_of(tr, seg, ride->t_, &dist);
     ride->distance_ = dist;
-    moved = (float)(ride->distance_ - ride->prev_distance_);
+    ride->distance_lo_ = 0.0f;
+    moved = ride->distance_ - ride->prev_distance_;
     if (moved < 0.0f) moved += tr->length_;
     ride->speed_ = moved / dt;
 }

@@ -184,9 +184,11 @@ COASTER_API coaster_result coaster_track_make_c1(coaster_track *track);
  * track (the track is then not built). */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
 /* Build only the fixed-step tables (points, tangents, arc length) and what evaluation needs,
- * not the frames: for programs that use the track as a curve. Everything but the calls that
- * need a frame works on such a track; those (a full point's up and lateral, a ride) return
- * COASTER_EINVAL until coaster_track_build. */
+ * not the frames: for programs that use the track as a curve, or ride it for its speed (a
+ * small firmware then links no frame or bank code). The calls that need a frame
+ * (coaster_track_eval, _sample, _at_distance, a point's COASTER_POINT_FRAME) return
+ * COASTER_EINVAL until coaster_track_build; a ride moves exactly as on the full build, and
+ * its state has no frame: up, lateral, g_vert and g_lat are 0. */
 COASTER_API coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st);
 /* How the track rolls: the bank mode and, for AUTO, the ride whose speed it banks
  * for (NULL or zeroed: the default physics ride; a constant-mode desc banks for its
@@ -357,14 +359,17 @@ COASTER_API const char *coaster_mode_name(coaster_mode mode);
 typedef struct coaster_ride {
     coaster_ride_desc desc_;   /* resolved */
     double time0_;             /* simulated seconds before the current clock run */
-    double fed_;               /* seconds fed to the clock since time0 */
+    double owed_per_s_;        /* the clock: 2^33 x ticks per second */
+    int64_t owed_;             /* the clock: time fed but not yet run, ticks in 32.32 fixed point */
+    uint64_t max_seconds_;     /* the clock: bits of the longest feed (COASTER_MAX_ADVANCE_TICKS) */
     uint64_t ticks_;           /* ticks run since time0 */
     uint64_t laps_;
     int segment_;              /* where the car is after the last tick (classic: its state) */
     float t_;
-    double distance_, prev_distance_; /* double: a small step at a high --rate still adds */
+    float distance_, distance_lo_; /* a float pair (hi + lo): a small step at a high --rate still adds */
+    float prev_distance_;
     float speed_;
-    double energy_;            /* physics: per unit mass, J/kg, height from the track's first point */
+    float energy_, energy_lo_; /* physics: per unit mass, J/kg, height from the track's first point; a pair */
     float step_;               /* classic: parameter advance per tick */
     float track_length_;       /* length the distance refers to (rescaled on edits) */
     int track_count_;          /* segments the position refers to (a morph may split them) */

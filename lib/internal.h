@@ -61,6 +61,15 @@ static inline coaster_result coaster_priv_error_at(coaster_status *st, coaster_r
 #define COASTER_HOT_INLINE static inline
 #endif
 
+/* A float pair hi + lo, |lo| <= ulp(hi) / 2: a sum that keeps steps far below hi's ulp
+ * (Knuth's two-sum, then Dekker's fast renormalisation), in float on every target. */
+static inline void coaster_priv_pair_add(float *hi, float *lo, float b)
+{
+    float s = *hi + b, bb = s - *hi, e = (*hi - (s - bb)) + (b - bb), t = *lo + e;
+    *hi = s + t;
+    *lo = t - (*hi - s);
+}
+
 /* What coaster_track_build_table (tables) and coaster_track_build (tables and frames) leave. */
 #define COASTER_BUILT_TABLE 1
 #define COASTER_BUILT_FRAMES 2
@@ -197,7 +206,8 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr);
-double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d);
+void coaster_priv_wrap(coaster_ride *ride, const coaster_track *tr);
+void coaster_priv_point_at_distance(const coaster_track *tr, float d, unsigned parts, coaster_point *out);
 #define COASTER_CLASSIC_RATE 60.0f
 #define COASTER_CLASSIC_START_STEP 0.0007f
 

@@ -2,25 +2,30 @@
 #include <math.h>
 #include "internal.h"
 
-/* Advance the loop distance by d >= 0, counting laps. */
-double coaster_priv_wrap_add(coaster_ride *ride, const coaster_track *tr, double d)
+/* Bring the loop distance into [0, length), counting laps. */
+void coaster_priv_wrap(coaster_ride *ride, const coaster_track *tr)
 {
-    double s = ride->distance_ + d, len = (double)tr->length_;
-    if (s >= len) { /* any number of laps in one step, in bounded time */
-        double laps = floor(s / len);
-        ride->laps_ += (uint64_t)laps;
-        s -= laps * len;
-        if (s >= len) { s -= len; ride->laps_++; }
+    const float len = tr->length_;
+    float d = ride->distance_ + ride->distance_lo_;
+    if (d >= len && d < 2.0f * len) { /* a lap: hi - len is exact (Sterbenz) */
+        ride->distance_ -= len;
+        ride->laps_++;
+        coaster_priv_pair_add(&ride->distance_, &ride->distance_lo_, 0.0f);
+    } else if (d >= len) { /* many laps in one step, in bounded time */
+        uint64_t laps = (uint64_t)(d / len); /* positive: truncation is floor */
+        ride->laps_ += laps;
+        ride->distance_ = d - (float)laps * len;
+        ride->distance_lo_ = 0.0f;
+        if (ride->distance_ >= len) { ride->distance_ -= len; ride->laps_++; }
     }
-    if (!(s >= 0.0)) s = 0.0;
-    return s;
+    if (!(ride->distance_ + ride->distance_lo_ >= 0.0f)) ride->distance_ = ride->distance_lo_ = 0.0f;
 }
 
-/* The common case of the above inline: the step stays within the lap. */
-COASTER_HOT_INLINE double advance(coaster_ride *ride, const coaster_track *tr, double d)
+/* Move the car d >= 0 along the loop; the common case (within the lap) inline. */
+COASTER_HOT_INLINE void advance(coaster_ride *ride, const coaster_track *tr, float d)
 {
-    double s = ride->distance_ + d;
-    return s < (double)tr->length_ && s >= 0.0 ? s : coaster_priv_wrap_add(ride, tr, d);
+    coaster_priv_pair_add(&ride->distance_, &ride->distance_lo_, d);
+    if (!(ride->distance_ < tr->length_ && ride->distance_ >= 0.0f)) coaster_priv_wrap(ride, tr);
 }
 
 /* Move the cursor to the car's distance: a step forward within the segment is
@@ -30,7 +35,7 @@ COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
     int seg = ride->cursor_.segment, i = ride->cursor_.sample;
     if (seg >= 0 && seg < tr->count && i >= 0 && i < COASTER_STEPS - 1) {
         const float *arc = tr->arc_[seg];
-        float local = (float)(ride->distance_ - (double)tr->seg_start_[seg]);
+        float local = (ride->distance_ - tr->seg_start_[seg]) + ride->distance_lo_;
         if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
             while (arc[i + 1] <= local) i++;
             ride->cursor_.sample = i;
@@ -39,14 +44,14 @@ COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
             return;
         }
     }
-    coaster_cursor_find(tr, &ride->cursor_, ride->distance_, &ride->segment_, &ride->t_);
+    coaster_cursor_find(tr, &ride->cursor_, ride->distance_ + ride->distance_lo_, &ride->segment_, &ride->t_);
 }
 
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
 {
     float dt = ride->dt_;
     ride->speed_ = ride->desc_.speed;
-    ride->distance_ = advance(ride, tr, (double)ride->speed_ * dt);
+    advance(ride, tr, ride->speed_ * dt);
     locate(ride, tr);
 }
 
@@ -70,23 +75,25 @@ COASTER_HOT_INLINE float sense(coaster_ride *ride, const coaster_track *tr)
 }
 
 /* Energy added by a chain lift or the speed floor, flagged. */
-static inline void floor_speed(coaster_ride *ride, const coaster_track *tr, float y, double v2)
+static inline void floor_speed(coaster_ride *ride, const coaster_track *tr, float y, float v2)
 {
     float floor_v = coaster_priv_floor_speed(tr, ride->segment_, &ride->desc_);
-    if (!(v2 >= (double)floor_v * floor_v)) {
-        v2 = (double)floor_v * floor_v;
-        ride->energy_ = 0.5 * v2 + (double)ride->desc_.gravity * y;
+    if (!(v2 >= floor_v * floor_v)) {
+        v2 = floor_v * floor_v;
+        ride->energy_ = 0.5f * v2 + ride->desc_.gravity * y;
+        ride->energy_lo_ = 0.0f;
         ride->lift_ = 1;
     }
-    ride->speed_ = (float)sqrt(v2);
+    ride->speed_ = sqrtf(v2);
 }
 
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr)
 {
     float y = sense(ride, tr);
     float v = ride->speed_ > 0.0f ? ride->speed_ : ride->desc_.start_speed;
-    ride->energy_ = 0.5 * v * v + (double)ride->desc_.gravity * y;
-    floor_speed(ride, tr, y, (double)v * v);
+    ride->energy_ = 0.5f * v * v + ride->desc_.gravity * y;
+    ride->energy_lo_ = 0.0f;
+    floor_speed(ride, tr, y, v * v);
     ride->lift_ = 0;
 }
 
@@ -94,9 +101,10 @@ void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr)
 {
     const float dt = ride->dt_;
     float v = ride->speed_, ds = v * dt, y;
-    ride->energy_ -= (double)coaster_priv_loss_per_m(&ride->desc_, ride->drag_per_kg_, ride->tangent_, ride->curvature_, v) * ds;
-    ride->distance_ = advance(ride, tr, ds);
+    coaster_priv_pair_add(&ride->energy_, &ride->energy_lo_,
+                          -coaster_priv_loss_per_m(&ride->desc_, ride->drag_per_kg_, ride->tangent_, ride->curvature_, v) * ds);
+    advance(ride, tr, ds);
     locate(ride, tr);
     y = sense(ride, tr);
-    floor_speed(ride, tr, y, 2.0 * (ride->energy_ - (double)ride->desc_.gravity * y));
+    floor_speed(ride, tr, y, 2.0f * ((ride->energy_ - ride->desc_.gravity * y) + ride->energy_lo_));
 }

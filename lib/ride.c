@@ -44,7 +44,7 @@ static int known_mode(coaster_mode m)
 /* A built track and an initialised ride (a zeroed one has no rate or mass and is refused). */
 static int ready(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && ride->ok_ && coaster_priv_caps_ok(tr) && tr->built_ == COASTER_BUILT_FRAMES;
+    return ride && ride->ok_ && coaster_priv_caps_ok(tr) && tr->built_;
 }
 
 /* 0 (the default) or within (0, hi]. */
@@ -70,6 +70,18 @@ double coaster_ride_tick_seconds(const coaster_ride *ride)
     return ride->desc_.mode == COASTER_MODE_CLASSIC ? 1.0 / COASTER_CLASSIC_RATE : 1.0 / ride->desc_.rate;
 }
 
+/* The clock for the mode's tick length: 2^33 x ticks per second (one bit more than the
+ * fixed point, for rounding), nothing owed, and the longest feed as the bits of a double. */
+static void clock_start(coaster_ride *ride)
+{
+    double per_s = ride->desc_.mode == COASTER_MODE_CLASSIC ? COASTER_CLASSIC_RATE : (double)ride->desc_.rate;
+    double max_s = (COASTER_MAX_ADVANCE_TICKS + 2.0) / per_s;
+    if (max_s > 1e9) max_s = 1e9;
+    ride->owed_per_s_ = per_s * 8589934592.0;
+    ride->owed_ = 0;
+    memcpy(&ride->max_seconds_, &max_s, sizeof max_s);
+}
+
 /* Place the car at its distance (after init, a mode change or a track change). */
 static void place(coaster_ride *ride, const coaster_track *tr)
 {
@@ -84,10 +96,11 @@ static void place(coaster_ride *ride, const coaster_track *tr)
  * the loop by arc length, in every mode (segment numbers may change in a morph). */
 static void follow_track(coaster_ride *ride, const coaster_track *tr)
 {
-    double f = ride->track_length_ > 0.0f ? (double)tr->length_ / ride->track_length_ : 1.0;
-    ride->distance_ *= f;
+    float f = ride->track_length_ > 0.0f ? tr->length_ / ride->track_length_ : 1.0f;
+    ride->distance_ = (ride->distance_ + ride->distance_lo_) * f;
+    ride->distance_lo_ = 0.0f;
     ride->prev_distance_ *= f;
-    if (!(ride->distance_ < tr->length_)) ride->distance_ = 0.0;
+    if (!(ride->distance_ < tr->length_)) ride->distance_ = 0.0f;
     if (!(ride->prev_distance_ < tr->length_)) ride->prev_distance_ = ride->distance_;
     place(ride, tr);
 }
@@ -101,16 +114,19 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
 {
     coaster_result r;
     if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
-    if (!ride || !track || track->built_ != COASTER_BUILT_FRAMES || track->count < 1 || !(track->length_ > 0.0f)) return COASTER_EINVAL;
+    if (!ride || !track || !track->built_ || track->count < 1 || !(track->length_ > 0.0f)) return COASTER_EINVAL;
     if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);
     ride->desc_ = coaster_ride_desc_resolve(desc);
-    ride->distance_ = fmod((double)ride->desc_.start_distance, (double)track->length_);
+    ride->distance_ = ride->desc_.start_distance;
+    coaster_priv_wrap(ride, track);
+    ride->laps_ = 0;
     ride->prev_distance_ = ride->distance_;
     ride->speed_ = ride->desc_.mode == COASTER_MODE_CONSTANT ? ride->desc_.speed : ride->desc_.start_speed;
     ride->step_ = COASTER_CLASSIC_START_STEP;
     ride->drag_per_kg_ = ride->desc_.drag / ride->desc_.mass; /* divided once, not per tick */
     ride->dt_ = 1.0f / ride->desc_.rate;
+    clock_start(ride);
     ride->ok_ = 1;
     place(ride, track);
     return COASTER_OK;
@@ -120,7 +136,7 @@ coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
 {
     if (!ready(ride, track)) return COASTER_EINVAL;
     if (track_changed(ride, track)) follow_track(ride, track);
-    ride->prev_distance_ = ride->distance_;
+    ride->prev_distance_ = ride->distance_ + ride->distance_lo_;
     ride->lift_ = 0;
     switch (ride->desc_.mode) {
     case COASTER_MODE_CLASSIC: coaster_priv_tick_classic(ride, track); break;
@@ -131,18 +147,25 @@ coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
     return COASTER_OK;
 }
 
+/* The clock counts time fed in ticks, fixed point 32.32, each frame rounded to 2^-32 of a tick:
+ * adding is exact, so the ticks run hardly depend on how the time was cut. A tick due within
+ * 2^-16 of a tick counts as due: that absorbs the frames' rounding (1/144 s at 120 Hz is short
+ * by a third of 2^-32 every frame; 2^-16 takes 190,000 such frames). */
+#define DUE_SLACK 65536
+
 coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track, double seconds, float *alpha)
 {
-    double per, due, a;
-    if (!ready(ride, track) || !(seconds >= 0.0) || seconds > 1e9) return COASTER_EINVAL;
-    per = coaster_ride_tick_seconds(ride);
-    /* whole ticks due for the total time fed, so the cut into frames cannot matter */
-    due = floor((ride->fed_ + seconds) / per + 1e-7);
-    if (due - (double)ride->ticks_ > (double)COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
-    ride->fed_ += seconds;
-    while ((double)ride->ticks_ < due) coaster_ride_tick(ride, track);
-    a = ride->fed_ / per - (double)ride->ticks_;
-    if (alpha) *alpha = (float)(a < 0.0 ? 0.0 : a >= 1.0 ? 0.999999 : a);
+    uint64_t bits;
+    int64_t owed, n;
+    if (!ready(ride, track)) return COASTER_EINVAL;
+    memcpy(&bits, &seconds, sizeof bits); /* for a double >= +0 the bits order as the values */
+    if (bits > ride->max_seconds_) return seconds >= 0.0 && seconds <= 1e9 ? COASTER_ERANGE : COASTER_EINVAL;
+    owed = ride->owed_ + (((int64_t)(seconds * ride->owed_per_s_) + 1) >> 1); /* rounded to 2^-32 */
+    n = (owed + DUE_SLACK) >> 32;
+    if (n > COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
+    ride->owed_ = owed - (n << 32);
+    while (n-- > 0) coaster_ride_tick(ride, track);
+    if (alpha) *alpha = ride->owed_ <= 0 ? 0.0f : (float)ride->owed_ * (1.0f / 4294967296.0f);
     return COASTER_OK;
 }
 
@@ -161,7 +184,6 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
     if (track_changed(ride, track)) follow_track(ride, track);
     /* restart the clock run at the current simulated time, in the new tick length */
     ride->time0_ += (double)ride->ticks_ * coaster_ride_tick_seconds(ride);
-    ride->fed_ = 0.0;
     ride->ticks_ = 0;
     if (mode == COASTER_MODE_CLASSIC && ride->desc_.mode != COASTER_MODE_CLASSIC) {
         /* carry the speed over as a parameter step */
@@ -171,6 +193,7 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
         if (ride->step_ > 0.01f) ride->step_ = 0.01f;
     }
     ride->desc_.mode = mode;
+    clock_start(ride);
     if (mode == COASTER_MODE_CONSTANT) ride->speed_ = ride->desc_.speed;
     if (!(ride->speed_ > 0.0f)) ride->speed_ = ride->desc_.min_speed;
     place(ride, track);
@@ -183,17 +206,19 @@ coaster_result coaster_ride_query(const coaster_ride *ride, const coaster_track 
     coaster_point pt;
     float scale, d, g, v;
     vec3 a;
+    unsigned parts; /* a track built without frames gives no up, lateral or loads */
     if (!ready(ride, track) || !out || !(alpha >= 0.0f && alpha <= 1.0f)) return COASTER_EINVAL;
+    parts = track->built_ == COASTER_BUILT_FRAMES ? COASTER_POINT_ALL : COASTER_POINT_ALL & ~COASTER_POINT_FRAME;
     scale = ride->track_length_ > 0.0f ? track->length_ / ride->track_length_ : 1.0f;
     if (alpha == 0.0f && !track_changed(ride, track)) {
-        coaster_priv_fill_point(track, ride->segment_, ride->t_, COASTER_POINT_ALL, &pt);
-        pt.distance = ride->distance_;
+        coaster_priv_fill_point(track, ride->segment_, ride->t_, parts, &pt);
+        pt.distance = ride->distance_ + ride->distance_lo_;
     } else {
         /* alpha of a tick past the current one, along the last tick's motion: 0 is exactly now */
-        float from = ride->prev_distance_ * scale, to = ride->distance_ * scale;
+        float from = ride->prev_distance_ * scale, to = (ride->distance_ + ride->distance_lo_) * scale;
         if (to < from) from -= track->length_; /* crossed the seam this tick */
         d = to + (to - from) * alpha;
-        coaster_track_at_distance(track, d, &pt);
+        coaster_priv_point_at_distance(track, d, parts, &pt);
     }
     g = ride->desc_.gravity;
     v = ride->speed_;

@@ -197,16 +197,20 @@ static float find(const coaster_track *tr, float distance, int *seg, float *t)
     return d;
 }
 
-coaster_result coaster_track_at_distance(const coaster_track *track, float distance, coaster_point *out)
+void coaster_priv_point_at_distance(const coaster_track *tr, float distance, unsigned parts, coaster_point *out)
 {
     int seg;
-    float t, d;
+    float t, d = find(tr, distance, &seg, &t);
+    coaster_priv_fill_point(tr, seg, t, parts, out);
+    out->distance = d;
+}
+
+coaster_result coaster_track_at_distance(const coaster_track *track, float distance, coaster_point *out)
+{
     if (!coaster_priv_caps_ok(track) || !track->built_ || !out || !f_finite(distance) ||
         !parts_ok(track, COASTER_POINT_ALL))
         return COASTER_EINVAL;
-    d = find(track, distance, &seg, &t);
-    coaster_priv_fill_point(track, seg, t, COASTER_POINT_ALL, out);
-    out->distance = d;
+    coaster_priv_point_at_distance(track, distance, COASTER_POINT_ALL, out);
     return COASTER_OK;
 }
 

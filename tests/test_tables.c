@@ -181,13 +181,17 @@ static void point_gives_the_parts_asked_for(void **state)
     assert_int_equal(coaster_track_eval_parts(&tr, 1, 0.3f, 8u, &some), COASTER_EINVAL);
 }
 
-/* A table-only build serves the curve queries and refuses what needs a frame. */
+/* A table-only build serves the curve queries and refuses what needs a frame; a ride on it
+ * moves exactly as on the full build and reports no frame. */
 static void table_only_build(void **state)
 {
     coaster_point p;
     coaster_sample smp;
-    coaster_ride ride;
+    static coaster_ride ride, full;
+    static coaster_track framed;
+    coaster_ride_state a, b;
     float len;
+    int mode;
     (void)state;
     load_default(&tr);
     len = coaster_track_length(&tr);
@@ -198,9 +202,21 @@ static void table_only_build(void **state)
     assert_int_equal(coaster_track_eval_parts(&tr, 0, 0.5f, COASTER_POINT_CURVATURE | COASTER_POINT_PITCH, &p), COASTER_OK);
     assert_int_equal(coaster_track_eval(&tr, 0, 0.5f, &p), COASTER_EINVAL);
     assert_int_equal(coaster_track_at_distance(&tr, 1.0f, &p), COASTER_EINVAL);
-    assert_int_equal(coaster_ride_init(&ride, &tr, NULL), COASTER_EINVAL);
-    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    assert_int_equal(coaster_ride_init(&ride, &tr, NULL), COASTER_OK);
+    framed = tr;
+    assert_int_equal(coaster_track_build(&framed, NULL), COASTER_OK);
+    for (mode = COASTER_MODE_PHYSICS; mode <= COASTER_MODE_CONSTANT; mode++) {
+        coaster_ride_desc d = {0};
+        d.mode = (coaster_mode)mode;
+        assert_int_equal(coaster_ride_init(&ride, &tr, &d), COASTER_OK);
+        assert_int_equal(coaster_ride_init(&full, &framed, &d), COASTER_OK);
+        coaster_ride_advance(&ride, &tr, 30.0, NULL);
+        coaster_ride_advance(&full, &framed, 30.0, NULL);
+        assert_int_equal(coaster_ride_query(&ride, &tr, 0.5f, &a), COASTER_OK);
+        assert_int_equal(coaster_ride_query(&full, &framed, 0.5f, &b), COASTER_OK);
+        assert_true(memcmp(&a.pos, &b.pos, sizeof a.pos) == 0 && a.speed == b.speed && a.distance == b.distance);
+        assert_true(a.up.x == 0.0f && a.up.y == 0.0f && a.up.z == 0.0f && a.g_vert == 0.0f && a.g_lat == 0.0f);
+        assert_true(b.g_vert != 0.0f);
+    }
 }
 
 int main(void)
