@@ -109,7 +109,14 @@ endef
 $(eval $(call gl_program,render,$(RENDER_SRC),$(OSMESA_CFLAGS),$(OSMESA_LIBS)))
 $(eval $(call gl_program,view,$(VIEW_SRC),$(GL_CFLAGS),$(GL_LIBS)))
 
-PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view
+# coaster-prebuild (tools/prebuild): track files to a const built track in C, for flash.
+$(BUILD)/tools/prebuild.o: tools/prebuild/main.c $(wildcard frontends/common/*.h) lib/coaster.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(FE_FLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/coaster-prebuild: $(BUILD)/tools/prebuild.o $(COMMON_OBJ) $(LIB_A)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(COMMON_OBJ) $(LIB_A) -lm
+
+PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view $(BUILD)/coaster-prebuild
 programs: $(PROGRAMS)
 
 # ---- tests ------------------------------------------------------------------

@@ -79,7 +79,7 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
         return;
     }
     {
-        float start = (float)fmod((double)d->start_distance, (double)tr->length_); /* as the ride places the car */
+        float start = coaster_priv_wrap_float(d->start_distance, tr->length_); /* as the ride places the car */
         while (k0 < n - 1 && key_distance(tr, k0) < start) k0++;
     }
     for (i = 0; i <= 2 * n; i++) {

@@ -304,6 +304,16 @@ COASTER_API coaster_result coaster_track_parse(coaster_track *track, const char 
 COASTER_API coaster_result coaster_track_format(const coaster_track *track, char *buf, size_t size,
                                                 size_t *written);
 
+/* ---- a built track as C source, for flash ---------------------------------------- */
+/* Write a built track as a C99 source file defining `const coaster_track NAME` with every
+ * table precomputed (floats as exact hexadecimal literals), through write(ctx, text, len),
+ * which returns 0 to stop (then COASTER_ESPACE). The file refuses to compile with other
+ * capacities (COASTER_CAPS). A firmware links it and rides the const track without building
+ * it: tools/prebuild (coaster-prebuild) does this from track files. NAME must be a C identifier. */
+typedef int (*coaster_write_fn)(void *ctx, const char *text, size_t len);
+COASTER_API coaster_result coaster_track_emit_c(const coaster_track *track, const char *name,
+                                                coaster_write_fn write, void *ctx);
+
 /* ---- random tracks ------------------------------------------------------------- */
 /* A small integer PRNG the caller owns: same seed, same numbers everywhere. */
 typedef struct coaster_rng { uint64_t state; } coaster_rng;
@@ -376,6 +386,7 @@ typedef struct coaster_ride {
     int lift_;                 /* energy added on the last tick (classic: the floor carried the car) */
     float drag_per_kg_, dt_;   /* physics: drag / mass; constant and physics: 1 / rate */
     int ok_;                   /* set by coaster_ride_init: a zeroed ride is refused */
+    void (*tick_)(struct coaster_ride *, const struct coaster_track *); /* the mode's tick */
     coaster_vec3 tangent_, curvature_; /* physics: at the car, for the next tick's load */
     coaster_cursor cursor_;
 } coaster_ride;
@@ -402,6 +413,11 @@ typedef struct coaster_ride_state {
 COASTER_API coaster_result coaster_ride_desc_check(const coaster_ride_desc *desc);
 COASTER_API coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
                                              const coaster_ride_desc *desc);
+/* The same for a physics ride only (desc's mode default or physics, else COASTER_EINVAL): a
+ * firmware that starts its rides this way and never calls coaster_ride_set_mode links neither
+ * the classic nor the constant mode. */
+COASTER_API coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track *track,
+                                                     const coaster_ride_desc *desc);
 /* Seconds per tick of this ride's mode. */
 COASTER_API double coaster_ride_tick_seconds(const coaster_ride *ride);
 /* Run exactly one tick. */

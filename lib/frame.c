@@ -30,14 +30,14 @@ static vec3 ortho_or_any(vec3 up, vec3 t)
 {
     vec3 r = project_out(up, t);
     float l2 = v_dot(r, r);
-    if (l2 > 1e-20f) return v_scale(r, 1.0f / sqrtf(l2));
+    if (l2 > 1e-20f) return v_scale(r, 1.0f / COASTER_SQRTF(l2));
     return any_perpendicular(t);
 }
 
 /* How far the frame is upright (1) rather than rotation-minimizing (0) at tangent t. */
 static float upright_weight(vec3 t)
 {
-    float run = sqrtf(t.x * t.x + t.z * t.z), w = (run - RUN_RMF) / (RUN_UPRIGHT - RUN_RMF);
+    float run = COASTER_SQRTF(t.x * t.x + t.z * t.z), w = (run - RUN_RMF) / (RUN_UPRIGHT - RUN_RMF);
     if (!(w > 0.0f)) return 0.0f;
     if (w >= 1.0f) return 1.0f;
     return w * w * (3.0f - 2.0f * w);
@@ -62,7 +62,7 @@ static vec3 key_eval(const coaster_track *tr, int s, int j, vec3 prev, vec3 *pos
     vec3 d1;
     coaster_priv_eval_raw(tr, s, t, pos, &d1, NULL);
     l2 = v_dot(d1, d1);
-    if (l2 > 1e-20f) return v_scale(d1, 1.0f / sqrtf(l2));
+    if (l2 > 1e-20f) return v_scale(d1, 1.0f / COASTER_SQRTF(l2));
     d1 = coaster_priv_unit_tangent(tr, s, t);
     return v_dot(d1, d1) > 0.0f ? d1 : prev;
 }

@@ -3,9 +3,20 @@
 #define COASTER_INTERNAL_H
 
 #include <math.h>
+#include <string.h>
 #include "coaster.h"
 
 typedef coaster_vec3 vec3;
+
+/* Square root, correctly rounded: the FPU's where there is one; on a core without (the
+ * Cortex-M0) trig.c's integer one, which gives the same bits and, unlike newlib's sqrtf,
+ * sets no errno (whose state would be a firmware's only .data). */
+float coaster_priv_sqrtf(float x);
+#if defined(__arm__) && !defined(__ARM_FP)
+#define COASTER_SQRTF coaster_priv_sqrtf
+#else
+#define COASTER_SQRTF sqrtf
+#endif
 
 static inline vec3 v3(float x, float y, float z) { vec3 r; r.x = x; r.y = y; r.z = z; return r; }
 static inline vec3 v_add(vec3 a, vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
@@ -25,12 +36,12 @@ static inline vec3 v_lerp(vec3 a, vec3 b, float t)
 }
 static inline int f_finite(float f) { return f == f && f - f == 0.0f; }
 
-static inline float coaster_priv_len(vec3 a) { return sqrtf(v_dot(a, a)); }
+static inline float coaster_priv_len(vec3 a) { return COASTER_SQRTF(v_dot(a, a)); }
 static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
 {
     float l2 = v_dot(a, a);
     if (!(l2 > 1e-30f) || !(l2 < 1e30f)) return fallback;
-    return v_scale(a, 1.0f / sqrtf(l2));
+    return v_scale(a, 1.0f / COASTER_SQRTF(l2));
 }
 
 /* A track (or morph) set up by this library's capacities: the first field, so reading it
@@ -70,6 +81,33 @@ static inline void coaster_priv_pair_add(float *hi, float *lo, float b)
     *lo = t - (*hi - s);
 }
 
+/* d wrapped into [0, len) by whole laps (the ride's start, the look-ups and the bank agree);
+ * floorf is exact and, unlike fmodf, sets no errno. */
+static inline float coaster_priv_wrap_float(float d, float len)
+{
+    if (d >= 0.0f && d < len) return d;
+    d -= floorf(d / len) * len;
+    if (d < 0.0f) d += len;
+    return d < len ? d : 0.0f;
+}
+
+/* The bits of (double)f for a positive normal float, with integer operations only: a soft-float
+ * runtime would link its whole double adder for the conversion. */
+static inline uint64_t coaster_priv_double_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return ((uint64_t)((u >> 23) + 896u) << 52) | ((uint64_t)(u & 0x7fffffu) << 29);
+}
+
+/* A whole float >= 0 as a count, in 32-bit conversions only (a 64-bit one is done in double
+ * arithmetic by the Cortex-M0's runtime). */
+static inline uint64_t coaster_priv_count(float n)
+{
+    float hi = floorf(n * (1.0f / 4294967296.0f));
+    return ((uint64_t)(uint32_t)hi << 32) + (uint32_t)(n - hi * 4294967296.0f);
+}
+
 /* What coaster_track_build_table (tables) and coaster_track_build (tables and frames) leave. */
 #define COASTER_BUILT_TABLE 1
 #define COASTER_BUILT_FRAMES 2
@@ -96,7 +134,7 @@ static inline void coaster_priv_point(const coaster_track *tr, int seg, float t,
     p->y = coaster_priv_cascade(c[0].y, c[1].y, c[2].y, c[3].y, t, &d.y);
     p->z = coaster_priv_cascade(c[0].z, c[1].z, c[2].z, c[3].z, t, &d.z);
     l2 = v_dot(d, d);
-    *tan = l2 > 1e-30f ? v_scale(d, 1.0f / sqrtf(l2)) : v3(0, 0, 0);
+    *tan = l2 > 1e-30f ? v_scale(d, 1.0f / COASTER_SQRTF(l2)) : v3(0, 0, 0);
 }
 
 /* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
@@ -127,7 +165,7 @@ static inline vec3 coaster_priv_curvature_inv(vec3 d2, vec3 tan, float inv_s2)
 {
     vec3 k = v_scale(v_sub(d2, v_scale(tan, v_dot(d2, tan))), inv_s2);
     float km = v_dot(k, k);
-    return km > 1e6f ? v_scale(k, 1000.0f / sqrtf(km)) : k;
+    return km > 1e6f ? v_scale(k, 1000.0f / COASTER_SQRTF(km)) : k;
 }
 static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
 {
@@ -139,7 +177,7 @@ static inline vec3 coaster_priv_curvature(vec3 d1, vec3 d2, vec3 tan)
 /* Slope k = rise over horizontal run of a direction d, held to +-1e6 where d is vertical. */
 static inline float coaster_priv_slope(vec3 d)
 {
-    float run = sqrtf(d.x * d.x + d.z * d.z);
+    float run = COASTER_SQRTF(d.x * d.x + d.z * d.z);
     return fabsf(d.y) < run * 1e6f ? d.y / run : (d.y >= 0.0f ? 1e6f : -1e6f);
 }
 
@@ -160,7 +198,7 @@ static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, float dr
 {
     const float g = d->gravity;
     vec3 n = v_add(v_scale(k, v * v), v3(-g * t.y * t.x, g - g * t.y * t.y, -g * t.y * t.z));
-    return d->friction * sqrtf(v_dot(n, n)) + drag_per_kg * v * v;
+    return d->friction * COASTER_SQRTF(v_dot(n, n)) + drag_per_kg * v * v;
 }
 
 /* The least speed the physics ride allows on a segment: the floor, or its chain's speed. */
@@ -202,6 +240,7 @@ size_t coaster_priv_format_float(float f, char *buf, size_t size);
 
 
 /* Ride internals shared by ride.c, classic.c and physics.c. */
+typedef void (*coaster_priv_tick_fn)(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr);

@@ -12,11 +12,10 @@ void coaster_priv_wrap(coaster_ride *ride, const coaster_track *tr)
         ride->laps_++;
         coaster_priv_pair_add(&ride->distance_, &ride->distance_lo_, 0.0f);
     } else if (d >= len) { /* many laps in one step, in bounded time */
-        uint64_t laps = (uint64_t)(d / len); /* positive: truncation is floor */
-        ride->laps_ += laps;
-        ride->distance_ = d - (float)laps * len;
+        float rest = coaster_priv_wrap_float(d, len);
+        ride->laps_ += coaster_priv_count(floorf((d - rest) / len + 0.5f));
+        ride->distance_ = rest;
         ride->distance_lo_ = 0.0f;
-        if (ride->distance_ >= len) { ride->distance_ -= len; ride->laps_++; }
     }
     if (!(ride->distance_ + ride->distance_lo_ >= 0.0f)) ride->distance_ = ride->distance_lo_ = 0.0f;
 }
@@ -64,7 +63,7 @@ COASTER_HOT_INLINE float sense(coaster_ride *ride, const coaster_track *tr)
     coaster_priv_eval_raw(tr, ride->segment_, t, NULL, &d1, &d2);
     s2 = v_dot(d1, d1);
     if (s2 > 1e-12f) {
-        float inv = 1.0f / sqrtf(s2);
+        float inv = 1.0f / COASTER_SQRTF(s2);
         ride->tangent_ = v_scale(d1, inv);
         ride->curvature_ = coaster_priv_curvature_inv(d2, ride->tangent_, inv * inv);
     } else {
@@ -84,7 +83,7 @@ static inline void floor_speed(coaster_ride *ride, const coaster_track *tr, floa
         ride->energy_lo_ = 0.0f;
         ride->lift_ = 1;
     }
-    ride->speed_ = sqrtf(v2);
+    ride->speed_ = COASTER_SQRTF(v2);
 }
 
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr)

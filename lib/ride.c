@@ -74,12 +74,13 @@ double coaster_ride_tick_seconds(const coaster_ride *ride)
  * fixed point, for rounding), nothing owed, and the longest feed as the bits of a double. */
 static void clock_start(coaster_ride *ride)
 {
-    double per_s = ride->desc_.mode == COASTER_MODE_CLASSIC ? COASTER_CLASSIC_RATE : (double)ride->desc_.rate;
-    double max_s = (COASTER_MAX_ADVANCE_TICKS + 2.0) / per_s;
-    if (max_s > 1e9) max_s = 1e9;
-    ride->owed_per_s_ = per_s * 8589934592.0;
+    /* in float, the doubles made from bits: a firmware that never feeds time links no double code */
+    float per_s = ride->desc_.mode == COASTER_MODE_CLASSIC ? COASTER_CLASSIC_RATE : ride->desc_.rate;
+    float max_f = ((float)COASTER_MAX_ADVANCE_TICKS + 2.0f) / per_s;
+    uint64_t k = coaster_priv_double_bits(per_s * 8589934592.0f); /* exact: a power of two */
+    memcpy(&ride->owed_per_s_, &k, sizeof k);
     ride->owed_ = 0;
-    memcpy(&ride->max_seconds_, &max_s, sizeof max_s);
+    ride->max_seconds_ = coaster_priv_double_bits(max_f > 1e9f ? 1e9f : max_f);
 }
 
 /* Place the car at its distance (after init, a mode change or a track change). */
@@ -110,7 +111,16 @@ static int track_changed(const coaster_ride *ride, const coaster_track *tr)
     return ride->track_length_ != tr->length_ || ride->track_count_ != tr->count;
 }
 
-coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
+/* The mode's tick. Only coaster_ride_init and _set_mode name all three: a program that starts
+ * its rides with coaster_ride_init_physics links no other mode. */
+static coaster_priv_tick_fn mode_tick(coaster_mode mode)
+{
+    return mode == COASTER_MODE_CLASSIC ? coaster_priv_tick_classic
+           : mode == COASTER_MODE_CONSTANT ? coaster_priv_tick_constant : coaster_priv_tick_physics;
+}
+
+static coaster_result init_with(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc,
+                                coaster_priv_tick_fn tick)
 {
     coaster_result r;
     if (track && !coaster_priv_caps_ok(track)) return COASTER_EMISMATCH;
@@ -118,18 +128,28 @@ coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track,
     if ((r = coaster_ride_desc_check(desc)) != COASTER_OK) return r;
     memset(ride, 0, sizeof *ride);
     ride->desc_ = coaster_ride_desc_resolve(desc);
-    ride->distance_ = ride->desc_.start_distance;
-    coaster_priv_wrap(ride, track);
-    ride->laps_ = 0;
+    ride->distance_ = coaster_priv_wrap_float(ride->desc_.start_distance, track->length_);
     ride->prev_distance_ = ride->distance_;
     ride->speed_ = ride->desc_.mode == COASTER_MODE_CONSTANT ? ride->desc_.speed : ride->desc_.start_speed;
     ride->step_ = COASTER_CLASSIC_START_STEP;
     ride->drag_per_kg_ = ride->desc_.drag / ride->desc_.mass; /* divided once, not per tick */
     ride->dt_ = 1.0f / ride->desc_.rate;
     clock_start(ride);
+    ride->tick_ = tick;
     ride->ok_ = 1;
     place(ride, track);
     return COASTER_OK;
+}
+
+coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
+{
+    return init_with(ride, track, desc, mode_tick(desc ? desc->mode : COASTER_MODE_PHYSICS));
+}
+
+coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc)
+{
+    if (desc && desc->mode != COASTER_MODE_DEFAULT && desc->mode != COASTER_MODE_PHYSICS) return COASTER_EINVAL;
+    return init_with(ride, track, desc, coaster_priv_tick_physics);
 }
 
 coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
@@ -138,11 +158,7 @@ coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
     if (track_changed(ride, track)) follow_track(ride, track);
     ride->prev_distance_ = ride->distance_ + ride->distance_lo_;
     ride->lift_ = 0;
-    switch (ride->desc_.mode) {
-    case COASTER_MODE_CLASSIC: coaster_priv_tick_classic(ride, track); break;
-    case COASTER_MODE_CONSTANT: coaster_priv_tick_constant(ride, track); break;
-    default: coaster_priv_tick_physics(ride, track); break;
-    }
+    ride->tick_(ride, track);
     ride->ticks_++;
     return COASTER_OK;
 }
@@ -159,7 +175,8 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
     int64_t owed, n;
     if (!ready(ride, track)) return COASTER_EINVAL;
     memcpy(&bits, &seconds, sizeof bits); /* for a double >= +0 the bits order as the values */
-    if (bits > ride->max_seconds_) return seconds >= 0.0 && seconds <= 1e9 ? COASTER_ERANGE : COASTER_EINVAL;
+    if (bits == 0x8000000000000000u) bits = 0; /* -0 */
+    if (bits > ride->max_seconds_) return bits <= coaster_priv_double_bits(1e9f) ? COASTER_ERANGE : COASTER_EINVAL;
     owed = ride->owed_ + (((int64_t)(seconds * ride->owed_per_s_) + 1) >> 1); /* rounded to 2^-32 */
     n = (owed + DUE_SLACK) >> 32;
     if (n > COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
@@ -193,6 +210,7 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
         if (ride->step_ > 0.01f) ride->step_ = 0.01f;
     }
     ride->desc_.mode = mode;
+    ride->tick_ = mode_tick(mode);
     clock_start(ride);
     if (mode == COASTER_MODE_CONSTANT) ride->speed_ = ride->desc_.speed;
     if (!(ride->speed_ > 0.0f)) ride->speed_ = ride->desc_.min_speed;

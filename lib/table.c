@@ -47,7 +47,7 @@ static void fill_parts(const coaster_track *tr, int seg, float t, unsigned parts
         out->curvature = coaster_priv_curvature(d1, d2, tan);
     }
     if (parts & COASTER_POINT_PITCH) {
-        out->pitch = coaster_priv_atan2(tan.y, sqrtf(tan.x * tan.x + tan.z * tan.z));
+        out->pitch = coaster_priv_atan2(tan.y, COASTER_SQRTF(tan.x * tan.x + tan.z * tan.z));
         out->slope_k = coaster_priv_slope(tan);
     }
 }
@@ -171,11 +171,7 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 
 static float wrap(const coaster_track *tr, float d)
 {
-    if (d >= 0.0f && d < tr->length_) return d;
-    d = fmodf(d, tr->length_);
-    if (d < 0.0f) d += tr->length_;
-    if (!(d < tr->length_)) d = 0.0f;
-    return d;
+    return coaster_priv_wrap_float(d, tr->length_);
 }
 
 static int find_segment(const coaster_track *tr, float d)

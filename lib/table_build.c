@@ -42,7 +42,7 @@ static int points(const vec3 *c, const float *restrict tt, float *restrict x, fl
         y[i] = coaster_priv_cascade(ay, by, cy, dy3, t, &dy);
         z[i] = coaster_priv_cascade(az, bz, cz, dz3, t, &dz);
         l2 = dx * dx + dy * dy + dz * dz;
-        inv = 1.0f / sqrtf(l2);
+        inv = 1.0f / COASTER_SQRTF(l2);
         tx[i] = dx * inv;
         ty[i] = dy * inv;
         tz[i] = dz * inv;

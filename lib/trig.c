@@ -1,4 +1,5 @@
-/* trig.c - sine, cosine and arctangent from + - * / only, so a frame, a bank
+/* trig.c - sine, cosine and arctangent from + - * / only (and a square root for cores
+ * without an FPU, in integers), so a frame, a bank
  * angle or a random track comes out bit-identical on every IEEE-754 target
  * (glibc, newlib and others round their libm differently). Accuracy, measured
  * against libm in double: sine and cosine within 2e-7 absolute for |x| <= 1e3,
@@ -58,4 +59,35 @@ float coaster_priv_atan2(float y, float x)
     a = ay <= ax ? atan_unit(ay / ax) : PI_F * 0.5f - atan_unit(ax / ay);
     if (x < 0.0f) a = PI_F - a;
     return y < 0.0f ? -a : a;
+}
+
+/* Bit by bit, two result bits an iteration (the classic method of fdlibm's e_sqrtf), rounded
+ * to nearest even from the remainder: the IEEE result, in integer operations only. */
+float coaster_priv_sqrtf(float x)
+{
+    uint32_t ix, q = 0, s = 0, r = 0x01000000u, t;
+    int m;
+    memcpy(&ix, &x, sizeof ix);
+    if ((ix & 0x7fffffffu) == 0 || ix == 0x7f800000u || (ix & 0x7fffffffu) > 0x7f800000u) return x; /* +-0, inf, NaN */
+    if (ix >> 31) return (x - x) / (x - x);                                                      /* negative: NaN */
+    m = (int)(ix >> 23);
+    if (m == 0) { /* subnormal */
+        while (!(ix & 0x00800000u)) { ix <<= 1; m--; }
+        m++;
+    }
+    m -= 127;
+    ix = (ix & 0x007fffffu) | 0x00800000u;
+    if (m & 1) ix += ix; /* odd exponent: double the mantissa */
+    m = (m - (m & 1)) / 2;
+    ix += ix;
+    while (r) {
+        t = s + r;
+        if (t <= ix) { s = t + r; ix -= t; q += r; }
+        ix += ix;
+        r >>= 1;
+    }
+    if (ix) q += q & 1u; /* round to nearest, ties to even */
+    ix = (q >> 1) + 0x3f000000u + ((uint32_t)m << 23);
+    memcpy(&x, &ix, sizeof x);
+    return x;
 }

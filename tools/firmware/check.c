@@ -14,8 +14,13 @@
 
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
 
-static coaster_track track;
 static coaster_ride ride;
+#if defined(CHECK_PREBUILT) /* the track was built on the host and is in flash (tools/prebuild) */
+extern const coaster_track coaster_prebuilt_track;
+#define track coaster_prebuilt_track
+#else
+static coaster_track track;
+#endif
 
 /* ---- output without stdio ----------------------------------------------------------- */
 static void put_u(uint32_t v)
@@ -73,6 +78,9 @@ static uint32_t fnv(uint32_t h, const float *p, int n)
 }
 
 /* ---- the checks ---------------------------------------------------------------------- */
+#if defined(CHECK_PREBUILT)
+static int load(void) { return 0; }
+#else
 static int load(void)
 {
     const char *files[3] = {coaster_fw_track_1, coaster_fw_track_2, coaster_fw_track_3};
@@ -84,6 +92,7 @@ static int load(void)
     coaster_track_close(&track);
     return coaster_track_build(&track, 0) != COASTER_OK;
 }
+#endif
 
 static void print_track(void)
 {
@@ -209,9 +218,11 @@ static uint32_t run(void (*fn)(void), uint32_t reps)
     return since(c0);
 }
 
+#if !defined(CHECK_PREBUILT)
 static void do_init(void) { coaster_track_init(&track); }
 static void do_load(void) { load(); }
 static void do_build(void) { coaster_track_build(&track, 0); }
+#endif
 static void do_tick(void) { coaster_ride_tick(&ride, &track); }
 static void do_advance(void) { coaster_ride_advance(&ride, &track, 1.0 / 120.0, 0); }
 static void do_query(void)
@@ -220,17 +231,25 @@ static void do_query(void)
     coaster_ride_query(&ride, &track, 0.5f, &s);
 }
 
-static void time_operations(void)
+/* Parse and build (a firmware with a prebuilt track does neither). */
+static void time_build(void)
 {
+#if !defined(CHECK_PREBUILT)
     const uint32_t reps = 4;
-    uint32_t init, loaded, build, ticks, adv;
-    coaster_ride_desc d;
-    validate_counter();
-    init = run(do_init, reps);
+    uint32_t init = run(do_init, reps), loaded, build;
     loaded = run(do_load, reps); /* init, three parses, close, build */
     build = run(do_build, reps);
     put_count("track_build", build, reps);
     put_count("parse_default_track", loaded - init - build, reps);
+#endif
+}
+
+static void time_operations(void)
+{
+    uint32_t ticks, adv;
+    coaster_ride_desc d;
+    validate_counter();
+    time_build();
     time_ticks(COASTER_MODE_PHYSICS, "physics_tick", 1000);
     time_ticks(COASTER_MODE_CLASSIC, "classic_tick", 1000);
     time_ticks(COASTER_MODE_CONSTANT, "constant_tick", 1000);

@@ -16,13 +16,15 @@ static void led(unsigned tick)
     board_led((float)(tick & 15u) < duty);
 }
 
-static int ride_for(const coaster_track *tr, coaster_mode mode, unsigned ticks)
+/* A physics ride starts through coaster_ride_init_physics, which links no other mode. */
+static int ride_for(const coaster_track *tr, coaster_mode mode, unsigned ticks, int only_physics)
 {
     coaster_ride_desc d;
     unsigned i;
     memset(&d, 0, sizeof d);
     d.mode = mode;
-    if (coaster_ride_init(&ride, tr, &d) != COASTER_OK) return 1;
+    if ((only_physics ? coaster_ride_init_physics(&ride, tr, &d) : coaster_ride_init(&ride, tr, &d)) != COASTER_OK)
+        return 1;
     for (i = 0; i < ticks; i++) {
         coaster_ride_tick(&ride, tr);
         led(i);
@@ -33,13 +35,14 @@ static int ride_for(const coaster_track *tr, coaster_mode mode, unsigned ticks)
 #if defined(USECASE_PREBUILT)
 extern const coaster_track coaster_prebuilt_track;
 
-int main(void) { return ride_for(&coaster_prebuilt_track, COASTER_MODE_PHYSICS, 1200); }
+int main(void) { return ride_for(&coaster_prebuilt_track, COASTER_MODE_PHYSICS, 1200, 1); }
 
 #else
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
 static coaster_track track;
 
-static int load(void)
+/* Builds only the tables when the firmware rides for speed alone (no frame code linked). */
+static int load(int frames)
 {
     const char *files[3] = {coaster_fw_track_1, coaster_fw_track_2, coaster_fw_track_3};
     int i;
@@ -47,11 +50,11 @@ static int load(void)
     for (i = 0; i < 3; i++)
         if (coaster_track_parse(&track, "track", files[i], strlen(files[i]), 0) != COASTER_OK) return 1;
     coaster_track_close(&track);
-    return coaster_track_build(&track, 0) != COASTER_OK;
+    return (frames ? coaster_track_build(&track, 0) : coaster_track_build_table(&track, 0)) != COASTER_OK;
 }
 
 #if defined(USECASE_PARSE)
-int main(void) { return load() || ride_for(&track, COASTER_MODE_PHYSICS, 1200); }
+int main(void) { return load(0) || ride_for(&track, COASTER_MODE_PHYSICS, 1200, 1); }
 
 #else /* USECASE_ALL */
 static coaster_track other;
@@ -63,7 +66,7 @@ int main(void)
     coaster_envelope env;
     coaster_ride_state s;
     coaster_status st;
-    if (load() || ride_for(&track, COASTER_MODE_CLASSIC, 600) || ride_for(&track, COASTER_MODE_CONSTANT, 600)) return 1;
+    if (load(1) || ride_for(&track, COASTER_MODE_CLASSIC, 600, 0) || ride_for(&track, COASTER_MODE_CONSTANT, 600, 0)) return 1;
     coaster_envelope_init(&env, 0);
     coaster_ride_advance(&ride, &track, 1.0, 0);
     coaster_ride_query(&ride, &track, 0.5f, &s);
@@ -72,7 +75,7 @@ int main(void)
     if (coaster_track_random(&other, 3, &st) != COASTER_OK) return 3;
     if (coaster_morph_start(&morph, &track, &other, 1.0f, &st) != COASTER_OK) return 4;
     coaster_morph_advance(&morph, &track, 0.5f, 0, &st);
-    return ride_for(&track, COASTER_MODE_PHYSICS, 600);
+    return ride_for(&track, COASTER_MODE_PHYSICS, 600, 0);
 }
 #endif
 #endif
