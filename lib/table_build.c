@@ -25,8 +25,8 @@ static void build_coefficients(coaster_track *tr, int s)
 
 /* Points and tangents by the cascade of coaster_priv_point, written out per coordinate so the
  * loop has no branch and no carried dependency and vectorises (the outputs are parameters
- * because compilers honour restrict there). For the arc length it leaves in arc[] the speed
- * |p'| and in g[] its rate d|p'|/dt = p'' . tangent, with p''/6 = e0 + (e1 - e0) t.
+ * because compilers honour restrict there). For the arc length it leaves in arc[] half a step
+ * times the speed |p'| and in g[] its rate d|p'|/dt = p'' . tangent, with p''/6 = e0 + (e1 - e0) t.
  * Returns 1 if some sample's derivative vanished. */
 static int points(const vec3 *c, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z, float *restrict tx,
                   float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
@@ -46,7 +46,7 @@ static int points(const vec3 *c, const float *restrict tt, float *restrict x, fl
         tx[i] = dx * inv;
         ty[i] = dy * inv;
         tz[i] = dz * inv;
-        arc[i] = 3.0f * (l2 * inv);
+        arc[i] = (l2 * inv) * (1.5f / (float)LAST); /* h/2 |p'|, |p'| = 3 |bccd - abbc| */
         g[i] = 6.0f * (((ex + fx * t) * dx + (ey + fy * t) * dy + (ez + fz * t) * dz) * inv);
         bad |= !(l2 > 1e-30f);
     }
@@ -72,36 +72,34 @@ static void mend_points(coaster_track *tr, int s, float *g)
 
 /* Arc length at every sample: the trapezoid rule on the speed with the Euler-Maclaurin end
  * correction -h^2/12 (g(t) - g(0)), which leaves an error of order h^4 (1e-10 m on the
- * default track). Summed in double four samples at a time (one carried add per four) and
- * stored once in float, so the float error is the last rounding; held non-decreasing. */
-/* Samples i .. i+n-1 (n <= 4) from the double sum up to sample i-1; returns the new sum.
- * *prev is the speed at i-1, *last the arc length there (kept in registers, not reloaded). */
-static inline double arc_block(float *restrict arc, const float *restrict g, int i, int n, double sum, float *prev,
-                               float *last)
+ * default track). arc[] comes in holding h/2 |p'|; the running sum is a float pair (no double
+ * code on a core without one), advanced four samples at a time (one carried pair-add per
+ * four), so the float error is about the last rounding; held non-decreasing. */
+static inline void arc_block(float *restrict arc, const float *restrict g, int i, int n, float *hi, float *lo,
+                             float *prev, float *last)
 {
-    const double h = 1.0 / LAST, w = 0.5 * h, corr = h * h / 12.0;
-    double part[4], p = 0.0;
+    const float corr = (float)(1.0 / (12.0 * LAST * LAST)); /* h^2 / 12, folded by the compiler */
+    float part[4], p = 0.0f;
     int k;
     for (k = 0; k < n; k++) {
-        p += (double)(*prev + arc[i + k]);
+        p += *prev + arc[i + k];
         *prev = arc[i + k];
         part[k] = p;
     }
     for (k = 0; k < n; k++) {
-        float a = (float)((sum + part[k]) * w - corr * (double)(g[i + k] - g[0]));
+        float a = (*hi + (*lo + part[k])) - corr * (g[i + k] - g[0]);
         *last = arc[i + k] = a > *last ? a : *last;
     }
-    return sum + p;
+    coaster_priv_pair_add(hi, lo, p);
 }
 
 static void integrate_arc(float *restrict arc, const float *restrict g)
 {
-    double sum = 0.0;
-    float prev = arc[0], last = 0.0f;
+    float hi = 0.0f, lo = 0.0f, prev = arc[0], last = 0.0f;
     int i;
     arc[0] = 0.0f;
-    for (i = 1; i + 4 <= COASTER_STEPS; i += 4) sum = arc_block(arc, g, i, 4, sum, &prev, &last);
-    if (i < COASTER_STEPS) arc_block(arc, g, i, COASTER_STEPS - i, sum, &prev, &last);
+    for (i = 1; i + 4 <= COASTER_STEPS; i += 4) arc_block(arc, g, i, 4, &hi, &lo, &prev, &last);
+    if (i < COASTER_STEPS) arc_block(arc, g, i, COASTER_STEPS - i, &hi, &lo, &prev, &last);
 }
 
 void coaster_priv_sample_ts(float tt[COASTER_STEPS])
