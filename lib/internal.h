@@ -235,7 +235,7 @@ void coaster_priv_sincos(float x, float *s, float *c);
 float coaster_priv_atan2(float y, float x);
 
 /* Number text <-> float (locale-independent). */
-int coaster_priv_parse_number(const char *s, size_t n, double *out);
+int coaster_priv_parse_number(const char *s, size_t n, float *out);
 size_t coaster_priv_format_float(float f, char *buf, size_t size);
 
 

@@ -1,46 +1,7 @@
-/* number.c - decimal text <-> float without the C locale (a user's setlocale
- * must not change what a track file means) and without stdio. */
+/* number.c - float to decimal text without the C locale (a user's setlocale must not change
+ * what a track file means) and without stdio; decimal.c reads it back. */
 #include <math.h>
 #include "internal.h"
-
-/* Strict: [+-] digits [. digits] [(e|E) [+-] digits], at least one digit in
- * the mantissa, the whole span consumed. Returns 1 on success. */
-int coaster_priv_parse_number(const char *s, size_t n, double *out)
-{
-    size_t i = 0;
-    int neg = 0, digits = 0, exp = 0, eneg = 0, edigits = 0, scale = 0;
-    double m = 0.0;
-    if (i < n && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
-    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, digits++) {
-        if (m < 1e17) m = m * 10.0 + (s[i] - '0'); else scale++;
-    }
-    if (i < n && s[i] == '.') {
-        for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++, digits++)
-            if (m < 1e17) { m = m * 10.0 + (s[i] - '0'); scale--; }
-    }
-    if (!digits) return 0;
-    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-        i++;
-        if (i < n && (s[i] == '+' || s[i] == '-')) eneg = s[i++] == '-';
-        for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, edigits++)
-            if (exp < 100000) exp = exp * 10 + (s[i] - '0');
-        if (!edigits) return 0;
-    }
-    if (i != n) return 0;
-    exp = (eneg ? -exp : exp) + scale;
-    if (m == 0.0) { *out = neg ? -0.0 : 0.0; return 1; }
-    if (exp > 400) { *out = neg ? -HUGE_VAL : HUGE_VAL; return 1; }
-    if (exp < -400) { *out = neg ? -0.0 : 0.0; return 1; }
-    {
-        /* exact powers of ten up to 1e22 keep the common cases correctly rounded */
-        double p = 1.0, b = 10.0;
-        int e = exp < 0 ? -exp : exp;
-        while (e) { if (e & 1) p *= b; b *= b; e >>= 1; }
-        m = exp < 0 ? m / p : m * p;
-    }
-    *out = neg ? -m : m;
-    return 1;
-}
 
 size_t coaster_priv_digits(char *out, unsigned long v, int width)
 {
@@ -101,9 +62,9 @@ size_t coaster_priv_format_float(float f, char *buf, size_t size)
     size_t n = 0, i;
     int prec;
     for (prec = 1; prec <= 9; prec++) {
-        double back;
+        float back;
         n = render(f, prec, tmp);
-        if (coaster_priv_parse_number(tmp, n, &back) && (float)back == f) break;
+        if (coaster_priv_parse_number(tmp, n, &back) && back == f) break;
     }
     for (i = 0; i < n && i + 1 < size; i++) buf[i] = tmp[i];
     if (size) buf[i < size ? i : size - 1] = '\0';

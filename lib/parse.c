@@ -45,7 +45,7 @@ static coaster_result directive(pending *pd, const char **tok, const size_t *tok
                                 const char *name, coaster_status *st)
 {
     int is_lift = tok[0][0] == 'l';
-    double v = 0.0;
+    float v = 0.0f;
     if (pd->npts != 0)
         return fail(st, COASTER_EPARSE, name, line, is_lift ? "'lift' inside a segment (must precede its first point)"
                                                              : "'bank' inside a segment (must precede its first point)", -1, "");
@@ -57,15 +57,15 @@ static coaster_result directive(pending *pd, const char **tok, const size_t *tok
     if (ntok == 2 && !coaster_priv_parse_number(tok[1], toklen[1], &v))
         return fail(st, COASTER_EPARSE, name, line, is_lift ? "lift speed is not a number" : "bank angle is not a number", -1, "");
     if (is_lift) {
-        if (ntok == 2 && !(v > 0.0 && v <= 100.0))
+        if (ntok == 2 && !(v > 0.0f && v <= 100.0f))
             return fail(st, COASTER_ERANGE, name, line, "lift speed must be in (0, 100] m/s", -1, "");
         pd->lift = 1;
-        pd->lift_speed = (float)v;
+        pd->lift_speed = v;
     } else {
-        if (!(v >= -3600.0 && v <= 3600.0))
+        if (!(v >= -3600.0f && v <= 3600.0f))
             return fail(st, COASTER_ERANGE, name, line, "bank angle must be within +-3600 degrees", -1, "");
         pd->bank = 1;
-        pd->bank_deg = (float)v;
+        pd->bank_deg = v;
     }
     if (!pd->line) pd->line = line;
     return COASTER_OK;
@@ -118,7 +118,7 @@ static coaster_result split(const char *text, size_t start, size_t end, const ch
 static coaster_result point(pending *pd, const char **tok, const size_t *toklen, int ntok, int line, const char *name,
                             coaster_status *st)
 {
-    double c[3];
+    float c[3];
     int k;
     if (ntok != 3) return fail(st, COASTER_EPARSE, name, line, "expected 3 numbers (x y z), found ", ntok, " fields");
     for (k = 0; k < 3; k++) {
@@ -127,13 +127,13 @@ static coaster_result point(pending *pd, const char **tok, const size_t *toklen,
         if (!coaster_priv_parse_number(tok[k], toklen[k], &c[k]))
             return fail(st, COASTER_EPARSE, name, line, "not a number in field ", k + 1, "");
         for (j = 0; j < toklen[k]; j++) word |= tok[k][j] == 'n' || tok[k][j] == 'N';
-        if (!(fabs(c[k]) <= (double)COASTER_MAX_COORD))
+        if (!(fabsf(c[k]) <= COASTER_MAX_COORD))
             return fail(st, COASTER_ERANGE, name, line,
                         word ? "coordinate not finite in field " : "coordinate out of range (beyond 1e6) in field ",
                         k + 1, "");
     }
     if (pd->npts == 0 && !pd->line) pd->line = line;
-    pd->pts[pd->npts++] = v3((float)c[0], (float)c[1], (float)c[2]);
+    pd->pts[pd->npts++] = v3(c[0], c[1], c[2]);
     return COASTER_OK;
 }
 
