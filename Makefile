@@ -16,6 +16,9 @@ BINDIR  ?= $(PREFIX)/bin
 VERSION := $(shell sed -n 's/^\#define COASTER_VERSION "\(.*\)"/\1/p' lib/coaster.h)
 WARN    := -std=c99 -pedantic -Wall -Wextra -Werror
 # sqrtf without errno lets it compile to one instruction (and vectorise).
+# -std=c99 implies -ffp-contract=off: no fused multiply-add, so every target rounds alike (a
+# GNU C build of the M4F diverges within 10 ticks: make target-check proves it). Say it
+# explicitly too, and coaster.pc passes it to every user.
 # Capacities (e.g. CAPS="-DCOASTER_MAX_SEGMENTS=8 -DCOASTER_STEPS=200"): the library, the
 # programs and the tests are built with them, and coaster.pc hands them to every user.
 CAPS ?=
@@ -34,7 +37,7 @@ DEPS_STEP = true
 endif
 
 .PHONY: check-house check-noalloc check-readme check-programs check-install check-clang run-tests
-.PHONY: all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
+.PHONY: target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -198,6 +201,9 @@ check-clang:
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
 	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-gpio-v2 run-tests check-fuzz-regress check-programs check-readme check-install check-clang
+	@if command -v qemu-system-arm >/dev/null 2>&1 && command -v arm-none-eabi-gcc >/dev/null 2>&1; then \
+	    $(MAKE) --no-print-directory NO_DEPS=1 target-check; \
+	else echo "check: qemu-system-arm or arm-none-eabi-gcc missing: target-check skipped (.ci/run runs it)"; fi
 	@echo "check: all passed"
 
 # ---- install ------------------------------------------------------------------
@@ -238,6 +244,11 @@ check-install:
 # ---- embedded and benchmarks ----------------------------------------------------------
 cross:
 	BUILD=$(BUILD) tools/cross
+
+# The library on emulated cores (qemu-system-arm): bit-identity with the host, instruction
+# counts, linked sizes, stack; fails above the ceilings (README, Embedded).
+target-check:
+	BUILD=$(BUILD) tools/target-check
 
 # The peer (SISL, libsisl-dev) is linked into the same binary: one run, same flags.
 $(BUILD)/bench/bench: tools/bench/bench.c tools/bench/peer.c tools/bench/bench.h tests/report.h $(LIB_A)

@@ -369,7 +369,7 @@ COASTER_API const char *coaster_mode_name(coaster_mode mode);
 typedef struct coaster_ride {
     coaster_ride_desc desc_;   /* resolved */
     double time0_;             /* simulated seconds before the current clock run */
-    double owed_per_s_;        /* the clock: 2^33 x ticks per second */
+    float rate_q33_;           /* the clock: 2^33 x ticks per second */
     int64_t owed_;             /* the clock: time fed but not yet run, ticks in 32.32 fixed point */
     uint64_t max_seconds_;     /* the clock: bits of the longest feed (COASTER_MAX_ADVANCE_TICKS) */
     uint64_t ticks_;           /* ticks run since time0 */

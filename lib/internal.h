@@ -72,11 +72,13 @@ static inline coaster_result coaster_priv_error_at(coaster_status *st, coaster_r
 #define COASTER_HOT_INLINE static inline
 #endif
 
-/* A float pair hi + lo, |lo| <= ulp(hi) / 2: a sum that keeps steps far below hi's ulp
- * (Knuth's two-sum, then Dekker's fast renormalisation), in float on every target. */
+/* A float pair hi + lo, |lo| <= ulp(hi) / 2: a sum that keeps steps far below hi's ulp, in
+ * float on every target. Dekker's fast two-sum, exact while |hi| >= |b| (a distance or an
+ * energy and its step; within an ulp on the first steps from 0), then renormalised: seven
+ * operations, which on a core without an FPU are seven library calls. */
 static inline void coaster_priv_pair_add(float *hi, float *lo, float b)
 {
-    float s = *hi + b, bb = s - *hi, e = (*hi - (s - bb)) + (b - bb), t = *lo + e;
+    float s = *hi + b, e = (*hi - s) + b, t = *lo + e;
     *hi = s + t;
     *lo = t - (*hi - s);
 }

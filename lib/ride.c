@@ -77,8 +77,7 @@ static void clock_start(coaster_ride *ride)
     /* in float, the doubles made from bits: a firmware that never feeds time links no double code */
     float per_s = ride->desc_.mode == COASTER_MODE_CLASSIC ? COASTER_CLASSIC_RATE : ride->desc_.rate;
     float max_f = ((float)COASTER_MAX_ADVANCE_TICKS + 2.0f) / per_s;
-    uint64_t k = coaster_priv_double_bits(per_s * 8589934592.0f); /* exact: a power of two */
-    memcpy(&ride->owed_per_s_, &k, sizeof k);
+    ride->rate_q33_ = per_s * 8589934592.0f; /* exact: a power of two */
     ride->owed_ = 0;
     ride->max_seconds_ = coaster_priv_double_bits(max_f > 1e9f ? 1e9f : max_f);
 }
@@ -169,6 +168,26 @@ coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track)
  * by a third of 2^-32 every frame; 2^-16 takes 190,000 such frames). */
 #define DUE_SLACK 65536
 
+/* seconds x owed_per_s_, truncated, in integers: the double's 53-bit mantissa times the
+ * float's 24-bit one, shifted (a core without a double unit would spend a soft multiply and a
+ * conversion). seconds is finite, >= 0 and at most max_seconds_, so the result fits. */
+static int64_t owed_for(const coaster_ride *ride, uint64_t bits)
+{
+    uint32_t rb;
+    uint64_t ms = (bits & 0xfffffffffffffu) | 0x10000000000000u, mr, lo, hi;
+    int sh;
+    float r = ride->rate_q33_;
+    if ((bits >> 52) == 0) return 0; /* zero or subnormal: far below a tick */
+    memcpy(&rb, &r, sizeof rb);
+    mr = (rb & 0x7fffffu) | 0x800000u;
+    sh = 1075 - (int)(bits >> 52) + 150 - (int)(rb >> 23); /* product = ms mr 2^-sh */
+    lo = (ms & 0xffffffffu) * mr;
+    hi = (ms >> 32) * mr + (lo >> 32); /* product = hi 2^32 + (lo mod 2^32) */
+    if (sh >= 96) return 0;
+    if (sh >= 32) return (int64_t)(hi >> (sh - 32));
+    return (int64_t)((hi << (32 - sh)) | ((lo & 0xffffffffu) >> sh)); /* sh >= 17 below max_seconds_ */
+}
+
 coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *track, double seconds, float *alpha)
 {
     uint64_t bits;
@@ -177,12 +196,12 @@ coaster_result coaster_ride_advance(coaster_ride *ride, const coaster_track *tra
     memcpy(&bits, &seconds, sizeof bits); /* for a double >= +0 the bits order as the values */
     if (bits == 0x8000000000000000u) bits = 0; /* -0 */
     if (bits > ride->max_seconds_) return bits <= coaster_priv_double_bits(1e9f) ? COASTER_ERANGE : COASTER_EINVAL;
-    owed = ride->owed_ + (((int64_t)(seconds * ride->owed_per_s_) + 1) >> 1); /* rounded to 2^-32 */
+    owed = ride->owed_ + ((owed_for(ride, bits) + 1) >> 1); /* rounded to 2^-32 of a tick */
     n = (owed + DUE_SLACK) >> 32;
     if (n > COASTER_MAX_ADVANCE_TICKS) return COASTER_ERANGE;
     ride->owed_ = owed - (n << 32);
     while (n-- > 0) coaster_ride_tick(ride, track);
-    if (alpha) *alpha = ride->owed_ <= 0 ? 0.0f : (float)ride->owed_ * (1.0f / 4294967296.0f);
+    if (alpha) *alpha = ride->owed_ <= 0 ? 0.0f : (float)(uint32_t)ride->owed_ * (1.0f / 4294967296.0f);
     return COASTER_OK;
 }
 

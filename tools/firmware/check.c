@@ -222,6 +222,7 @@ static uint32_t run(void (*fn)(void), uint32_t reps)
 static void do_init(void) { coaster_track_init(&track); }
 static void do_load(void) { load(); }
 static void do_build(void) { coaster_track_build(&track, 0); }
+static void do_build_table(void) { coaster_track_build_table(&track, 0); }
 #endif
 static void do_tick(void) { coaster_ride_tick(&ride, &track); }
 static void do_advance(void) { coaster_ride_advance(&ride, &track, 1.0 / 120.0, 0); }
@@ -239,8 +240,10 @@ static void time_build(void)
     uint32_t init = run(do_init, reps), loaded, build;
     loaded = run(do_load, reps); /* init, three parses, close, build */
     build = run(do_build, reps);
-    put_count("track_build", build, reps);
+    put_count("track_build", build, reps); /* tables, frames and the auto-bank */
     put_count("parse_default_track", loaded - init - build, reps);
+    put_count("track_build_table", run(do_build_table, reps), reps);
+    do_build(); /* the rides below need the frames again */
 #endif
 }
 
@@ -275,7 +278,7 @@ int main(void)
     if (board_counter_scale() != 0) time_operations();
     board_puts("stack ");
     board_puts(board_name());
-    board_puts(" bytes=");
+    board_puts(" check "); /* the painted stack's high-water mark, bytes */
     put_u(board_stack_used());
     board_puts("\nend\n");
     return 0;

@@ -22,8 +22,8 @@ static char text[1 << 16];
 
 static void usage_or_die(const char *why)
 {
-    if (why) fprintf(stderr, "coaster-prebuild: %s\n", why);
-    fprintf(stderr, "usage: coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] TRACK...\n");
+    if (why) fprintf(stderr, "coaster-prebuild: %s (see --help)\n", why);
+    else fprintf(stderr, "usage: coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] TRACK...\n");
     exit(2);
 }
 
