@@ -37,7 +37,7 @@ DEPS_STEP = true
 endif
 
 .PHONY: check-house check-noalloc check-readme check-programs check-install check-clang run-tests
-.PHONY: target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
+.PHONY: gpio-check check-gpio-judge target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
 lib: $(LIB_A) $(LIB_SO)
@@ -200,7 +200,7 @@ check-clang:
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-gpio-v2 run-tests check-fuzz-regress check-programs check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-gpio-v2 check-gpio-judge run-tests check-fuzz-regress check-programs check-readme check-install check-clang
 	@if command -v qemu-system-arm >/dev/null 2>&1 && command -v arm-none-eabi-gcc >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory NO_DEPS=1 target-check; \
 	else echo "check: qemu-system-arm or arm-none-eabi-gcc missing: target-check skipped (.ci/run runs it)"; fi
@@ -244,6 +244,17 @@ check-install:
 # ---- embedded and benchmarks ----------------------------------------------------------
 cross:
 	BUILD=$(BUILD) tools/cross
+
+# The LED through a real kernel: gpio-sim in a QEMU VM booted from Debian's kernel (needs
+# Debian's archive; about 230 MB downloaded once into $(BUILD)/gpio-vm). README, LED.
+gpio-check: programs
+	BUILD=$(BUILD) tools/gpio-check
+
+# The GPIO VM's judge on made-up traces (offline, part of make check): a broken LED fails.
+check-gpio-judge:
+	@mkdir -p $(BUILD)/gpio-vm
+	$(CC) -std=c99 -O2 -Wall -Wextra -Werror -o $(BUILD)/gpio-vm/vmcheck-host tools/gpio-vm/vmcheck.c -lm
+	python3 tools/gpio-vm/judge_test.py $(BUILD)/gpio-vm/vmcheck-host
 
 # The library on emulated cores (qemu-system-arm): bit-identity with the host, instruction
 # counts, linked sizes, stack; fails above the ceilings (README, Embedded).
