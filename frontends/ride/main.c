@@ -4,6 +4,7 @@
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -43,7 +44,8 @@ static const char usage_text[] =
     "\n"
     "Log:\n"
     "  --log FILE            CSV log ('-' for stdout); written beside FILE, renamed at the end\n"
-    "  --log-every N         log every Nth tick (default 1)\n"
+    "  --log-every N         log every Nth tick (default 1; a long ride: 120 is a row a second,\n"
+    "                        an hour logged every tick is about 50 MB)\n"
     "  --realtime            pace ticks to the wall clock (implied by a real --gpio-chip)\n"
     "  --quiet               no summary or force report on stderr\n"
     "  --check               exit 3 if the ride leaves the comfort envelope (vertical -1.0..+4.5 g,\n"
@@ -366,6 +368,20 @@ static void finish_or_die(session *r)
     if (r->failed) cli_die(EXIT_RUNTIME, "%s", r->err);
 }
 
+/* "1 lap", "2 laps"; the log's size, so a long ride logged every tick is noticed. */
+static void report_summary(const session *r)
+{
+    unsigned long long laps = (unsigned long long)coaster_ride_laps(&ride);
+    char size[48] = "";
+    struct stat sb;
+    if (r->have_log && strcmp(r->c.log, "-") != 0 && stat(r->c.log, &sb) == 0 && S_ISREG(sb.st_mode))
+        snprintf(size, sizeof size, " (%.1f MB)", (double)sb.st_size / 1e6);
+    fprintf(stderr, "coaster-ride: %.1f s simulated (%s, bank %s), %llu lap%s, top speed %.1f m/s%s%s%s%s\n",
+            (double)r->tick * r->dt, coaster_mode_name(coaster_ride_mode(&ride)), coaster_bank_name(coaster_track_bank(&track)),
+            laps, laps == 1 ? "" : "s", r->top, r->have_log ? ", log " : "", r->have_log ? r->c.log : "", size,
+            stop_signal ? " (stopped by signal)" : "");
+}
+
 int main(int argc, char **argv)
 {
     static session r;
@@ -382,10 +398,7 @@ int main(int argc, char **argv)
     }
     finish_or_die(&r);
     if (!r.c.quiet) {
-        fprintf(stderr, "coaster-ride: %.1f s simulated (%s, bank %s), %llu laps, top speed %.1f m/s%s%s%s\n",
-                (double)r.tick * r.dt, coaster_mode_name(coaster_ride_mode(&ride)), coaster_bank_name(coaster_track_bank(&track)),
-                (unsigned long long)coaster_ride_laps(&ride), r.top, r.have_log ? ", log " : "", r.have_log ? r.c.log : "",
-                stop_signal ? " (stopped by signal)" : "");
+        report_summary(&r);
         report_forces(&r.env, &track);
     }
     if (r.c.check && r.env.outside) {

@@ -1,0 +1,62 @@
+"""Every shell command block of the README, run verbatim in a scratch copy of the tree (with its
+build), as a newcomer would paste it. Skipped, and listed: the lines that need a real GPIO chip
+or sudo, and `make check` (this test is part of it)."""
+import os
+import re
+import shutil
+import subprocess
+
+from harness import BUILD, ROOT, main, tmpdir
+
+SKIP = (
+    (re.compile(r"^coaster-ride --gpio-chip gpiochip"), "needs a real GPIO chip (make gpio-check proves it in a VM)"),
+    (re.compile(r"\bsudo\b"), "needs sudo"),
+    (re.compile(r"^make check\b"), "runs the whole suite, of which this test is part"),
+)
+HEAVY = ("gpio-vm", "target", "cross", "clang", "sanitize", "stage", "bench", "fuzz")
+
+
+def blocks():
+    text = open(os.path.join(ROOT, "README.md")).read()
+    return [m.group(1) for m in re.finditer(r"```(?:sh|bash|shell)\n(.*?)```", text, re.S)]
+
+
+def scratch():
+    """The tree as a clone has it, the build beside it with its times (so make finds it done)."""
+    d = tmpdir()
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    for f in files:
+        os.makedirs(os.path.join(d, os.path.dirname(f)), exist_ok=True)
+        shutil.copy2(os.path.join(ROOT, f), os.path.join(d, f), follow_symlinks=False)
+    shutil.copytree(BUILD, os.path.join(d, "build"), symlinks=True,
+                    ignore=lambda path, names: [n for n in names if path == BUILD and n in HEAVY])
+    return d
+
+
+def test_every_readme_command_runs_verbatim():
+    d, ran, skipped = scratch(), 0, []
+    env = dict(os.environ)
+    env.pop("DISPLAY", None)  # a newcomer's headless machine: make run renders instead
+    env.pop("BUILD", None)  # the commands as written: the build folder is ./build
+    for block in blocks():
+        for line in block.splitlines():
+            cmd = line.split("   #")[0].split("  #")[0].strip() if " #" in line else line.strip()
+            if not cmd or cmd.startswith("#"):
+                continue
+            why = next((w for pat, w in SKIP if pat.search(cmd)), None)
+            if why:
+                skipped.append(f"{cmd}  ({why})")
+                continue
+            r = subprocess.run(["sh", "-c", cmd], cwd=d, env=env, capture_output=True, text=True, timeout=600)
+            assert r.returncode == 0, f"README command failed (exit {r.returncode}): {cmd}\n{r.stderr[-2000:]}"
+            ran += 1
+    assert os.path.getsize(os.path.join(d, "compare.png")) > 1000
+    assert len(os.listdir(os.path.join(d, "frames"))) == 300
+    print(f"  ran {ran} README commands; skipped {len(skipped)}:")
+    for s in skipped:
+        print("    " + s)
+    assert ran >= 7
+
+
+if __name__ == "__main__":
+    main(globals())
