@@ -88,7 +88,7 @@ $(BUILD)/coaster-ride: $(RIDE_OBJ) $(COMMON_OBJ) $(LIB_A)
 
 # The scene is compiled into each program against the one GL it links (OSMesa or libGL,
 # never both: with libGL loaded first, OSMesa renders black without an error).
-SCENE_SRC := frontends/common/scene.c frontends/common/scene_mesh.c frontends/common/hud.c frontends/common/camera.c frontends/common/teapot.c frontends/common/png_write.c
+SCENE_SRC := frontends/common/scene.c frontends/common/scene_mesh.c frontends/common/scenery.c frontends/common/hud.c frontends/common/camera.c frontends/common/teapot.c frontends/common/png_write.c
 OSMESA_CFLAGS := $(shell $(PKG_CONFIG) --cflags osmesa libpng 2>/dev/null)
 OSMESA_LIBS := $(shell $(PKG_CONFIG) --libs osmesa libpng 2>/dev/null)
 GL_CFLAGS := $(shell $(PKG_CONFIG) --cflags glfw3 gl libpng 2>/dev/null)

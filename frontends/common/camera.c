@@ -34,10 +34,14 @@ void camera_init(camera *c, cam_mode mode, const coaster_track *track)
     mid.x = 0.5f * (lo.x + hi.x);
     mid.y = 0.5f * (lo.y + hi.y);
     mid.z = 0.5f * (lo.z + hi.z);
-    /* from the south-east, above, looking at the middle */
-    c->pos.x = mid.x + 0.55f * ext;
-    c->pos.y = hi.y + 0.35f * ext;
-    c->pos.z = mid.z + 0.75f * ext;
+    /* from the south-east, above, looking at the middle, as near as frames the whole track: its
+     * widest extent takes about 70% of a 16:9 view (60 degrees high), all of a 4:3 one */
+    {
+        float k = 0.72f * ext / sqrtf(0.55f * 0.55f + 0.5f * 0.5f + 0.75f * 0.75f);
+        c->pos.x = mid.x + 0.55f * k;
+        c->pos.y = mid.y + 0.5f * k;
+        c->pos.z = mid.z + 0.75f * k;
+    }
     {
         float dx = mid.x - c->pos.x, dy = mid.y - c->pos.y, dz = mid.z - c->pos.z;
         c->yaw = atan2f(dx, -dz);
@@ -94,11 +98,14 @@ void camera_view(const camera *c, const coaster_ride_state *s, view *v)
     }
 }
 
+#define CAMERA_MIN_HEIGHT 1.5f /* metres: eye height of someone standing by the track */
+
 void camera_move(camera *c, float forward, float right, float up)
 {
     coaster_vec3 f = {sinf(c->yaw) * cosf(c->pitch), sinf(c->pitch), -cosf(c->yaw) * cosf(c->pitch)};
     coaster_vec3 r = {cosf(c->yaw), 0, sinf(c->yaw)};
     c->pos = vec_add(c->pos, vec_add(vec_scale(f, forward), vec_add(vec_scale(r, right), (coaster_vec3){0, up, 0})));
+    if (c->pos.y < CAMERA_MIN_HEIGHT) c->pos.y = CAMERA_MIN_HEIGHT; /* the free camera stays above the ground */
 }
 
 void camera_look(camera *c, float dyaw, float dpitch)

@@ -45,11 +45,16 @@ static void panel(float x0, float y0, float x1, float y1)
     glEnd();
 }
 
-void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud)
+/* The text scale: in proportion to the window's height (2 at 1080 lines), never below the
+ * font's own size, so 320x180 is readable and 3840x2160 not tiny. */
+static float hud_scale(int w, int h)
 {
-    char line[512];
-    float sc = h >= 600 ? 2.0f : 1.0f, lh = 11.0f * sc, x = 10, y = 10;
-    int i;
+    float sc = (float)(h < w ? h : w) / 540.0f;
+    return sc < 1.0f ? 1.0f : sc;
+}
+
+static void setup_2d(int w, int h)
+{
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glOrtho(0, w, h, 0, -1, 1);
@@ -60,7 +65,38 @@ void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h,
     glDisable(GL_FOG);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    panel(x - 6, y - 6, x + 300 * sc, y + lh * (hud->envelope ? 6 : 5) + 50 * sc + 8);
+}
+
+/* Speed over the last seconds in a box; its scale label inside the box's top right. */
+static void chart(const struct scene *s, const coaster_ride_state *st, float cx, float cy, float cw, float ch)
+{
+    char line[32];
+    float top = st->speed > 1.0f ? st->speed : 1.0f; /* right from t = 0: the car's speed counts */
+    int i;
+    for (i = 0; i < s->hist_count; i++) if (s->hist[i] > top) top = s->hist[i];
+    glColor4f(1, 1, 1, 0.25f);
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(cx, cy); glVertex2f(cx + cw, cy); glVertex2f(cx + cw, cy + ch); glVertex2f(cx, cy + ch);
+    glEnd();
+    glColor3f(1, 0.85f, 0.3f);
+    glBegin(GL_LINE_STRIP);
+    for (i = 0; i < s->hist_count; i++) {
+        int k = (s->hist_head - s->hist_count + i + SCENE_HISTORY) % SCENE_HISTORY;
+        glVertex2f(cx + cw * (float)i / (SCENE_HISTORY - 1), cy + ch - ch * s->hist[k] / top);
+    }
+    glEnd();
+    snprintf(line, sizeof line, "%.0f m/s", top);
+    text(cx + cw - (float)stb_easy_font_width(line) - 3, cy + 3, 1, line, 1, 0.85f, 0.3f);
+}
+
+/* The readouts; returns the panel's bottom edge. */
+static float readouts(const struct scene *s, const coaster_ride_state *st, const hud_info *hud, float sc, int h)
+{
+    char line[512];
+    const int small = h < 300; /* no room for the chart */
+    const float lh = 11.0f * sc, x = 10, y = 10, chart_h = small ? 0.0f : 50 * sc,
+                bottom = y + lh * (hud->envelope ? 6 : 5) + chart_h + 8;
+    panel(x - 6, y - 6, x + 300 * sc, bottom);
     snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
              hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
     text(x, y, sc, line, 1, 1, 1);
@@ -75,43 +111,34 @@ void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h,
     if (hud->fps >= 0) snprintf(line, sizeof line, "%.0f fps   time x%.2g   H: help", hud->fps, hud->time_scale);
     else snprintf(line, sizeof line, "t = %.2f s", st->time_s);
     text(x, y + 4 * lh, sc, line, 0.8f, 0.8f, 0.9f);
-    /* speed over the last seconds */
-    {
-        float cx = x, cy = y + 5 * lh + 4, cw = 290 * sc, ch = 44 * sc, top = 1.0f;
-        for (i = 0; i < s->hist_count; i++) if (s->hist[i] > top) top = s->hist[i];
-        glColor4f(1, 1, 1, 0.25f);
-        glBegin(GL_LINE_LOOP);
-        glVertex2f(cx, cy); glVertex2f(cx + cw, cy); glVertex2f(cx + cw, cy + ch); glVertex2f(cx, cy + ch);
-        glEnd();
-        glColor3f(1, 0.85f, 0.3f);
-        glBegin(GL_LINE_STRIP);
-        for (i = 0; i < s->hist_count; i++) {
-            int k = (s->hist_head - s->hist_count + i + SCENE_HISTORY) % SCENE_HISTORY;
-            glVertex2f(cx + cw * (float)i / (SCENE_HISTORY - 1), cy + ch - ch * s->hist[k] / top);
-        }
-        glEnd();
-        snprintf(line, sizeof line, "%.0f m/s", top);
-        text(cx + cw + 4, cy, 1, line, 1, 0.85f, 0.3f);
-    }
+    if (!small) chart(s, st, x, y + 5 * lh + 4, 290 * sc, 44 * sc);
     if (hud->envelope && hud->envelope->seconds > 0) {
         const coaster_envelope *e = hud->envelope;
         snprintf(line, sizeof line, "g %+.1f..%+.1f  lat %.2f  air %.1fs %s", e->vert_min, e->vert_max, e->lat_max,
                  e->airtime, e->outside ? "OUTSIDE" : "ok");
-        text(x, y + 5 * lh + 50 * sc + 2, sc, line, e->outside ? 1.0f : 0.7f, e->outside ? 0.5f : 1.0f, 0.7f);
+        text(x, y + 5 * lh + chart_h + 2, sc, line, e->outside ? 1.0f : 0.7f, e->outside ? 0.5f : 1.0f, 0.7f);
     }
+    return bottom;
+}
+
+void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud)
+{
+    const float sc = hud_scale(w, h), lh = 11.0f * sc;
+    float bottom;
+    setup_2d(w, h);
+    bottom = readouts(s, st, hud, sc, h);
     if (hud->message && *hud->message) {
-        panel(x - 6, (float)h - lh - 16, x + (float)strlen(hud->message) * 6 * sc + 6, (float)h - 4);
-        text(x, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);
+        panel(4, (float)h - lh - 16, 16 + (float)stb_easy_font_width((char *)hud->message) * sc, (float)h - 4);
+        text(10, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);
     }
-    if (hud->help) {
+    if (hud->help) { /* below the readouts, never over them */
         int lines = 1;
         const char *p;
         for (p = hud->help; *p; p++) lines += *p == '\n';
-        panel((float)w * 0.5f - 240 * sc, 40, (float)w * 0.5f + 240 * sc, 52 + lines * lh);
-        text((float)w * 0.5f - 232 * sc, 48, sc, hud->help, 1, 1, 1);
+        panel(4, bottom + 8, 16 + 480 * sc, bottom + 20 + lines * lh);
+        text(10, bottom + 14, sc, hud->help, 1, 1, 1);
     }
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
 }
-

@@ -5,6 +5,7 @@
 #include "hud.h"
 #include "scene.h"
 #include "scene_mesh.h"
+#include "scenery.h"
 #include "vec.h"
 
 #define TEAPOT_SCALE 0.42f
@@ -12,7 +13,6 @@
 #define ZNEAR 0.1
 #define ZFAR 1200.0
 
-static const GLfloat sky[4] = {0.55f, 0.72f, 0.92f, 1.0f};
 
 /* ---- frame ------------------------------------------------------------------------ */
 
@@ -68,8 +68,12 @@ static void cached(const scene *s, GLuint *list, int *dirty, void (*emit)(const 
 }
 
 static void emit_teapot(const void *pot) { mesh_teapot(pot); }
-static void emit_track(const void *tr) { mesh_track(tr); }
-static void emit_ground(const void *unused) { (void)unused; mesh_ground(); }
+static void emit_track(const void *tr)
+{
+    mesh_track(tr);
+    scenery_station(tr);
+}
+static void emit_ground(const void *unused) { (void)unused; scenery_ground(); }
 
 static void draw_car(scene *s, const coaster_ride_state *st)
 {
@@ -100,7 +104,7 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
                          amb[4] = {0.32f, 0.32f, 0.36f, 1};
     double top = ZNEAR * tan(FOVY * 3.14159265358979 / 360.0), right = top * (double)w / (double)(h > 0 ? h : 1);
     glViewport(0, 0, w, h);
-    glClearColor(sky[0], sky[1], sky[2], sky[3]);
+    glClearColor(scenery_horizon[0], scenery_horizon[1], scenery_horizon[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glShadeModel(GL_SMOOTH);
@@ -122,13 +126,17 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
     glEnable(GL_LIGHTING);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
-    glFogi(GL_FOG_MODE, GL_LINEAR);
-    glFogfv(GL_FOG_COLOR, sky);
-    glFogf(GL_FOG_START, 120.0f);
-    glFogf(GL_FOG_END, 700.0f);
+    glDisable(GL_LIGHTING);
+    scenery_sky(v->eye);
+    glEnable(GL_LIGHTING);
+    glFogi(GL_FOG_MODE, GL_LINEAR); /* into the horizon's colour by the far plane: no edge to the ground */
+    glFogfv(GL_FOG_COLOR, scenery_horizon);
+    glFogf(GL_FOG_START, 150.0f);
+    glFogf(GL_FOG_END, (float)ZFAR * 0.92f);
     glEnable(GL_FOG);
 
     cached(s, &s->ground_list, NULL, emit_ground, NULL);
+    scenery_shadow(st->pos);
     cached(s, &s->track_list, &s->track_dirty, emit_track, tr);
     glDisable(GL_LIGHTING);
     if (s->show_curve) mesh_curve(tr);

@@ -1,6 +1,6 @@
 /* scene_mesh.c - the scene's geometry in OpenGL 1.x immediate calls, for display lists:
  * the teapot from its patches, the track (rails, ties, posts), the report's line strip,
- * the control polygon, the ground. */
+ * the control polygon (the surroundings are scenery.c). */
 #include <math.h>
 #include "scene_mesh.h"
 #include "vec.h"
@@ -63,7 +63,7 @@ static void box_face(coaster_vec3 c, coaster_vec3 a, coaster_vec3 b, coaster_vec
     vtx(vec_sub(vec_sub(c, a), b)); vtx(vec_sub(vec_add(c, a), b)); vtx(vec_add(vec_add(c, a), b)); vtx(vec_add(vec_sub(c, a), b));
 }
 
-static void box(coaster_vec3 c, coaster_vec3 ax, coaster_vec3 ay, coaster_vec3 az) /* half-extent axes */
+void mesh_box(coaster_vec3 c, coaster_vec3 ax, coaster_vec3 ay, coaster_vec3 az) /* half-extent axes */
 {
     box_face(vec_add(c, ax), ay, az, vec_unit(ax)); box_face(vec_sub(c, ax), az, ay, vec_unit(vec_scale(ax, -1)));
     box_face(vec_add(c, ay), az, ax, vec_unit(ay)); box_face(vec_sub(c, ay), ax, az, vec_unit(vec_scale(ay, -1)));
@@ -106,13 +106,14 @@ static void rails(const coaster_track *tr)
 
 static void ties_and_posts(const coaster_track *tr)
 {
-    int nties = coaster_track_length(tr) > (float)TIES_MAX ? TIES_MAX : (int)floorf(coaster_track_length(tr)), i; /* a tie a metre */
+    static coaster_vec3 footings[TIES_MAX / 6 + 1];
+    int nties = coaster_track_length(tr) > (float)TIES_MAX ? TIES_MAX : (int)floorf(coaster_track_length(tr)), i, nf = 0; /* a tie a metre */
     glBegin(GL_QUADS);
     glColor3f(0.45f, 0.32f, 0.22f);
     for (i = 0; i < nties; i++) {
         coaster_point p;
         coaster_track_at_distance(tr, (float)i * coaster_track_length(tr) / (float)nties, &p);
-        box(vec_add(p.pos, vec_scale(p.up, 0.1f)), vec_scale(p.lateral, RAIL_HALF + 0.15f), vec_scale(p.up, 0.05f), vec_scale(p.tangent, 0.12f));
+        mesh_box(vec_add(p.pos, vec_scale(p.up, 0.1f)), vec_scale(p.lateral, RAIL_HALF + 0.15f), vec_scale(p.up, 0.05f), vec_scale(p.tangent, 0.12f));
     }
     glColor3f(0.6f, 0.6f, 0.63f);
     for (i = 0; i < nties; i += 6) {
@@ -120,9 +121,12 @@ static void ties_and_posts(const coaster_track *tr)
         coaster_track_at_distance(tr, (float)i * coaster_track_length(tr) / (float)nties, &p);
         if (p.pos.y > 1.5f && p.up.y > 0.3f) { /* high parts that face up stand on a post */
             float top = p.pos.y + 0.05f * p.up.y;
-            box(vec_make(p.pos.x, top * 0.5f, p.pos.z), vec_make(0.14f, 0, 0), vec_make(0, top * 0.5f, 0), vec_make(0, 0, 0.14f));
+            mesh_box(vec_make(p.pos.x, top * 0.5f, p.pos.z), vec_make(0.14f, 0, 0), vec_make(0, top * 0.5f, 0), vec_make(0, 0, 0.14f));
+            footings[nf++] = vec_make(p.pos.x, 0.15f, p.pos.z);
         }
     }
+    glColor3f(0.72f, 0.7f, 0.66f); /* concrete footings: each post stands on one */
+    for (i = 0; i < nf; i++) mesh_box(footings[i], vec_make(0.4f, 0, 0), vec_make(0, 0.15f, 0), vec_make(0, 0, 0.4f));
     glEnd();
 }
 
@@ -171,28 +175,3 @@ void mesh_controls(const scene *sc, const coaster_track *tr)
 }
 
 /* Tiles and short line pieces, not one huge quad: fog and light are per vertex. */
-void mesh_ground(void)
-{
-    const int ext = 400, tile = 20;
-    int i, j;
-    glBegin(GL_QUADS);
-    glNormal3f(0, 1, 0);
-    glColor3f(0.36f, 0.52f, 0.3f);
-    for (i = -ext; i < ext; i += tile)
-        for (j = -ext; j < ext; j += tile) {
-            glVertex3f((float)i, 0, (float)j); glVertex3f((float)i, 0, (float)(j + tile));
-            glVertex3f((float)(i + tile), 0, (float)(j + tile)); glVertex3f((float)(i + tile), 0, (float)j);
-        }
-    glEnd();
-    glDisable(GL_LIGHTING);
-    glColor3f(0.28f, 0.42f, 0.24f);
-    glBegin(GL_LINES);
-    for (i = -200; i <= 200; i += 5)
-        for (j = -200; j < 200; j += tile) {
-            glVertex3f((float)i, 0.02f, (float)j); glVertex3f((float)i, 0.02f, (float)(j + tile));
-            glVertex3f((float)j, 0.02f, (float)i); glVertex3f((float)(j + tile), 0.02f, (float)i);
-        }
-    glEnd();
-    glEnable(GL_LIGHTING);
-}
-

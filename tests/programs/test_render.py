@@ -31,8 +31,50 @@ def near_teapot(img, x, y, radius=3):
     return False
 
 
-def is_sky(p):
-    return abs(p[0] - 140) < 12 and abs(p[1] - 184) < 12 and abs(p[2] - 235) < 12
+def is_sky(p):  # the gradient from the horizon's pale blue to the zenith's deep one
+    return p[2] > 190 and p[2] >= p[1] and p[2] - p[0] > 20
+
+
+def is_ground(p):  # grass, lit or fogged towards the horizon
+    return p[1] > p[0] and p[1] > p[2]
+
+
+def render_plain(out, *args):
+    r = run([RENDER, "--out", out, *args])
+    assert r.returncode == 0, r.stderr
+    return read_png(out)
+
+
+def test_hud_stays_inside_the_image():
+    d = tmpdir()
+    for size in ("320x180", "1920x1080", "3840x2160"):
+        w, h = (int(v) for v in size.split("x"))
+        a = render_plain(os.path.join(d, "hud.png"), "--size", size, "--camera", "free")
+        b = render_plain(os.path.join(d, "bare.png"), "--size", size, "--camera", "free", "--no-hud")
+        step = 1 if w < 1000 else 3
+        xs = [x for x in range(0, w, step) for y in range(0, h // 2, step) if a.px(x, y) != b.px(x, y)]
+        ys = [y for x in range(0, w // 2, step) for y in range(0, h, step) if a.px(x, y) != b.px(x, y)]
+        assert xs and ys, f"{size}: no HUD drawn"
+        x1, y1 = max(xs), max(ys)
+        assert min(xs) >= 2 and min(ys) >= 2 and x1 < w - 3 and y1 < h - 3, f"{size}: HUD reaches the edge ({x1}, {y1})"
+        # the font's own size is the least readable one, so a 320-wide frame is spanned, but only
+        # to 45% of its height (no chart); from 1920 up the HUD keeps to a third of the width
+        assert y1 < 0.45 * h if w < 640 else x1 < 0.34 * w and y1 < 0.3 * h, f"{size}: HUD covers too much ({x1}, {y1})"
+        if w >= 1920:
+            assert x1 > 0.2 * w, f"{size}: HUD tiny ({x1} of {w})"
+
+
+def test_ground_reaches_the_horizon():
+    d = tmpdir()
+    img = render_plain(os.path.join(d, "free.png"), "--size", "640x360", "--camera", "free", "--no-hud")
+    for x in range(0, 640, 4):  # down each column: sky, then only the scene, never sky again
+        seen_ground = False
+        for y in range(0, 360, 2):
+            p = img.px(x, y)
+            seen_ground = seen_ground or is_ground(p)
+            assert not (seen_ground and is_sky(p)), f"sky below the ground at ({x}, {y}): {p}"
+    for x, y in ((0, 359), (639, 359), (0, 250), (639, 250)):
+        assert is_ground(img.px(x, y)), f"no ground at ({x}, {y}): {img.px(x, y)}"
 
 
 def test_help_and_version():

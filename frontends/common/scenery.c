@@ -1,0 +1,148 @@
+/* scenery.c - see scenery.h. Fixed-function OpenGL 1.x, immediate calls (the ground and the
+ * station go into the scene's display lists). */
+#include <math.h>
+#include "scene_mesh.h"
+#include "scenery.h"
+#include "vec.h"
+
+#define PI_F 3.14159265f
+#define GROUND_EXT 1150.0f /* just inside the far plane */
+#define GRID_EXT 120       /* the grid fades out by here */
+#define ROOF 6.5f          /* the station's roof above the track: over the follow camera (4 m up) */
+
+const GLfloat scenery_horizon[4] = {0.8f, 0.87f, 0.94f, 1.0f};
+static const GLfloat zenith[3] = {0.27f, 0.47f, 0.8f};
+
+void scenery_sky(coaster_vec3 eye)
+{
+    const int seg = 24, ring = 6;
+    const float r = 900.0f;
+    int i, j;
+    glDepthMask(GL_FALSE);
+    for (j = 0; j < ring; j++) { /* elevation bands, horizon (j = 0) to zenith */
+        float e0 = (float)j / ring * 0.5f * PI_F, e1 = (float)(j + 1) / ring * 0.5f * PI_F;
+        glBegin(GL_QUAD_STRIP);
+        for (i = 0; i <= seg; i++) {
+            float a = (float)i / seg * 2.0f * PI_F;
+            int k;
+            for (k = 0; k < 2; k++) {
+                float e = k ? e1 : e0, f = sqrtf(sinf(e)); /* the blue deepens fast above the horizon */
+                glColor3f(scenery_horizon[0] + (zenith[0] - scenery_horizon[0]) * f,
+                          scenery_horizon[1] + (zenith[1] - scenery_horizon[1]) * f,
+                          scenery_horizon[2] + (zenith[2] - scenery_horizon[2]) * f);
+                glVertex3f(eye.x + r * cosf(e) * cosf(a), eye.y + r * sinf(e) - (j == 0 && !k ? 60.0f : 0.0f),
+                           eye.z + r * cosf(e) * sinf(a));
+            }
+        }
+        glEnd();
+    }
+    glDepthMask(GL_TRUE);
+}
+
+/* Tiles of `tile` metres over |x|, |z| < ext, skipping |x|, |z| < hole. */
+static void tiles(float ext, float hole, float tile)
+{
+    float x, z;
+    for (x = -ext; x < ext; x += tile)
+        for (z = -ext; z < ext; z += tile) {
+            if (x >= -hole && x + tile <= hole && z >= -hole && z + tile <= hole) continue;
+            glVertex3f(x, 0, z); glVertex3f(x, 0, z + tile); glVertex3f(x + tile, 0, z + tile); glVertex3f(x + tile, 0, z);
+        }
+}
+
+void scenery_ground(void)
+{
+    int i, j;
+    glBegin(GL_QUADS);
+    glNormal3f(0, 1, 0);
+    glColor3f(0.36f, 0.52f, 0.3f);
+    tiles(200.0f, 0.0f, 10.0f); /* small near the track, so per-vertex fog and light stay smooth */
+    tiles(GROUND_EXT, 200.0f, 50.0f);
+    glEnd();
+    glDisable(GL_LIGHTING);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBegin(GL_LINES); /* 5 m grid, fading out with distance before its lines get denser than pixels */
+    for (i = -GRID_EXT; i <= GRID_EXT; i += 5)
+        for (j = -GRID_EXT; j < GRID_EXT; j += 5) {
+            float a0 = 0.5f * (1.0f - sqrtf((float)(i * i + j * j)) / GRID_EXT);
+            float a1 = 0.5f * (1.0f - sqrtf((float)(i * i + (j + 5) * (j + 5))) / GRID_EXT);
+            if (a0 < 0.0f) a0 = 0.0f;
+            if (a1 < 0.0f) a1 = 0.0f;
+            glColor4f(0.2f, 0.33f, 0.18f, a0); glVertex3f((float)i, 0.02f, (float)j);
+            glColor4f(0.2f, 0.33f, 0.18f, a1); glVertex3f((float)i, 0.02f, (float)(j + 5));
+            glColor4f(0.2f, 0.33f, 0.18f, a0); glVertex3f((float)j, 0.02f, (float)i);
+            glColor4f(0.2f, 0.33f, 0.18f, a1); glVertex3f((float)(j + 5), 0.02f, (float)i);
+        }
+    glEnd();
+    glDisable(GL_BLEND);
+    glEnable(GL_LIGHTING);
+}
+
+/* Loop distance where the first chain lift begins, 0 if there is none. */
+static float lift_foot(const coaster_track *tr)
+{
+    int s, n = tr->count;
+    float d = 0.0f;
+    for (s = 0; s < n; s++)
+        if (tr->lift[s] && !tr->lift[(s + n - 1) % n]) {
+            coaster_track_distance_of(tr, s, 0.0f, &d);
+            break;
+        }
+    return d;
+}
+
+void scenery_station(const coaster_track *tr)
+{
+    const float len = 16.0f, foot = lift_foot(tr);
+    coaster_point a, b, m;
+    coaster_vec3 side, along, up = vec_make(0, 1, 0);
+    float half, y;
+    coaster_track_at_distance(tr, foot - len, &a);
+    coaster_track_at_distance(tr, foot - 1.0f, &b);
+    coaster_track_at_distance(tr, foot - 0.5f * len, &m);
+    along = vec_sub(b.pos, a.pos);
+    along.y = 0.0f;
+    half = 0.5f * vec_len(along);
+    along = vec_scale(vec_unit(along), half);
+    side = vec_unit(vec_cross(along, up)); /* to the rider's right on the level */
+    y = m.pos.y;
+    glBegin(GL_QUADS);
+    glColor3f(0.62f, 0.6f, 0.56f); /* the platform, beside the track at car-floor height */
+    mesh_box(vec_add(vec_make(m.pos.x, 0.5f * y, m.pos.z), vec_scale(side, 2.6f)), along, vec_make(0, 0.5f * y, 0),
+             vec_scale(side, 1.6f));
+    glColor3f(0.3f, 0.22f, 0.18f); /* four pillars and a roof over track and platform */
+    {
+        int k;
+        for (k = 0; k < 4; k++) {
+            coaster_vec3 c = vec_add(vec_make(m.pos.x, y + 0.5f * ROOF, m.pos.z),
+                                     vec_add(vec_scale(along, k & 1 ? 0.95f : -0.95f), vec_scale(side, k & 2 ? 3.9f : -1.4f)));
+            mesh_box(c, vec_make(0.12f, 0, 0), vec_make(0, 0.5f * ROOF, 0), vec_make(0, 0, 0.12f));
+        }
+    }
+    glColor3f(0.55f, 0.18f, 0.14f);
+    mesh_box(vec_add(vec_make(m.pos.x, y + ROOF, m.pos.z), vec_scale(side, 1.25f)), vec_scale(along, 1.1f),
+             vec_make(0, 0.12f, 0), vec_scale(side, 3.2f));
+    glEnd();
+}
+
+void scenery_shadow(coaster_vec3 car)
+{
+    const int n = 20;
+    float a = 0.45f * (1.0f - car.y / 40.0f), r = 1.1f + car.y * 0.02f;
+    int i;
+    if (a <= 0.02f) return;
+    glDisable(GL_LIGHTING);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glBegin(GL_TRIANGLE_FAN);
+    glColor4f(0.05f, 0.08f, 0.04f, a);
+    glVertex3f(car.x, 0.04f, car.z);
+    glColor4f(0.05f, 0.08f, 0.04f, 0.0f); /* soft edge */
+    for (i = 0; i <= n; i++) glVertex3f(car.x + r * cosf(2.0f * PI_F * i / n), 0.04f, car.z + r * sinf(2.0f * PI_F * i / n));
+    glEnd();
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glEnable(GL_LIGHTING);
+}
