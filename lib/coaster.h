@@ -484,7 +484,8 @@ COASTER_API void coaster_envelope_add(coaster_envelope *env, const coaster_ride_
 /* From one track to another by lerping control points with smoothstep easing,
  * the report lerped them linearly; the smoothstep easing, and the matching of tracks
  * with different segment counts below, are ours. Tracks with different segment counts are matched by
- * splitting the longest segments of the shorter one (which keeps its shape). */
+ * splitting the longest segments of the shorter one (which keeps its shape); the morph lands on
+ * the target itself, with its own segments. */
 /* Treat as opaque: every field is private (names ending in '_'). */
 typedef struct coaster_morph {
     uint32_t caps_;               /* private: COASTER_CAPS it was set up with */
@@ -496,6 +497,10 @@ typedef struct coaster_morph {
     float deg_from_[COASTER_MAX_SEGMENTS], deg_to_[COASTER_MAX_SEGMENTS];
     float duration_, elapsed_;
     int active_;
+    int target_count_;            /* the target as given (unsplit): the morph lands on it exactly */
+    coaster_vec3 target_cp_[COASTER_MAX_SEGMENTS][4];
+    unsigned char target_lift_[COASTER_MAX_SEGMENTS], target_bank_[COASTER_MAX_SEGMENTS];
+    float target_speed_[COASTER_MAX_SEGMENTS], target_deg_[COASTER_MAX_SEGMENTS];
 } coaster_morph;
 
 COASTER_API coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,

@@ -71,6 +71,12 @@ coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32
         while (nt < nf) split_longest(b, &nt);
     }
     morph->count_ = nf;
+    morph->target_count_ = to->count;
+    memcpy(morph->target_cp_, to->cp, sizeof(vec3) * 4 * (size_t)to->count);
+    memcpy(morph->target_lift_, to->lift, (size_t)to->count);
+    memcpy(morph->target_bank_, to->bank_fixed, (size_t)to->count);
+    memcpy(morph->target_speed_, to->lift_speed, sizeof(float) * (size_t)to->count);
+    memcpy(morph->target_deg_, to->bank_deg, sizeof(float) * (size_t)to->count);
     morph->duration_ = seconds;
     morph->active_ = 1;
     return COASTER_OK;
@@ -83,10 +89,25 @@ void coaster_morph_stop(coaster_morph *morph)
 
 int coaster_morph_active(const coaster_morph *morph) { return morph && morph->active_; }
 
+/* The end: the target itself, with its own segments (not the split ones the lerp used). */
+static coaster_result land(const coaster_morph *m, coaster_track *track, coaster_status *st)
+{
+    int s;
+    track->count = m->target_count_;
+    memcpy(track->cp, m->target_cp_, sizeof(vec3) * 4 * (size_t)m->target_count_);
+    memcpy(track->lift, m->target_lift_, (size_t)m->target_count_);
+    memcpy(track->bank_fixed, m->target_bank_, (size_t)m->target_count_);
+    memcpy(track->lift_speed, m->target_speed_, sizeof(float) * (size_t)m->target_count_);
+    memcpy(track->bank_deg, m->target_deg_, sizeof(float) * (size_t)m->target_count_);
+    for (s = 0; s < m->target_count_; s++) track->src_line[s] = 0;
+    return coaster_track_build(track, st);
+}
+
 static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coaster_status *st)
 {
     float e = f * f * (3.0f - 2.0f * f); /* smoothstep: starts and lands gently */
     int s, i;
+    if (f >= 1.0f) return land(m, track, st);
     track->count = m->count_;
     for (s = 0; s < m->count_; s++) {
         for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from_[s][i], m->to_[s][i], e);

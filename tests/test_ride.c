@@ -370,7 +370,9 @@ static void morph_storm_stays_finite_and_smooth(void **state)
             prev = s;
             assert_true(f < 100);
         }
-        assert_memory_equal(tr.cp[0], morph.to_[0], sizeof tr.cp[0]);
+        /* it lands on the target itself, its own segments (not the split ones it lerped through) */
+        assert_int_equal(tr.count, tr2.count);
+        assert_memory_equal(tr.cp, tr2.cp, sizeof tr.cp[0] * (size_t)tr2.count);
     }
 }
 

@@ -23,8 +23,8 @@ static const char keys_text[] =
     "C cycle camera   1 2 3 free / follow / ride\n"
     "W A S D  fly (free camera), Q E down / up, Shift faster\n"
     "Tab or right button  capture the mouse to look around\n"
-    "R new random track (morphs in)   T back to the start track\n"
-    "O reload the track files (a bad file keeps the running track)\n"
+    "R new random track (morphs in)   T back to the start track, or to your edits\n"
+    "O reload the track files (a bad file keeps the running track; asks first over edits)\n"
     "M cycle mode: physics, classic, constant   B bank: auto / none\n"
     "K show control points; click or [ ] to select, drag to move\n"
     "arrows move the selected point, PageUp / PageDown height\n"
@@ -82,6 +82,9 @@ static struct app {
     char shot[4096];
     coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
     int failed;                 /* a save or screenshot failed: the window still runs, the exit is 1 */
+    int unsaved;                /* control points moved since the last save: T returns to them */
+    double confirm_until;       /* O over unsaved edits asks to be pressed again before this */
+    char status[256];           /* the HUD's standing line while nothing else is said */
 } app;
 
 static void say(const char *fmt, const char *arg)
@@ -114,6 +117,14 @@ static void rebank(coaster_bank mode)
     track_edited();
 }
 
+/* A control point moved: T now returns to this track, and the HUD says it is unsaved. */
+static void point_edited(void)
+{
+    track_edited();
+    app.base = app.track;
+    app.unsaved = 1;
+}
+
 static void save_track(void)
 {
     static char buf[65536];
@@ -124,6 +135,7 @@ static void save_track(void)
     if (outfile_open(&o, app.c.save, err, sizeof err) != 0) { output_failed(err); return; }
     fwrite(buf, 1, n, o.f);
     if (outfile_commit(&o, err, sizeof err) != 0) { output_failed(err); return; }
+    app.unsaved = 0;
     say("saved %s", app.c.save);
 }
 
@@ -145,7 +157,7 @@ static void move_selected(coaster_vec3 d)
     coaster_morph_stop(&app.morph); /* an edit ends a morph where it stands */
     p = app.track.cp[app.sc.sel_seg][app.sc.sel_pt];
     p.x += d.x; p.y += d.y; p.z += d.z;
-    if (coaster_track_move_point(&app.track, app.sc.sel_seg, app.sc.sel_pt, p, &st) == COASTER_OK) track_edited();
+    if (coaster_track_move_point(&app.track, app.sc.sel_seg, app.sc.sel_pt, p, &st) == COASTER_OK) point_edited();
     else say("%s", st.message);
 }
 
@@ -187,15 +199,20 @@ static void track_key(int key)
     case 'R':
         if (coaster_track_random(&app.target, app.next_seed++, NULL) == COASTER_OK &&
             coaster_morph_start(&app.morph, &app.track, &app.target, MORPH_SECONDS, NULL) == COASTER_OK)
-            say("random track %s morphing in", "");
+            say("random track morphing in%s", app.unsaved ? " (T brings your edits back)" : "");
         return;
     case 'T':
         if (coaster_morph_start(&app.morph, &app.track, &app.base, MORPH_SECONDS, NULL) == COASTER_OK)
-            say("back to the start track%s", "");
+            say("back to %s", app.unsaved ? "your edited track (unsaved)" : "the start track");
         return;
     case 'O': {
         static coaster_track fresh;
         char err[600];
+        if (app.unsaved && glw_time() > app.confirm_until) { /* the files would replace the edits */
+            app.confirm_until = glw_time() + 4.0;
+            say("unsaved edits: O again reloads the files and drops them (Ctrl+S saves to %s)", app.c.save);
+            return;
+        }
         if (trackload_load(&fresh, &app.c.track, err, sizeof err) != 0) {
             /* the running track stays; the reason goes to the HUD and the terminal */
             fprintf(stderr, "coaster-view: reload: %s\n", err);
@@ -203,6 +220,7 @@ static void track_key(int key)
             return;
         }
         app.base = fresh;
+        app.unsaved = 0;
         if (coaster_morph_start(&app.morph, &app.track, &app.base, MORPH_SECONDS, NULL) == COASTER_OK)
             say("reloaded the track%s", "");
         return;
@@ -403,6 +421,10 @@ static void display(void)
     hud.time_scale = app.time_scale;
     hud.help = app.show_help ? keys_text : NULL;
     hud.message = glw_time() < app.message_until || app.c.frame_dt > 0 ? app.message : NULL;
+    if (!hud.message && app.unsaved) { /* until saved, the HUD keeps saying so */
+        snprintf(app.status, sizeof app.status, "unsaved edits (Ctrl+S saves to %s)", app.c.save);
+        hud.message = app.status;
+    }
     scene_draw(&app.sc, &app.track, st, &app.v, app.fb_w, app.fb_h, &hud);
     if (app.c.print_controls && app.frame == 1) {
         int s, i;

@@ -129,6 +129,34 @@ def test_drag_moves_a_point_and_saves():
     assert r.returncode == 0, r.stderr
 
 
+def test_edits_survive_r_t_and_o():
+    """R morphs a random track in, T brings the edited track back (not the start track), and O
+    over unsaved edits only asks; the save then holds the edit."""
+    d = tmpdir()
+    pts = controls(d)
+    x, y = pts[(1, 1)]
+    saved = os.path.join(d, "saved.txt")
+    s = script(d, "edits.txt", f"""1 key K
+3 press {x:.0f} {y:.0f}
+4 move {x + 30:.0f} {y:.0f}
+5 move {x + 60:.0f} {y - 15:.0f}
+6 release {x + 60:.0f} {y - 15:.0f}
+8 key R
+60 key T
+112 key O
+170 key ctrl+s
+""")
+    r = view("--size", "640x360", "--camera", "free", "--frames", "175", "--frame-dt", "0.05", "--script", s,
+             "--save", saved)
+    assert r.returncode == 0, r.stderr
+    back = read_points(saved)
+    base = []
+    for k in (1, 2, 3):
+        base += read_points(os.path.join(os.path.dirname(__file__), "..", "..", "data", f"track-{k}.txt"))
+    moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-3]
+    assert moved == [5], moved  # the random track is gone, the edit is back, O did not drop it
+
+
 def test_joint_drag_moves_both_segments():
     d = tmpdir()
     pts = controls(d)
