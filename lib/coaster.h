@@ -423,8 +423,10 @@ COASTER_API double coaster_ride_tick_seconds(const coaster_ride *ride);
 /* Run exactly one tick. */
 COASTER_API coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track);
 /* Feed frame time: runs the whole ticks now due and returns in *alpha the
- * fraction of a tick left over (for drawing between ticks). The state after
- * the same total time does not depend on how it was cut into frames. One call
+ * fraction of a tick left over (for drawing between ticks). The clock counts ticks in
+ * 32.32 fixed point, each feed rounded to 2^-32 of a tick, and takes a tick due within
+ * 2^-16 of a tick as due, so the state after the same total time does not depend on how it
+ * was cut into frames (1/144 s frames and one 20 s feed give the same ticks). One call
  * runs at most COASTER_MAX_ADVANCE_TICKS ticks (a few seconds of CPU); more is
  * refused with COASTER_ERANGE and nothing run: feed long rides in parts. */
 #define COASTER_MAX_ADVANCE_TICKS 20000000
