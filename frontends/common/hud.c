@@ -37,6 +37,17 @@ static void text(float x, float y, float sc, const char *str, float r, float g, 
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* The width text() gives a line (the font knows 32..126 only; others are drawn as '?'). */
+static float text_width(const char *str)
+{
+    char line[512];
+    size_t i;
+    for (i = 0; str[i] && str[i] != '\n' && i + 1 < sizeof line; i++)
+        line[i] = (unsigned char)str[i] < 32 || (unsigned char)str[i] > 126 ? '?' : str[i];
+    line[i] = '\0';
+    return (float)stb_easy_font_width(line);
+}
+
 static void panel(float x0, float y0, float x1, float y1)
 {
     glColor4f(0.05f, 0.07f, 0.1f, 0.6f);
@@ -86,7 +97,7 @@ static void chart(const struct scene *s, const coaster_ride_state *st, float cx,
     }
     glEnd();
     snprintf(line, sizeof line, "%.0f m/s", top);
-    text(cx + cw - (float)stb_easy_font_width(line) - 3, cy + 3, 1, line, 1, 0.85f, 0.3f);
+    text(cx + cw - text_width(line) - 3, cy + 3, 1, line, 1, 0.85f, 0.3f);
 }
 
 /* The readouts; returns the panel's bottom edge. */
@@ -128,7 +139,7 @@ void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h,
     setup_2d(w, h);
     bottom = readouts(s, st, hud, sc, h);
     if (hud->message && *hud->message) {
-        panel(4, (float)h - lh - 16, 16 + (float)stb_easy_font_width((char *)hud->message) * sc, (float)h - 4);
+        panel(4, (float)h - lh - 16, 16 + text_width(hud->message) * sc, (float)h - 4);
         text(10, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);
     }
     if (hud->help) { /* below the readouts, never over them */

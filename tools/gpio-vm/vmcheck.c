@@ -5,7 +5,8 @@
  *   vmcheck pwm   NAME TRACE BASE LINES DUTY          on-fraction per 0.5 s window within 3 points, lines in step
  *   vmcheck blink NAME TRACE BASE LINE HZ             edges per second within 10% of 2 HZ
  *   vmcheck last  NAME TRACE BASE LINES VALUES        the last value written to each line
- *   vmcheck bar   NAME TRACE BASE LINES LOG MAX RATE  the lit count follows the log's speed, within a tick
+ *   vmcheck bar   NAME TRACE BASE LINES LOG MAX RATE  the lit count follows the log's speed: each change
+ *                                                     within a tick of their median lateness, that within two
  * LINES and VALUES are comma-separated (0,1,2,3); BASE is the chip's first global GPIO number. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -181,12 +182,18 @@ static int bar_writes(int nl, const int *lines, double *t, int *lit, int cap)
     return n;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
 static int check_bar(int nl, const int *lines, const char *log, double max, double rate)
 {
-    static double speed[2000000], wt[100000];
+    static double speed[2000000], wt[100000], late[100000];
     static int wl[100000];
-    int ns = read_speeds(log, speed, 2000000), nw = bar_writes(nl, lines, wt, wl, 100000), i, k = 0, k0, prev = -1;
-    double worst = 0.0;
+    int ns = read_speeds(log, speed, 2000000), nw = bar_writes(nl, lines, wt, wl, 100000), i, k = 0, k0, prev = -1, nl8 = 0;
+    double worst = 0.0, offset;
     if (ns < 2 || nw < 2) return fail("no log or no bar changes (rows, writes)", ns, nw);
     /* requesting the lines writes 0 before the ride's first tick; when that tick lights some,
      * the ride starts at its first write */
@@ -198,18 +205,21 @@ static int check_bar(int nl, const int *lines, const char *log, double max, doub
         prev = want;
         if (k >= nw) return fail("a change in the log the trace does not have (tick, lit)", i, want);
         if (wl[k] != want) return fail("lit count differs from the log (tick, lit)", i, wl[k]);
-        {
-            double late = (wt[k] - wt[k0]) - i / rate; /* the ride runs in real time from its first write */
-            if (k > k0 && fabs(late) > fabs(worst)) worst = late;
-        }
+        if (k > k0) late[nl8++] = (wt[k] - wt[k0]) - i / rate; /* the ride runs in real time */
         k++;
     }
     /* the release at the end turns the lines off one by one: counts falling to 0 */
     while (k < nw && wl[k] < wl[k - 1] && (k + 1 < nw || wl[k] == 0)) k++;
     if (k != nw) return fail("the trace has changes the log does not (log, trace)", k, nw);
+    /* against the median lateness: the first write's own wake-up delay shifts every change alike */
+    qsort(late, (size_t)nl8, sizeof late[0], cmp_double);
+    offset = nl8 ? (late[(nl8 - 1) / 2] + late[nl8 / 2]) / 2 : 0.0;
+    for (i = 0; i < nl8; i++)
+        if (fabs(late[i] - offset) > fabs(worst)) worst = late[i] - offset;
+    if (fabs(offset) > 2.0 / rate) return fail("the bar lags the log by more than two ticks (s, tick)", offset, 1.0 / rate);
     if (fabs(worst) > 1.0 / rate) return fail("a bar change more than one tick from the log's crossing (s, tick)", worst, 1.0 / rate);
-    printf("PASS %s: %d bar changes match the log's speed crossings, worst %.1f ms (a tick is %.1f ms)\n", name, k - k0,
-           fabs(worst) * 1e3, 1e3 / rate);
+    printf("PASS %s: %d bar changes match the log's speed crossings, worst %.1f ms from their median lateness %.1f ms (a tick is %.1f ms)\n",
+           name, k - k0, fabs(worst) * 1e3, offset * 1e3, 1e3 / rate);
     return 0;
 }
 
