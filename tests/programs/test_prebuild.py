@@ -42,8 +42,11 @@ def test_the_c_file_is_the_built_track():
     with open(main_c, "w") as f:
         f.write(CHECK)
     cc = os.environ.get("CC", "cc")
-    subprocess.run([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-I" + os.path.join(ROOT, "lib"),
-                    "-o", exe, main_c, out, os.path.join(BUILD, "libcoaster.a"), "-lm"], check=True)
+    lib = os.path.join(BUILD, "libcoaster.a")
+    syms = subprocess.run(["nm", lib], capture_output=True, text=True).stdout
+    san = ["-fsanitize=address,undefined"] if "__asan_init" in syms else []  # make check-sanitize's build
+    subprocess.run([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", *san, "-I" + os.path.join(ROOT, "lib"),
+                    "-o", exe, main_c, out, lib, "-lm"], check=True)
     assert subprocess.run([exe] + FILES).returncode == 0
     # another capacity refuses to compile, naming the one it was built for
     r = subprocess.run([cc, "-std=c99", "-DCOASTER_STEPS=200", "-I" + os.path.join(ROOT, "lib"), "-c", out, "-o",
