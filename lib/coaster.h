@@ -307,7 +307,8 @@ COASTER_API coaster_result coaster_track_format(const coaster_track *track, char
 /* ---- a built track as C source, for flash ---------------------------------------- */
 /* Write a built track as a C99 source file defining `const coaster_track NAME` with every
  * table precomputed (floats as exact hexadecimal literals), through write(ctx, text, len),
- * which returns 0 to stop (then COASTER_ESPACE). The file refuses to compile with other
+ * which returns 0 to stop (then COASTER_ESPACE; COASTER_ERANGE if some value is not finite, which
+ * a built track never has). The file refuses to compile with other
  * capacities (COASTER_CAPS). A firmware links it and rides the const track without building
  * it: tools/prebuild (coaster-prebuild) does this from track files. NAME must be a C identifier. */
 typedef int (*coaster_write_fn)(void *ctx, const char *text, size_t len);

@@ -4,10 +4,12 @@
  * float operation; the rest an exact quotient of big integers. Exact for text of up to 19
  * significant digits (the formatter writes at most 9); of longer text the digits after the
  * 19th only say whether it is a little more, which rounds differently from the exact value
- * only within 1e-19 (relative) of a point halfway between two floats. */
+ * only within 1e-18 (relative) of a point halfway between two floats. Exponents and digit
+ * counts saturate at +-2e8, beyond any use (a track line is at most COASTER_MAX_LINE bytes). */
 #include "internal.h"
 
 #define SIG 19    /* significant digits kept exactly (< 2^64); later ones only say "more" */
+#define EXP_CAP 200000000 /* exponents saturate here: far past 1e38, far inside an int */
 #define LIMBS 11  /* 352 bits: 10^66 shifted by 27, or a 64-bit mantissa shifted past it */
 
 typedef struct big { uint32_t w[LIMBS]; } big;
@@ -138,10 +140,10 @@ static size_t digits(const char *s, size_t n, size_t *i, uint64_t *m, int *e10, 
             (*nsig)++;
             *e10 -= frac;
         } else if (*nsig < SIG) {
-            *e10 -= frac; /* a leading zero after the point */
+            *e10 -= frac && *e10 > -EXP_CAP; /* a leading zero after the point */
         } else {
             *more |= c != '0';
-            *e10 += !frac; /* a dropped digit before the point scales m */
+            *e10 += !frac && *e10 < EXP_CAP; /* a dropped digit before the point scales m */
         }
     }
     return count;
@@ -161,7 +163,7 @@ int coaster_priv_parse_number(const char *s, size_t n, float *out)
         i++;
         if (i < n && (s[i] == '+' || s[i] == '-')) eneg = s[i++] == '-';
         for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, edigits++)
-            if (exp < 100000) exp = exp * 10 + (s[i] - '0');
+            if (exp < EXP_CAP) exp = exp * 10 + (s[i] - '0') < EXP_CAP ? exp * 10 + (s[i] - '0') : EXP_CAP;
         if (!edigits) return 0;
     }
     if (i != n) return 0;

@@ -9,7 +9,7 @@ typedef struct emitter {
     void *ctx;
     char buf[256];
     size_t n;
-    int failed;
+    int failed, nonfinite;
 } emitter;
 
 static void flush(emitter *e)
@@ -49,6 +49,7 @@ static void put_f(emitter *e, float f)
     if (u >> 31) put(e, "-");
     ex = (int)((u >> 23) & 255u);
     man = (u & 0x7fffffu) << 1; /* 24 bits: six hex digits */
+    if (ex == 255) { e->nonfinite = 1; put(e, "0.0f"); return; } /* a built track has none: refused */
     if (ex == 0 && man == 0) { put(e, "0.0f"); return; }
     if (ex == 0) { h[2] = '0'; ex = 1; } /* subnormal: 0x0.mantissa p-126 */
     for (k = 0; k < 6; k++) h[4 + k] = "0123456789abcdef"[(man >> (20 - 4 * k)) & 15u];
@@ -189,5 +190,5 @@ coaster_result coaster_track_emit_c(const coaster_track *track, const char *name
     put_header(&e, track, name);
     put_body(&e, track);
     flush(&e);
-    return e.failed ? COASTER_ESPACE : COASTER_OK;
+    return e.nonfinite ? COASTER_ERANGE : e.failed ? COASTER_ESPACE : COASTER_OK;
 }

@@ -74,7 +74,7 @@ static inline coaster_result coaster_priv_error_at(coaster_status *st, coaster_r
 
 /* A float pair hi + lo, |lo| <= ulp(hi) / 2: a sum that keeps steps far below hi's ulp, in
  * float on every target. Dekker's fast two-sum, exact while |hi| >= |b| (a distance or an
- * energy and its step; within an ulp on the first steps from 0), then renormalised: seven
+ * energy and its step; where hi passes near 0 the error is within an ulp of b), then renormalised: seven
  * operations, which on a core without an FPU are seven library calls. */
 static inline void coaster_priv_pair_add(float *hi, float *lo, float b)
 {
@@ -83,15 +83,8 @@ static inline void coaster_priv_pair_add(float *hi, float *lo, float b)
     *lo = t - (*hi - s);
 }
 
-/* d wrapped into [0, len) by whole laps (the ride's start, the look-ups and the bank agree);
- * floorf is exact and, unlike fmodf, sets no errno. */
-static inline float coaster_priv_wrap_float(float d, float len)
-{
-    if (d >= 0.0f && d < len) return d;
-    d -= floorf(d / len) * len;
-    if (d < 0.0f) d += len;
-    return d < len ? d : 0.0f;
-}
+/* d wrapped into [0, len) by whole laps, exactly (table.c). */
+float coaster_priv_wrap_float(float d, float len);
 
 /* The bits of (double)f for a positive normal float, with integer operations only: a soft-float
  * runtime would link its whole double adder for the conversion. */

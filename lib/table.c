@@ -169,6 +169,22 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
     return coaster_priv_span_t(arc, i, local);
 }
 
+/* d wrapped into [0, len) by whole laps, exactly, as fmodf would but setting no errno (the
+ * ride's start, the look-ups and the bank agree): len 2^k is subtracted for falling k, each
+ * subtraction exact (Sterbenz) because the rest stays below twice the multiple. Not finite: 0. */
+float coaster_priv_wrap_float(float d, float len)
+{
+    float r, m;
+    if (d >= 0.0f && d < len) return d;
+    if (!(d - d == 0.0f) || !(len > 0.0f)) return 0.0f;
+    r = d < 0.0f ? -d : d;
+    for (m = len; m <= r * 0.5f;) m *= 2.0f;
+    for (; m >= len; m *= 0.5f)
+        if (r >= m) r -= m;
+    if (d < 0.0f && r > 0.0f) r = len - r;
+    return r < len ? r : 0.0f;
+}
+
 static float wrap(const coaster_track *tr, float d)
 {
     return coaster_priv_wrap_float(d, tr->length_);

@@ -115,6 +115,21 @@ static void malformed_text_is_refused(void **state)
     assert_true(v == 0.5f);
     assert_int_equal(coaster_priv_parse_number("5.", 2, &v), 1);
     assert_true(v == 5.0f);
+    { /* digits and exponent that cancel: saturation must not make 1e900000 or 1e-900000 into 1 */
+        static char t[100100];
+        size_t n;
+        memset(t, '0', sizeof t);
+        t[1] = '.';
+        n = 2 + 99999;
+        memcpy(t + n, "1e1000000", 9);
+        assert_int_equal(coaster_priv_parse_number(t, n + 9, &v), 1);
+        assert_true(v == INFINITY);
+        t[0] = '1';
+        memset(t + 1, '0', 100000);
+        memcpy(t + 100001, "e-1000000", 9);
+        assert_int_equal(coaster_priv_parse_number(t, 100010, &v), 1);
+        assert_true(v == 0.0f);
+    }
 }
 
 int main(void)

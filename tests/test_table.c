@@ -196,6 +196,37 @@ static void open_track_rejected(void **state)
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
 }
 
+/* Any distance wraps into [0, length), exactly as fmod does, however far out (a 7 m track
+ * and 1e9 m once came back as -56.8 m). */
+static void far_distances_wrap_exactly(void **state)
+{
+    coaster_vec3 a[4] = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {3.62f, 1, 0}}, b[4] = {{3.62f, 1, 0}, {2, 1, 0.5f}, {1, 1, 0.5f}, {0, 1, 0}};
+    const float far[] = {1e9f, -1e9f, 3.4e38f, -3.4e38f, 7.245f * 1e6f, 123456.789f, -0.001f, 1e-30f};
+    uint32_t seed = 9;
+    size_t k;
+    int i;
+    (void)state;
+    coaster_track_init(&tr);
+    coaster_track_add_segment(&tr, a, 0, 0, NULL);
+    coaster_track_add_segment(&tr, b, 0, 0, NULL);
+    coaster_track_close(&tr);
+    assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+    for (k = 0; k < sizeof far / sizeof far[0]; k++) {
+        coaster_point p;
+        double want = fmod((double)far[k], (double)tr.length_);
+        if (want < 0) want += tr.length_;
+        assert_int_equal(coaster_track_at_distance(&tr, far[k], &p), COASTER_OK);
+        assert_true(p.distance >= 0.0f && p.distance < tr.length_);
+        assert_true(fabs(p.distance - want) < 1e-5 || fabs(fabs(p.distance - want) - tr.length_) < 1e-5);
+    }
+    for (i = 0; i < 100000; i++) {
+        coaster_point p;
+        float d = (test_rand(&seed) - 0.3f) * 1e9f * test_rand(&seed);
+        assert_int_equal(coaster_track_at_distance(&tr, d, &p), COASTER_OK);
+        assert_true(p.distance >= 0.0f && p.distance < tr.length_);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -209,6 +240,7 @@ int main(void)
         cmocka_unit_test(zero_length_track_rejected),
         cmocka_unit_test(c1_mirrors_handles),
         cmocka_unit_test(move_point_moves_joint_and_rebuilds),
+        cmocka_unit_test(far_distances_wrap_exactly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
