@@ -64,6 +64,8 @@ def main():
     cases.append(("a bar 50 ms late", False, judge(vmcheck, "bar", "x", t, BASE, "0,1,2,3", log, 25, 120)))
     trace(t, [(10, l, 0) for l in range(4)] + [(11.03, 0, 1), (11.03, 1, 1), (12.03, 2, 1)] + [(13, l, 0) for l in range(4)])
     cases.append(("a bar 30 ms behind throughout", False, judge(vmcheck, "bar", "x", t, BASE, "0,1,2,3", log, 25, 120)))
+    trace(t, [(10, l, 0) for l in range(4)] + [(11, 0, 1), (11.002, 1, 1), (12, 2, 1)] + [(13, l, 0) for l in range(4)])
+    cases.append(("a bar whose two lines are set 2 ms apart", True, judge(vmcheck, "bar", "x", t, BASE, "0,1,2,3", log, 25, 120)))
     bad = 0
     for what, want, (got, line) in cases:
         ok = got == want

@@ -165,13 +165,14 @@ static int read_speeds(const char *path, double *speed, int cap)
     return n;
 }
 
-/* Lit count after each write (events at one time are one write). */
+/* Lit count after each write: events within STEP_S of a write's first are that write (the
+ * backend sets the lines one ioctl after another, and the process can be preempted between). */
 static int bar_writes(int nl, const int *lines, double *t, int *lit, int cap)
 {
     int level[MAXLINES] = {0}, n = 0, i = 0, l;
     while (i < nev && n < cap) {
         double now = ev[i].t;
-        for (; i < nev && ev[i].t - now < 2e-4; i++)
+        for (; i < nev && ev[i].t - now < STEP_S; i++)
             for (l = 0; l < nl; l++)
                 if (ev[i].line == lines[l]) level[l] = ev[i].value;
         t[n] = now;
