@@ -101,6 +101,14 @@ def read_points(path):
     return pts
 
 
+def default_points():
+    """The default track's 12 control points, from its three files."""
+    pts = []
+    for k in (1, 2, 3):
+        pts += read_points(os.path.join(os.path.dirname(__file__), "..", "..", "data", f"track-{k}.txt"))
+    return pts
+
+
 def test_drag_moves_a_point_and_saves():
     d = tmpdir()
     pts = controls(d)
@@ -117,9 +125,7 @@ def test_drag_moves_a_point_and_saves():
     r = view("--size", "640x360", "--camera", "free", "--frames", "10", "--script", s, "--save", saved)
     assert r.returncode == 0, r.stderr
     back = read_points(saved)
-    base = []
-    for k in (1, 2, 3):
-        base += read_points(os.path.join(os.path.dirname(__file__), "..", "..", "data", f"track-{k}.txt"))
+    base = default_points()
     assert len(back) == len(base) == 12
     moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-4]
     assert moved == [5], moved  # segment 1, point 1: only that handle moved
@@ -150,9 +156,7 @@ def test_edits_survive_r_t_and_o():
              "--save", saved)
     assert r.returncode == 0, r.stderr
     back = read_points(saved)
-    base = []
-    for k in (1, 2, 3):
-        base += read_points(os.path.join(os.path.dirname(__file__), "..", "..", "data", f"track-{k}.txt"))
+    base = default_points()
     moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-3]
     assert moved == [5], moved  # the random track is gone, the edit is back, O did not drop it
 
