@@ -38,7 +38,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: test coaster-ride docs-figures check-terse help check-opt check-house check-noalloc check-readme check-programs check-install check-clang run-tests
+.PHONY: check-nl2-caps test coaster-ride docs-figures check-terse help check-opt check-house check-noalloc check-readme check-programs check-install check-clang run-tests
 .PHONY: gpio-check check-gpio-judge target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
@@ -77,7 +77,8 @@ deps:
 
 # ---- programs -------------------------------------------------------------------
 FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common $(CAPS)
-COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/figures.c
+COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/trackmesh.c frontends/common/figures.c frontends/common/report.c
+COMMON_SRC += frontends/common/tracksave.c # the viewer's save that keeps the files' text
 COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
 
 # The installed data directory, regenerated whenever DATADIR changes (make install PREFIX=...).
@@ -97,7 +98,7 @@ $(BUILD)/fe/%.o: frontends/%.c $(wildcard frontends/common/*.h) lib/coaster.h
 GPIOD_VERSION := $(shell $(PKG_CONFIG) --modversion libgpiod 2>/dev/null)
 GPIO_BACKEND ?= $(if $(filter 1.%,$(GPIOD_VERSION)),v1,$(if $(filter 2.%,$(GPIOD_VERSION)),v2,none))
 GPIO_LIBS := $(if $(filter none,$(GPIO_BACKEND)),,$(shell $(PKG_CONFIG) --libs libgpiod))
-RIDE_SRC := frontends/ride/main.c frontends/ride/report.c frontends/ride/led.c frontends/ride/gpio.c frontends/ride/gpio_stub.c frontends/ride/gpio_$(GPIO_BACKEND).c
+RIDE_SRC := frontends/ride/main.c frontends/ride/led.c frontends/ride/gpio.c frontends/ride/gpio_stub.c frontends/ride/gpio_$(GPIO_BACKEND).c
 RIDE_OBJ := $(RIDE_SRC:frontends/%.c=$(BUILD)/fe/%.o)
 $(RIDE_OBJ): $(wildcard frontends/ride/*.h)
 
@@ -113,7 +114,7 @@ OSMESA_LIBS := $(shell $(PKG_CONFIG) --libs osmesa libpng 2>/dev/null)
 GL_CFLAGS := $(shell $(PKG_CONFIG) --cflags glfw3 gl libpng 2>/dev/null)
 GL_LIBS := $(shell $(PKG_CONFIG) --libs glfw3 gl libpng 2>/dev/null)
 RENDER_SRC := frontends/render/main.c
-VIEW_SRC := frontends/view/main.c frontends/view/glut.c frontends/view/script.c
+VIEW_SRC := frontends/view/main.c frontends/view/glut.c frontends/view/script.c frontends/view/edit.c
 
 # One rule for both GL programs: $(1) the name (render, view), $(2) its own sources,
 # $(3) the GL's compile flags, $(4) its libraries.
@@ -138,10 +139,17 @@ $(BUILD)/tools/prebuild.o: tools/prebuild/main.c $(wildcard frontends/common/*.h
 $(BUILD)/coaster-prebuild: $(BUILD)/tools/prebuild.o $(COMMON_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(COMMON_OBJ) $(LIB_A) -lm
 
+# coaster-track: a track's tool (random, info, smooth, NoLimits 2 CSV and OBJ export, import).
+TRACK_SRC := $(wildcard frontends/track/*.c)
+TRACK_OBJ := $(TRACK_SRC:frontends/%.c=$(BUILD)/fe/%.o)
+$(TRACK_OBJ): $(wildcard frontends/track/*.h)
+$(BUILD)/coaster-track: $(TRACK_OBJ) $(COMMON_OBJ) $(LIB_A)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(TRACK_OBJ) $(COMMON_OBJ) $(LIB_A) -lm
+
 # The ride alone, for a Raspberry Pi: needs only a C compiler, make, pkg-config and libgpiod-dev.
 coaster-ride: $(BUILD)/coaster-ride
 
-PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view $(BUILD)/coaster-prebuild
+PROGRAMS := $(BUILD)/coaster-ride $(BUILD)/coaster-render $(BUILD)/coaster-view $(BUILD)/coaster-prebuild $(BUILD)/coaster-track
 programs: $(PROGRAMS)
 
 # ---- tests ------------------------------------------------------------------
@@ -159,6 +167,18 @@ $(BUILD)/tests/%: tests/%.c tests/helpers.h tests/report.h $(LIB_A)
 $(BUILD)/tests/test_caps: tests/test_caps.c $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib $(CMOCKA_CFLAGS) -DCOASTER_STEPS=101 -DCOASTER_FRAME_KEYS=7 $< -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
+
+# nl2 tests: the NoLimits 2 CSV round trip links coaster-track's NL2 code (and the outfile it
+# writes through) into the test.
+NL2_SRC := frontends/track/nl2.c frontends/track/nl2csv.c frontends/track/fit.c
+$(BUILD)/tests/test_nl2: tests/test_nl2.c $(NL2_SRC) $(wildcard frontends/track/*.h) frontends/common/outfile.c frontends/common/cli.c tests/helpers.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(TEST_FLAGS) -Ifrontends/track -Ifrontends/common $< $(NL2_SRC) frontends/common/outfile.c frontends/common/cli.c -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
+
+# The round trip again at 128 segments, where every track of test_nl2 fits.
+check-nl2-caps:
+	$(MAKE) --no-print-directory NO_DEPS=1 -s BUILD=$(BUILD)/caps128 CAPS=-DCOASTER_MAX_SEGMENTS=128 $(BUILD)/caps128/tests/test_nl2
+	./$(BUILD)/caps128/tests/test_nl2
 
 tests: $(TEST_BIN)
 
@@ -249,7 +269,7 @@ check-clang:
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-terse check-gpio-v2 check-gpio-judge run-tests check-fuzz-regress check-programs check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-terse check-gpio-v2 check-gpio-judge run-tests check-nl2-caps check-fuzz-regress check-programs check-readme check-install check-clang
 	@if command -v qemu-system-arm >/dev/null 2>&1 && command -v arm-none-eabi-gcc >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory NO_DEPS=1 target-check; \
 	else echo "check: qemu-system-arm or arm-none-eabi-gcc missing: target-check skipped (tools/deps installs them)"; fi

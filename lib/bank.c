@@ -210,14 +210,84 @@ static void limit_rate(const float *step, int n, float *phi, const float *v, con
         }
 }
 
-/* The roll at key k with the segments' fixed rolls blended in (smoothstep over a segment). */
-static float with_fixed(const coaster_track *tr, int k, float automatic)
+/* ---- fixed rolls (bank lines) ---------------------------------------------------------- */
+/* Between two fixed rolls the roll turns as a cubic in distance from the first to the second,
+ * at each end at the mean rate of the segments either side where they are fixed at both ends too
+ * (Catmull-Rom; rate 0 where such a run begins or ends), so a roll over several segments turns
+ * evenly through their joints. The roll is against the upright base frame, but where the track
+ * is near vertical and that frame swings round on its own, against a frame carried along without
+ * twist: there the rider does not swing with it. Beside a free segment the fixed roll blends into
+ * the mode's by smoothstep over the segment. */
+
+static int fixed_both(const coaster_track *tr, int s)
+{
+    return tr->bank_fixed[s] && tr->bank_fixed[(s + 1) % tr->count];
+}
+
+/* Segment s's whole roll from start to end against the carried frame (radians), given the base
+ * frame's own roll within it: d[j], key j from the segment's first (d[0] = 0). */
+static float fixed_turn(const coaster_track *tr, int s, const float *d)
+{
+    return (tr->bank_deg[(s + 1) % tr->count] - tr->bank_deg[s]) * DEG + d[KEYS - 1];
+}
+
+static float seg_length(const coaster_track *tr, int s)
+{
+    return tr->seg_start_[s + 1] - tr->seg_start_[s];
+}
+
+/* The rate (radians a metre) at segment s's start from the runs either side, 0 off a run. */
+static float run_rate(const coaster_track *tr, int s, const float *d)
+{
+    int p = (s + tr->count - 1) % tr->count;
+    float l0 = seg_length(tr, p), l1 = seg_length(tr, s);
+    if (!fixed_both(tr, p) || !fixed_both(tr, s) || !(l0 > 0.0f) || !(l1 > 0.0f)) return 0.0f;
+    return 0.5f * (fixed_turn(tr, p, d + p * KEYS) / l0 + fixed_turn(tr, s, d + s * KEYS) / l1);
+}
+
+/* The bank at key k of a segment fixed at both ends (d as above, for the whole track). */
+static float fixed_between(const coaster_track *tr, int k, const float *d)
+{
+    int s = k / KEYS, j = k % KEYS;
+    float len = seg_length(tr, s), turn = fixed_turn(tr, s, d + s * KEYS);
+    float x = len > 0.0f ? (key_distance(tr, k) - tr->seg_start_[s]) / len : key_t(j);
+    float m0 = run_rate(tr, s, d), m1 = run_rate(tr, (s + 1) % tr->count, d), whole;
+    x = x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; /* a joint's keys may round a hair apart */
+    whole = turn * x * x * (3.0f - 2.0f * x) + len * (m0 * x * (x - 1.0f) * (x - 1.0f) + m1 * x * x * (x - 1.0f));
+    return tr->bank_deg[s] * DEG + whole - d[k];
+}
+
+/* The roll at key k with the segments' fixed rolls in (d: the base frame's own roll within each
+ * segment, from its first key). */
+static float with_fixed(const coaster_track *tr, int k, float automatic, const float *d)
 {
     int s = k / KEYS, next = (s + 1) % tr->count;
-    float u = key_t(k % KEYS), w = u * u * (3.0f - 2.0f * u);
-    float a = tr->bank_fixed[s] ? tr->bank_deg[s] * DEG : automatic;
-    float b = tr->bank_fixed[next] ? tr->bank_deg[next] * DEG : automatic;
+    float u = key_t(k % KEYS), w = u * u * (3.0f - 2.0f * u), a, b;
+    if (fixed_both(tr, s)) return fixed_between(tr, k, d);
+    a = tr->bank_fixed[s] ? tr->bank_deg[s] * DEG : automatic;
+    b = tr->bank_fixed[next] ? tr->bank_deg[next] * DEG : automatic;
     return a + (b - a) * w;
+}
+
+/* How much of the base frame's own roll a fixed roll leaves out at a key: none where the track
+ * is less steep than OWN_FROM (the bank is against the upright frame: a constant bank is the same
+ * angle all along), all of it steeper than OWN_TO (near vertical, where the upright frame swings
+ * round on its own), smoothly between. */
+#define OWN_FROM 0.8f  /* |tangent y|: about 53 degrees */
+#define OWN_TO 0.95f   /* about 72 degrees */
+static float own_weight(float ty)
+{
+    float x = ((ty < 0.0f ? -ty : ty) - OWN_FROM) / (OWN_TO - OWN_FROM);
+    x = x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x;
+    return x * x * (3.0f - 2.0f * x);
+}
+
+/* d[k]: how far the base frame rolls on its own (where steep) from its segment's first key to k. */
+static void own_roll(int n, const float *delta, const key_geo *geo, float *d)
+{
+    int k;
+    for (k = 0; k < n; k++)
+        d[k] = k % KEYS == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo[k].tan.y) + own_weight(geo[k - 1].tan.y));
 }
 
 void coaster_priv_apply_bank(coaster_track *tr)
@@ -229,23 +299,24 @@ void coaster_priv_apply_bank(coaster_track *tr)
     if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
+    for (k = 0; k < n; k++) { /* metres to the next key, and the geometry, once */
+        step[k] = key_step(tr, k, n);
+        key_sense(tr, k, &geo[k]);
+    }
+    base_roll(tr, n, delta, geo);
     if (tr->bank_mode_ == COASTER_BANK_AUTO) {
-        for (k = 0; k < n; k++) { /* metres to the next key, and the geometry, once */
-            step[k] = key_step(tr, k, n);
-            key_sense(tr, k, &geo[k]);
-        }
         key_speeds(tr, &d, n, v, step, geo);
         for (k = 0; k < n; k++) lo[k] = phi[k] = heartline(tr, k, v[k], d.gravity, geo);
-        base_roll(tr, n, delta, geo);
         smooth(step, n, phi, delta);
         for (k = 0; k < n; k++) phi[k] = toward_level(phi[k], lo[k]);
         limit_rate(step, n, phi, v, delta, lo);
     } else {
         memset(phi, 0, sizeof(float) * (size_t)n);
     }
+    if (any_fixed) own_roll(n, delta, geo, lo); /* lo is free again: the base frame's own roll */
     for (k = 0; k < n; k++) {
         vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
-        float a = any_fixed ? with_fixed(tr, k, phi[k]) : phi[k], sn, cs;
+        float a = any_fixed ? with_fixed(tr, k, phi[k], lo) : phi[k], sn, cs;
         if (a == 0.0f) continue;
         coaster_priv_sincos(a, &sn, &cs);
         /* positive rolls up towards the rider's right (tangent x up) */

@@ -1,5 +1,6 @@
 /* build.c - the whole track built from its control points: the fixed-step tables, then the
- * frames and their bank (which rides the track: bank.c); and the edit that rebuilds. */
+ * frames and their bank (which rides the track: bank.c); and the edits that rebuild: a point moved,
+ * a segment split or removed (track.c does their points and sections). */
 #include <string.h>
 #include "curve.h"
 
@@ -42,14 +43,14 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
         coaster_priv_build_segment(track, s, tt);
         track->seg_start_[s] = total;
         total += track->arc_[s][COASTER_STEPS - 1];
-        for (i = 0; i < 4; i++) {
-            vec3 p = track->cp[s][i];
-            if (p.x < track->bbox_min_.x) track->bbox_min_.x = p.x;
-            if (p.y < track->bbox_min_.y) track->bbox_min_.y = p.y;
-            if (p.z < track->bbox_min_.z) track->bbox_min_.z = p.z;
-            if (p.x > track->bbox_max_.x) track->bbox_max_.x = p.x;
-            if (p.y > track->bbox_max_.y) track->bbox_max_.y = p.y;
-            if (p.z > track->bbox_max_.z) track->bbox_max_.z = p.z;
+        for (i = 0; i < COASTER_STEPS; i++) { /* the centreline's bounds, at the table's samples */
+            float x = track->pos_[s][0][i], y = track->pos_[s][1][i], z = track->pos_[s][2][i];
+            if (x < track->bbox_min_.x) track->bbox_min_.x = x;
+            if (y < track->bbox_min_.y) track->bbox_min_.y = y;
+            if (z < track->bbox_min_.z) track->bbox_min_.z = z;
+            if (x > track->bbox_max_.x) track->bbox_max_.x = x;
+            if (y > track->bbox_max_.y) track->bbox_max_.y = y;
+            if (z > track->bbox_max_.z) track->bbox_max_.z = z;
         }
     }
     track->seg_start_[track->count] = total;
@@ -106,3 +107,53 @@ coaster_result coaster_track_move_point(coaster_track *track, int segment, int i
     return (coaster_result)r;
 }
 
+
+coaster_result coaster_track_split_segment(coaster_track *track, int segment, float t, coaster_status *st)
+{
+    coaster_priv_seg half[2], saved;
+    int level;
+    coaster_result r = coaster_priv_check_track(track, 0, st);
+    if (r != COASTER_OK) return r;
+    if (segment < 0 || segment >= track->count)
+        return coaster_priv_failn(st, COASTER_EINVAL, coaster_priv_at(0, segment), "no such segment: ", segment, "");
+    if (!(t > 0.0f && t < 1.0f))
+        return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, segment), "split t must be inside (0, 1)");
+    if (track->count >= COASTER_MAX_SEGMENTS)
+        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(0, segment), "more than ",
+                                  COASTER_MAX_SEGMENTS, " segments (COASTER_MAX_SEGMENTS)");
+    level = track->built_;
+    coaster_priv_get_segment(track, segment, &saved);
+    coaster_priv_split_halves(track, segment, t, half);
+    coaster_priv_put_segment(track, segment, &half[0]);
+    coaster_priv_insert_segment(track, segment + 1, &half[1]);
+    if (!level || (r = rebuild(track, level, st)) == COASTER_OK) return COASTER_OK; /* the same curve builds */
+    coaster_priv_delete_segment(track, segment + 1);
+    coaster_priv_put_segment(track, segment, &saved);
+    rebuild(track, level, NULL);
+    return r;
+}
+
+coaster_result coaster_track_remove_segment(coaster_track *track, int segment, coaster_status *st)
+{
+    coaster_priv_seg joined, saved[2]; /* the previous segment and the removed one, as they were */
+    int level, prev;
+    coaster_result r = coaster_priv_check_track(track, 0, st);
+    if (r != COASTER_OK) return r;
+    if (segment < 0 || segment >= track->count)
+        return coaster_priv_failn(st, COASTER_EINVAL, coaster_priv_at(0, segment), "no such segment: ", segment, "");
+    if (track->count < 3)
+        return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, segment),
+                                 "a closed track keeps 2 segments at least (one would begin where it ends)");
+    if ((r = coaster_priv_join_pair(track, segment, &joined, st)) != COASTER_OK) return r;
+    level = track->built_;
+    prev = (segment + track->count - 1) % track->count;
+    coaster_priv_get_segment(track, prev, &saved[0]);
+    coaster_priv_get_segment(track, segment, &saved[1]);
+    coaster_priv_put_segment(track, prev, &joined);
+    coaster_priv_delete_segment(track, segment);
+    if (!level || (r = rebuild(track, level, st)) == COASTER_OK) return COASTER_OK;
+    coaster_priv_insert_segment(track, segment, &saved[1]); /* e.g. the rest has zero length: put it back */
+    coaster_priv_put_segment(track, prev, &saved[0]);
+    rebuild(track, level, NULL);
+    return r;
+}

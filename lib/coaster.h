@@ -57,7 +57,7 @@ extern "C" {
 #define COASTER_API
 #endif
 
-#define COASTER_VERSION "0.2.0"
+#define COASTER_VERSION "0.2.1"
 
 /* ---- capacities (stb-style: override with -D) ---------------------------- */
 #ifndef COASTER_MAX_SEGMENTS
@@ -261,6 +261,11 @@ COASTER_API coaster_result coaster_track_close(coaster_track *track, coaster_sta
 /* Optional: make the closed track C1 at every joint by mirroring handles
  * (each incoming handle becomes the reflection of the outgoing one). */
 COASTER_API coaster_result coaster_track_make_c1(coaster_track *track, coaster_status *st);
+/* Optional: make the closed track C2 at every joint, the joint points kept: the handles are
+ * moved so that tangent and curvature carry on through every joint (one cubic spline through the
+ * joint points, each segment's parameter scaled to about its length). Needs two segments; closes
+ * the track first (as make_c1 does); not built. COASTER_EZEROLEN for a segment of no length. */
+COASTER_API coaster_result coaster_track_make_c2(coaster_track *track, coaster_status *st);
 /* Build the tables, then the frames and their bank. Fails on an empty, open or zero-length
  * track (the track is then not built). */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
@@ -284,13 +289,16 @@ COASTER_API coaster_result coaster_track_build_table(coaster_track *track, coast
  * may pass it so that the rider's roll stays smooth). */
 COASTER_API coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode,
                                                   const coaster_ride_desc *ride, coaster_status *st);
-/* Read-only views of a built track (0 / zero vectors when not built). */
+/* Read-only views of a built track (0 / zero vectors when not built). The bounds are the
+ * centreline's, at the table's samples (before 0.2.1: the control points' box). */
 COASTER_API float coaster_track_length(const coaster_track *track);
 COASTER_API void coaster_track_bounds(const coaster_track *track, coaster_vec3 *min, coaster_vec3 *max);
 COASTER_API coaster_bank coaster_track_bank(const coaster_track *track);
-/* Fix (fixed = 1) or free (0) the roll at the start of `segment` (a `bank` line);
- * the roll is interpolated (smoothstep) to the next segment's fixed roll, or blended
- * into the bank mode's roll over the segment when the next is free. Not built. */
+/* Fix (fixed = 1) or free (0) the roll at the start of `segment` (a `bank` line). To the next
+ * segment's fixed roll the roll turns as a cubic in distance, at each joint at the mean rate of
+ * the segments beside it (Catmull-Rom), against the upright frame but, near vertical, against a
+ * frame carried without twist (docs/reference.md, "Track files"); into a free next segment it
+ * blends into the bank mode's roll (smoothstep). Not built. */
 COASTER_API coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment, int fixed,
                                                           float degrees, coaster_status *st);
 
@@ -312,6 +320,24 @@ COASTER_API int coaster_track_is_default(const coaster_track *track);
  * segments that share it. Rebuilds; on failure the track is unchanged. */
 COASTER_API coaster_result coaster_track_move_point(coaster_track *track, int segment, int index,
                                                     coaster_vec3 pos, coaster_status *st);
+
+/* Insert a segment after `segment` by splitting it at t (strictly inside (0, 1)) with
+ * coaster_bezier_split: the curve is unchanged (each half samples it to float rounding). Both
+ * halves keep the segment's lift and lift speed; its sections are re-mapped onto the halves' t
+ * ranges (one the split cuts becomes one on each side); the first half keeps its `bank` line and
+ * src_line, the new joint gets a fixed roll only between two fixed ones (the roll that was there),
+ * and src_line 0. COASTER_ECAPACITY when the track holds COASTER_MAX_SEGMENTS. Rebuilds a built
+ * track (as far as it was built); on failure the track is unchanged. */
+COASTER_API coaster_result coaster_track_split_segment(coaster_track *track, int segment, float t, coaster_status *st);
+/* Remove `segment`: the previous segment's end joins the next one's start, the previous segment
+ * spanning both. Its handles keep their directions and are lengthened by the joint's t, read off the
+ * two handles there (a split at t leaves them t : 1 - t), so removing the second half of a split
+ * gives the segment back (to float rounding). The joined segment keeps the previous one's lift,
+ * bank and src_line, and both ones' sections (re-mapped; one a split cut is one again).
+ * COASTER_EINVAL leaving fewer than 2 segments (one would begin where it ends), COASTER_ECAPACITY
+ * for more than COASTER_SECTIONS sections, COASTER_ERANGE for a handle beyond COASTER_MAX_COORD.
+ * Rebuilds a built track; on failure the track is unchanged. */
+COASTER_API coaster_result coaster_track_remove_segment(coaster_track *track, int segment, coaster_status *st);
 
 /* A point on the track with its frame. tangent is the unit direction of
  * travel, up and lateral (= tangent x up, the rider's right) complete a

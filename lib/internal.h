@@ -151,6 +151,27 @@ void coaster_priv_apply_bank(coaster_track *tr);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out);
 void coaster_priv_point_at_distance(const coaster_track *tr, float d, unsigned parts, coaster_point *out);
 
+/* track.c: one segment's own fields, for splitting and joining segments (build.c's
+ * coaster_track_split_segment and _remove_segment check the arguments and rebuild). */
+typedef struct coaster_priv_seg {
+    vec3 cp[4];
+    unsigned char lift, bank_fixed;
+    float lift_speed, bank_deg;
+    int src_line;
+    coaster_section section[COASTER_SECTIONS];
+} coaster_priv_seg;
+void coaster_priv_get_segment(const coaster_track *tr, int s, coaster_priv_seg *out);
+void coaster_priv_put_segment(coaster_track *tr, int s, const coaster_priv_seg *seg);
+/* Segment `at` made (the later ones moved up; count < COASTER_MAX_SEGMENTS) or taken out. Not built. */
+void coaster_priv_insert_segment(coaster_track *tr, int at, const coaster_priv_seg *seg);
+void coaster_priv_delete_segment(coaster_track *tr, int at);
+/* Segment s split at t in (0, 1): the two halves, the curve unchanged (coaster_bezier_split). */
+void coaster_priv_split_halves(const coaster_track *tr, int s, float t, coaster_priv_seg half[2]);
+/* Segment s and the one before it as one segment, from the previous one's start to the next one's:
+ * the inverse of a split (the joint's t read off its handles). COASTER_ECAPACITY (sections) or
+ * COASTER_ERANGE (a handle beyond COASTER_MAX_COORD); nothing changed. */
+coaster_result coaster_priv_join_pair(const coaster_track *tr, int s, coaster_priv_seg *out, coaster_status *st);
+
 /* The section covering (seg, t) and its speed (the kind's default resolved), or NONE. */
 static inline int coaster_priv_section(const coaster_track *tr, int seg, float t, float *speed)
 {

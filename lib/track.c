@@ -1,5 +1,5 @@
-/* track.c - the track's control points: adding, closing, smoothing; joints, sections and the
- * read-only views of a built track. The whole build is build.c. */
+/* track.c - the track's control points: adding, closing, smoothing, splitting and joining segments;
+ * joints, sections and the read-only views of a built track. The whole build is build.c. */
 #include <math.h>
 #include <string.h>
 #include "curve.h"
@@ -127,4 +127,155 @@ coaster_section_kind coaster_track_section_at(const coaster_track *track, int se
     kind = coaster_priv_section(track, segment, t, &sp);
     if (speed) *speed = sp;
     return (coaster_section_kind)kind;
+}
+
+/* ---- splitting and joining segments (the public calls are build.c's: they rebuild) ---- */
+
+void coaster_priv_get_segment(const coaster_track *tr, int s, coaster_priv_seg *out)
+{
+    memcpy(out->cp, tr->cp[s], sizeof out->cp);
+    out->lift = tr->lift[s];
+    out->lift_speed = tr->lift_speed[s];
+    out->src_line = tr->src_line[s];
+    out->bank_fixed = tr->bank_fixed[s];
+    out->bank_deg = tr->bank_deg[s];
+    memcpy(out->section, tr->section[s], sizeof out->section);
+}
+
+void coaster_priv_put_segment(coaster_track *tr, int s, const coaster_priv_seg *seg)
+{
+    memcpy(tr->cp[s], seg->cp, sizeof seg->cp);
+    tr->lift[s] = seg->lift;
+    tr->lift_speed[s] = seg->lift_speed;
+    tr->src_line[s] = seg->src_line;
+    tr->bank_fixed[s] = seg->bank_fixed;
+    tr->bank_deg[s] = seg->bank_deg;
+    memcpy(tr->section[s], seg->section, sizeof seg->section);
+    tr->built_ = 0;
+}
+
+void coaster_priv_insert_segment(coaster_track *tr, int at, const coaster_priv_seg *seg)
+{
+    coaster_priv_seg move;
+    int i;
+    for (i = tr->count; i > at; i--) {
+        coaster_priv_get_segment(tr, i - 1, &move);
+        coaster_priv_put_segment(tr, i, &move);
+    }
+    coaster_priv_put_segment(tr, at, seg);
+    tr->count++;
+}
+
+void coaster_priv_delete_segment(coaster_track *tr, int at)
+{
+    coaster_priv_seg move;
+    int i;
+    for (i = at; i + 1 < tr->count; i++) {
+        coaster_priv_get_segment(tr, i + 1, &move);
+        coaster_priv_put_segment(tr, i, &move);
+    }
+    tr->count--;
+    tr->built_ = 0;
+}
+
+/* The sections over [a, b) of a segment, re-mapped onto a piece's [0, 1] (a section reaching b
+ * reaches the piece's end); the rest of out zeroed. in and out may be the same. */
+static void sections_part(const coaster_section *in, float a, float b, coaster_section *out)
+{
+    coaster_section src[COASTER_SECTIONS];
+    int i, n = 0;
+    memcpy(src, in, sizeof src);
+    memset(out, 0, sizeof src);
+    for (i = 0; i < COASTER_SECTIONS; i++) {
+        coaster_section c = src[i];
+        int to_end = c.to >= b;
+        if (c.kind == COASTER_SECTION_NONE || !(c.to > a && c.from < b)) continue;
+        c.from = c.from <= a ? 0.0f : (c.from - a) / (b - a);
+        c.to = to_end ? 1.0f : (c.to - a) / (b - a);
+        if (c.from < c.to) out[n++] = c; /* a sliver that rounding closed is dropped */
+    }
+}
+
+void coaster_priv_split_halves(const coaster_track *tr, int s, float t, coaster_priv_seg half[2])
+{
+    int next = (s + 1) % tr->count;
+    float w = t * t * (3.0f - 2.0f * t); /* the fixed rolls' smoothstep (bank.c) */
+    coaster_priv_get_segment(tr, s, &half[0]);
+    half[1] = half[0];
+    coaster_bezier_split(tr->cp[s], t, half[0].cp, half[1].cp, NULL);
+    sections_part(tr->section[s], 0.0f, t, half[0].section);
+    sections_part(tr->section[s], t, 1.0f, half[1].section);
+    half[1].src_line = 0; /* no line of the file holds it */
+    /* the new joint: the roll there was between two fixed rolls, or blended into the mode's */
+    half[1].bank_fixed = (unsigned char)(tr->bank_fixed[s] && tr->bank_fixed[next]);
+    half[1].bank_deg = half[1].bank_fixed ? tr->bank_deg[s] + (tr->bank_deg[next] - tr->bank_deg[s]) * w : 0.0f;
+}
+
+/* Where the joint lies in the joined segment: a split at t leaves the handles either side of it
+ * t : 1 - t of the derivative there, so their lengths give t back; the chords where a handle is
+ * degenerate. Held to [0.02, 0.98] (the joined handles are at most 50 times as long). */
+static float joint_t(const coaster_track *tr, int p, int s)
+{
+    float hi = coaster_priv_len(v_sub(tr->cp[p][3], tr->cp[p][2]));
+    float ho = coaster_priv_len(v_sub(tr->cp[s][1], tr->cp[s][0])), t = 0.5f;
+    if (hi > 1e-3f * ho && ho > 1e-3f * hi) {
+        t = hi / (hi + ho);
+    } else {
+        hi = coaster_priv_len(v_sub(tr->cp[p][3], tr->cp[p][0]));
+        ho = coaster_priv_len(v_sub(tr->cp[s][3], tr->cp[s][0]));
+        if (hi + ho > 0.0f) t = hi / (hi + ho);
+    }
+    return t < 0.02f ? 0.02f : t > 0.98f ? 0.98f : t;
+}
+
+/* The sections of a (over [0, t)) and b (over [t, 1]) on one segment; a section the joint cut in
+ * two (same kind and speed either side) is one again. Returns how many, or -1: too many. */
+static int join_sections(const coaster_section *a, const coaster_section *b, float t, coaster_section *out)
+{
+    coaster_section all[2 * COASTER_SECTIONS];
+    int i, n = 0, k;
+    for (i = 0; i < COASTER_SECTIONS; i++)
+        if (a[i].kind != COASTER_SECTION_NONE) {
+            all[n] = a[i];
+            all[n].from = a[i].from * t;
+            all[n++].to = a[i].to >= 1.0f ? t : a[i].to * t;
+        }
+    for (i = 0; i < COASTER_SECTIONS; i++)
+        if (b[i].kind != COASTER_SECTION_NONE) {
+            coaster_section c = b[i];
+            c.from = c.from <= 0.0f ? t : t + c.from * (1.0f - t);
+            c.to = c.to >= 1.0f ? 1.0f : t + c.to * (1.0f - t);
+            for (k = 0; k < n; k++) /* the other half of one the joint cut */
+                if (all[k].to == t && c.from == t && all[k].kind == c.kind && all[k].speed == c.speed) break;
+            if (k < n) all[k].to = c.to;
+            else all[n++] = c;
+        }
+    for (i = k = 0; i < n; i++)
+        if (all[i].from < all[i].to) all[k++] = all[i];
+    if (k > COASTER_SECTIONS) return -1;
+    memset(out, 0, COASTER_SECTIONS * sizeof *out);
+    memcpy(out, all, (size_t)k * sizeof *out);
+    return k;
+}
+
+coaster_result coaster_priv_join_pair(const coaster_track *tr, int s, coaster_priv_seg *out, coaster_status *st)
+{
+    int n = tr->count, p = (s + n - 1) % n, next = (s + 1) % n, i;
+    float t = joint_t(tr, p, s);
+    vec3 end = tr->cp[next][0];
+    coaster_priv_seg joined;
+    coaster_priv_get_segment(tr, p, &joined); /* the previous one's start, lift and bank */
+    joined.cp[1] = v_add(joined.cp[0], v_scale(v_sub(tr->cp[p][1], tr->cp[p][0]), 1.0f / t));
+    joined.cp[2] = v_add(end, v_scale(v_sub(tr->cp[s][2], tr->cp[s][3]), 1.0f / (1.0f - t)));
+    joined.cp[3] = end;
+    for (i = 1; i < 3; i++)
+        if (!coaster_priv_point_ok(joined.cp[i]))
+            return coaster_priv_fail(st, COASTER_ERANGE, coaster_priv_at(tr->src_line[s], s),
+                                     "the joined segment's handle would lie beyond 1e6");
+    if (join_sections(tr->section[p], tr->section[s], t, joined.section) < 0)
+        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(tr->src_line[s], s),
+                                  "the joined segment would have more than ", COASTER_SECTIONS,
+                                  " sections (COASTER_SECTIONS)");
+    *out = joined;
+    return COASTER_OK;
 }

@@ -64,6 +64,8 @@ static void every_track_call_says_mismatch(void **state)
     EXPECT(coaster_track_set_segment_bank(&other, 0, 1, 10.0f, &st));
     EXPECT(coaster_track_joint(&other, 0, &j, &st));
     EXPECT(coaster_track_move_point(&other, 0, 1, cp[1], &st));
+    EXPECT(coaster_track_split_segment(&other, 0, 0.5f, &st));
+    EXPECT(coaster_track_remove_segment(&other, 0, &st));
     EXPECT(coaster_track_eval(&other, 0, 0.5f, &p, &st));
     EXPECT(coaster_track_eval_parts(&other, 0, 0.5f, COASTER_POINT_ALL, &p, &st));
     EXPECT(coaster_track_sample(&other, 0, 1, &p, &st));

@@ -249,6 +249,8 @@ static void corrupted_count_is_refused(void **state)
         assert_int_equal(coaster_track_lean_at_distance(&bad, 10.0f, &sm, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_cursor_find(&bad, &cur, 10.0f, NULL, NULL, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_move_point(&bad, seg, 1, cp[1], NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_split_segment(&bad, seg, 0.5f, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_remove_segment(&bad, seg, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_set_segment_bank(&bad, seg, 1, 10.0f, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_set_bank(&bad, COASTER_BANK_AUTO, NULL, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_format(&bad, buf, sizeof buf, NULL, NULL), COASTER_EINVAL);

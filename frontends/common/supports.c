@@ -9,7 +9,6 @@
 
 #define STEP 0.25f          /* centreline sample spacing */
 #define SAMPLES_MAX 16384   /* 4 km at STEP; a longer track is sampled coarser, with a wider margin */
-#define TIES_MAX 10000      /* as scene_mesh.c: a candidate at every 6th tie */
 #define HIGH_Y 1.5f         /* the old rule: high parts that face up stand on a post */
 #define UP_Y 0.3f
 #define MIN_GAP 2.0f        /* metres along between neighbours, so moved posts never pile up */
@@ -150,7 +149,7 @@ int supports_place(const coaster_track *tr, support *out, int max, supports_stat
 {
     supports_stats st = {0, 0, 0, 0, 0};
     float len = coaster_track_length(tr);
-    int nties = len > (float)TIES_MAX ? TIES_MAX : (int)floorf(len), i, n = 0;
+    int nties = len > (float)SUPPORTS_TIES_MAX ? SUPPORTS_TIES_MAX : (int)floorf(len), i, n = 0;
     if (nties > 0) sample_line(tr, &line);
     for (i = 0; i < nties && n < max; i += SUPPORT_SPACING) {
         float d0 = (float)i * len / (float)nties;

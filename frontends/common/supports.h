@@ -4,7 +4,8 @@
 #define COASTER_SUPPORTS_H
 #include "coaster.h"
 
-#define SUPPORTS_MAX 1700       /* a candidate every 6 m of at most 10000 m drawn (scene_mesh.c) */
+#define SUPPORTS_TIES_MAX 10000 /* ties drawn at most, a metre apart (trackmesh.c); a candidate at every 6th */
+#define SUPPORTS_MAX 1700       /* a candidate every 6 m of at most SUPPORTS_TIES_MAX m drawn */
 #define SUPPORT_SPACING 6       /* metres of track between candidates */
 #define SUPPORT_CLEAR 1.5f      /* no column or arm nearer than this to another part's centreline */
 #define SUPPORT_OWN 4.0f        /* track within this along the loop of the carried point is its own */

@@ -8,6 +8,11 @@
 const char *trackload_data_dir(void);
 /* Path of a data file (static buffer). */
 const char *trackload_data_path(const char *name);
+/* The largest track file read, in bytes. */
+#define TRACKLOAD_MAX_FILE (1 << 20)
+/* The files the options name, in order (the default track's three if none; none with --random:
+ * then 0): at most CLI_MAX_TRACKS, into files (static storage for the default's). */
+int trackload_files(const cli_track_opts *o, const char **files);
 /* Read a whole file (at most cap-1 bytes) into buf; 0 on success, else errno-style message in err. */
 int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *err, size_t errlen);
 /* Build `out` from the options: files in order, or a random seed, or the default track.

@@ -1,11 +1,18 @@
-/* coaster-render - the scene offscreen through OSMesa, to PNG. */
+/* coaster-render - the scene offscreen through OSMesa, to PNG, or to a video through ffmpeg. */
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <GL/osmesa.h>
 #include "camera.h"
 #include "cli.h"
@@ -26,6 +33,9 @@ typedef struct config {
     double time;
     int w, h;
     const char *out;
+    int out_given;
+    const char *video;  /* --video FILE.mp4 | FILE.webm: the frames through ffmpeg, not PNG */
+    int webm;
     long frames;
     double fps;
     int print_car;
@@ -39,15 +49,19 @@ typedef struct config {
 
 static const char usage_text[] =
     "Usage: coaster-render [OPTION]...\n"
-    "Draw the coaster scene offscreen (OpenGL 1.x through OSMesa) to PNG.\n"
+    "Draw the coaster scene offscreen (OpenGL 1.x through OSMesa) to PNG, or to a video through ffmpeg.\n"
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
     "  --time S              ride S seconds, then draw (default 10)\n"
     "  --size WxH            image size (default 1280x720)\n"
     "  --out FILE.png        output (default coaster.png); with --frames, one %d field (frame%04d.png);\n"
     "                        a numbered output's directory is made if missing (frames/ of frames/%04d.png)\n"
-    "  --frames N            a numbered sequence of N frames, 1/fps apart (default 1)\n"
-    "  --fps F               sequence frame rate (default 30)\n"
+    "  --video FILE.mp4      the frames as one video instead (.mp4: H.264, even sizes only; .webm: VP9),\n"
+    "                        piped to ffmpeg, which must be installed; the file is put in place only\n"
+    "                        when ffmpeg succeeds\n"
+    "  --frames N            a numbered sequence (or video) of N frames, 1/fps apart (default 1)\n"
+    "  --fps F               sequence frame rate (default 30); a sequence of over a second's work says\n"
+    "                        its progress on stderr (frame n of N, the time left)\n"
     "  --curve               also draw the report's line strip of the 1000-step table\n"
     "  --controls            show the control polygon and points\n"
     "  --no-hud              leave the HUD out\n"
@@ -63,10 +77,12 @@ static const char usage_text[] =
     "\n"
     "Examples:\n"
     "  coaster-render --camera ride --time 16 --out drop.png\n"
-    "  coaster-render --frames 300 --fps 30 --out frames/%04d.png && ffmpeg -i frames/%04d.png ride.mp4\n"
+    "  coaster-render --frames 300 --fps 30 --video ride.mp4\n"
+    "  coaster-render --frames 300 --fps 30 --out frames/%04d.png\n"
     "\n"
-    "Exit status: 0 done, 1 runtime failure (cannot write, no OSMesa), 2 bad usage or input; on SIGHUP, SIGINT,\n"
-    "SIGTERM, SIGQUIT, SIGPIPE (sent), SIGUSR1 or SIGALRM it removes its temporaries and dies by that signal.\n";
+    "Exit status: 0 done, 1 runtime failure (cannot write, no OSMesa, no ffmpeg or it failed), 2 bad usage or\n"
+    "input; on SIGHUP, SIGINT, SIGTERM, SIGQUIT, SIGPIPE (sent), SIGUSR1 or SIGALRM it removes its temporaries\n"
+    "(and ends ffmpeg) and dies by that signal.\n";
 
 /* The output name's %d-style fields (%d, %5d, %05d): a sequence needs exactly one. -1 if a %
  * starts anything else, -2 if a width is over 255 (no file name is longer). */
@@ -85,8 +101,45 @@ static int count_fields(const char *p)
     return n;
 }
 
+/* 1 if the name ends in ext (".mp4"), in any case. */
+static int ends_with(const char *name, const char *ext)
+{
+    size_t n = strlen(name), k = strlen(ext), i;
+    if (n <= k || name[n - k - 1] == '/') return 0;
+    for (i = 0; i < k; i++) {
+        char ch = name[n - k + i];
+        if ((ch >= 'A' && ch <= 'Z' ? ch + 32 : ch) != ext[i]) return 0;
+    }
+    return 1;
+}
+
+/* --out is PNG: another image format's ending, or a video's, is refused (exit 2). */
+static void out_name(const char *path)
+{
+    if (ends_with(path, ".mp4") || ends_with(path, ".webm"))
+        cli_die(EXIT_USAGE, "--out %s: --out writes PNG; --video %s writes a video", cli_shown(path), cli_shown(path));
+    cli_png_name("--out", path);
+}
+
+/* What --video writes, by its name's ending: 0 .mp4, 1 .webm; any other exits 2. */
+static int video_kind(const char *path)
+{
+    if (ends_with(path, ".mp4")) return 0;
+    if (ends_with(path, ".webm")) return 1;
+    cli_die(EXIT_USAGE, "--video %s: give the name a .mp4 (H.264) or .webm (VP9) ending", cli_shown(path));
+}
+
+/* --video takes the place of --out; H.264 in 4:2:0 (what players play) halves the chroma both
+ * ways, so an .mp4 needs even sides. */
+static void video_args_or_die(const config *c)
+{
+    if (c->out_given) cli_die(EXIT_USAGE, "--out and --video: one output at a time");
+    if (!c->webm && (c->w % 2 || c->h % 2))
+        cli_die(EXIT_USAGE, "--size %dx%d: an .mp4 (H.264, 4:2:0) needs an even width and height", c->w, c->h);
+}
+
 enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_STATS, O_IMM, O_CURVE, O_CONTROLS,
-       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS };
+       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -100,7 +153,7 @@ static void parse_args(config *c, int argc, char **argv)
         {"immediate", no_argument, 0, O_IMM},       {"curve", no_argument, 0, O_CURVE},
         {"controls", no_argument, 0, O_CONTROLS},   {"help", no_argument, 0, O_HELP},
         {"version", no_argument, 0, O_VERSION},     {"bench", required_argument, 0, O_BENCH},
-        {"print-supports", no_argument, 0, O_SUPPORTS},
+        {"print-supports", no_argument, 0, O_SUPPORTS}, {"video", required_argument, 0, O_VIDEO},
         {0, 0, 0, 0},
     };
     int opt, fields;
@@ -121,7 +174,8 @@ static void parse_args(config *c, int argc, char **argv)
             break;
         case O_TIME: c->time = cli_double("--time", optarg, 0, 1e6); break;
         case O_SIZE: cli_size("--size", optarg, MAX_SIDE, MAX_SIDE, &c->w, &c->h); break;
-        case O_OUT: c->out = optarg; cli_png_name("--out", optarg); break;
+        case O_OUT: c->out = optarg; c->out_given = 1; out_name(optarg); break;
+        case O_VIDEO: c->video = optarg; c->webm = video_kind(optarg); break;
         case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 1000000); break;
         case O_FPS: c->fps = cli_double("--fps", optarg, 0.001, 10000); break;
         case O_PRINT: c->print_car = 1; break;
@@ -143,6 +197,10 @@ static void parse_args(config *c, int argc, char **argv)
         }
     }
     cli_check_rest(&c->track, argc, argv);
+    if (c->video) {
+        video_args_or_die(c);
+        return;
+    }
     fields = count_fields(c->out);
     if (fields == -2) cli_die(EXIT_USAGE, "--out: '%s' has a %%d field wider than 255", c->out);
     if (fields < 0) cli_die(EXIT_USAGE, "--out: '%s' has a %% field other than %%d", c->out);
@@ -161,6 +219,210 @@ static void claim_stdout(const config *c)
     else if (c->bench) guard_stdout_or_die("--bench");
     else if (c->print_car) guard_stdout_or_die("--print-car");
 }
+
+/* ---- progress ------------------------------------------------------------------------ */
+
+/* A sequence's progress on stderr, once it looks like more than a second's work: rewritten in
+ * place on a terminal, else a line every tenth (a log is not flooded). */
+typedef struct progress {
+    long n;
+    double t0, t1, last; /* the start, the end of the first frame (the ride up to --time), the last line */
+    int tty, shown, tenth;
+} progress;
+
+static progress prog;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static void progress_start(long n)
+{
+    prog.n = n;
+    prog.t0 = now_s();
+    prog.tty = isatty(STDERR_FILENO);
+}
+
+/* One line, or on a terminal the line rewritten in place (padded over a longer one before). */
+static void progress_say(const char *line, int end)
+{
+    if (prog.tty) fprintf(stderr, "\r%s: %-40s%s", cli_prog, line, end ? "\n" : "");
+    else fprintf(stderr, "%s: %s\n", cli_prog, line);
+}
+
+/* `done` frames of n are written. The first one, which rides up to --time, is left out of the
+ * rate. */
+static void progress_frame(long done)
+{
+    double t = now_s(), left;
+    int tenth = (int)(done * 10 / prog.n);
+    char line[96];
+    if (done == 1) prog.t1 = t;
+    if (done < 2 || done == prog.n) return;
+    left = (t - prog.t1) / (double)(done - 1) * (double)(prog.n - done);
+    if (t - prog.t0 < 0.5 || t - prog.t0 + left <= 1.0) return; /* (the first frames' rate is unsteady) */
+    if (prog.tty ? t - prog.last < 0.1 : tenth == prog.tenth) return;
+    snprintf(line, sizeof line, "frame %ld of %ld, %.1f s left", done, prog.n, left);
+    progress_say(line, 0);
+    prog.last = t;
+    prog.tenth = tenth;
+    prog.shown = 1;
+}
+
+/* After the last frame, or before an error's line: a line in place is ended. */
+static void progress_end(int finished)
+{
+    char line[96];
+    if (!prog.shown) return;
+    snprintf(line, sizeof line, "%ld frames in %.1f s", prog.n, now_s() - prog.t0);
+    if (finished) progress_say(line, 1);
+    else if (prog.tty) fputc('\n', stderr);
+    prog.shown = 0;
+}
+
+/* ---- video --------------------------------------------------------------------------- */
+
+/* ffmpeg, reading raw frames from a pipe. It writes to outfile's temporary through /dev/fd/3,
+ * never by a name of its own: guard.c's unlink on a signal cannot race its open, and the user's
+ * name is never parsed by ffmpeg (a name starting with '-', a "proto:"). */
+typedef struct video {
+    outfile o;
+    pid_t pid;
+    int fd;              /* the pipe to ffmpeg's stdin */
+    unsigned char *rgb;  /* one frame, top row first */
+} video;
+
+static video vid;
+static char ffmpeg_path[4096];
+extern char **environ;
+
+/* The ffmpeg that PATH names into path; 0, or -1 if there is none. */
+static int find_ffmpeg(char *path, size_t n)
+{
+    const char *p = getenv("PATH");
+    if (!p) p = "/usr/bin:/bin";
+    for (;;) {
+        const char *end = strchr(p, ':');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        struct stat st;
+        int k = snprintf(path, n, "%.*s/ffmpeg", (int)len, len ? p : ".");
+        if (k > 0 && (size_t)k < n && stat(path, &st) == 0 && S_ISREG(st.st_mode) && access(path, X_OK) == 0) return 0;
+        if (!end) return -1;
+        p = end + 1;
+    }
+}
+
+/* In the child, between fork and exec (async-signal-safe calls only): the pipe as stdin, the
+ * temporary as fd 3, the signals guard.c blocks unblocked, and SIGKILL when this process dies
+ * (a signal ends it at once, and a half-fed ffmpeg must not live on). */
+static void exec_ffmpeg(const char *path, char *const *argv, int in, int out, pid_t parent)
+{
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, NULL);
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent) _exit(127);
+    in = fcntl(in, F_DUPFD_CLOEXEC, 10); /* above 0 and 3, whichever they were */
+    out = fcntl(out, F_DUPFD_CLOEXEC, 10);
+    if (in < 0 || out < 0 || dup2(in, 0) < 0 || dup2(out, 3) < 0) _exit(127);
+    execve(path, argv, environ);
+    _exit(127);
+}
+
+/* Start ffmpeg on the temporary beside --video (exit 1 if it cannot be). */
+static void video_start(const config *c, const char *ffmpeg)
+{
+    char err[4200], size[32], fps[32];
+    const char *mp4[] = {"-c:v", "libx264", "-preset", "medium", "-crf", "20", "-pix_fmt", "yuv420p", "-f", "mp4", NULL};
+    const char *webm[] = {"-c:v", "libvpx-vp9", "-crf", "32", "-b:v", "0", "-deadline", "good", "-cpu-used", "4",
+                          "-row-mt", "1", "-pix_fmt", "yuv420p", "-f", "webm", NULL};
+    const char *argv[48] = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostats", "-f", "rawvideo", "-pix_fmt",
+                            "rgb24", "-s", size, "-r", fps, "-i", "-"};
+    const char **codec = c->webm ? webm : mp4;
+    int n = 15, p[2];
+    pid_t parent = getpid();
+    snprintf(size, sizeof size, "%dx%d", c->w, c->h);
+    snprintf(fps, sizeof fps, "%.9g", c->fps);
+    while (*codec) argv[n++] = *codec++;
+    argv[n++] = "-y"; /* the temporary, made empty by outfile_open */
+    argv[n++] = "/dev/fd/3";
+    vid.rgb = malloc((size_t)c->w * (size_t)c->h * 3);
+    if (!vid.rgb) cli_die(EXIT_RUNTIME, "--size %dx%d: out of memory for a video frame", c->w, c->h);
+    if (outfile_open(&vid.o, c->video, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "--video %s", err);
+    if (pipe(p) != 0) {
+        outfile_abort(&vid.o);
+        cli_die(EXIT_RUNTIME, "--video: cannot make a pipe: %s", strerror(errno));
+    }
+    fcntl(p[0], F_SETFD, FD_CLOEXEC);
+    fcntl(p[1], F_SETFD, FD_CLOEXEC); /* else ffmpeg would hold its own input open */
+    vid.pid = fork();
+    if (vid.pid == 0) exec_ffmpeg(ffmpeg, (char *const *)argv, p[0], fileno(vid.o.f), parent);
+    close(p[0]);
+    vid.fd = p[1];
+    if (vid.pid < 0) {
+        outfile_abort(&vid.o);
+        cli_die(EXIT_RUNTIME, "--video: cannot start ffmpeg: %s", strerror(errno));
+    }
+}
+
+/* Wait for ffmpeg; its exit status, or 128 + the signal that ended it. */
+static int video_wait(void)
+{
+    int status;
+    close(vid.fd);
+    vid.fd = -1;
+    while (waitpid(vid.pid, &status, 0) < 0)
+        if (errno != EINTR) return 127;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 127;
+}
+
+/* ffmpeg failed: the old file (if any) stays, the temporary goes. */
+static void video_fail_or_die(const config *c, int rc, const char *what)
+{
+    outfile_abort(&vid.o);
+    progress_end(0);
+    if (rc == 127) cli_die(EXIT_RUNTIME, "--video %s: ffmpeg could not run%s; the file is as it was", cli_shown(c->video), what);
+    cli_die(EXIT_RUNTIME, "--video %s: ffmpeg failed (exit status %d)%s; the file is as it was", cli_shown(c->video), rc, what);
+}
+
+/* One frame to ffmpeg: RGB, rows flipped (GL reads bottom-up). */
+static void video_frame_or_die(const config *c, const unsigned char *rgba)
+{
+    size_t row = (size_t)c->w * 3, left = row * (size_t)c->h;
+    const unsigned char *at = vid.rgb;
+    int x, y;
+    for (y = 0; y < c->h; y++) {
+        const unsigned char *src = rgba + (size_t)(c->h - 1 - y) * (size_t)c->w * 4;
+        unsigned char *dst = vid.rgb + (size_t)y * row;
+        for (x = 0; x < c->w; x++, src += 4, dst += 3) memcpy(dst, src, 3);
+    }
+    while (left > 0) {
+        ssize_t k = write(vid.fd, at, left);
+        if (k > 0) { at += k; left -= (size_t)k; }
+        else if (k < 0 && errno == EINTR) continue;
+        else video_fail_or_die(c, video_wait(), " before the last frame"); /* EPIPE: it left */
+    }
+}
+
+/* The last frame is in: ffmpeg finishes the file, which is then put in place. */
+static void video_finish_or_die(const config *c)
+{
+    char err[4200];
+    int rc = video_wait();
+    if (rc != 0) video_fail_or_die(c, rc, "");
+    if (outfile_commit(&vid.o, err, sizeof err) != 0) {
+        progress_end(0);
+        cli_die(EXIT_RUNTIME, "--video %s", err);
+    }
+    free(vid.rgb);
+}
+
+/* ---- PNG frames ---------------------------------------------------------------------- */
 
 /* The file name of frame f: --out with its %d field filled, or --out itself; 0 if it does not
  * fit in n bytes. */
@@ -218,6 +480,13 @@ static void check_or_die(const config *c, double tick_seconds)
     char name[4096];
     long f;
     guard_ticks_or_die("--time", c->time + (double)c->frames / c->fps, tick_seconds);
+    if (c->video) {
+        guard_output_or_die("--video", c->video, &c->track);
+        guard_distinct_or_die("--video", c->video, "--save-track", c->track.save_track);
+        if (find_ffmpeg(ffmpeg_path, sizeof ffmpeg_path) != 0)
+            cli_die(EXIT_RUNTIME, "--video: ffmpeg is not installed (none on PATH); install it, or write PNG frames with --out");
+        return;
+    }
     check_names_or_die(c);
     sequence_dir_or_die(c);
     for (f = 0; f < c->frames; f++) {
@@ -234,6 +503,7 @@ static void write_frame_or_die(const config *c, long f, const unsigned char *buf
     char name[4096], err[4200];
     frame_name(c, f, name, sizeof name);
     if (png_write_rgba(name, buf, c->w, c->h, 1, err, sizeof err) == 0) return;
+    progress_end(0);
     if (c->frames > 1 && f > 0) cli_die(EXIT_RUNTIME, "%s (frames 0..%ld were written; the rest are as they were)", err, f - 1);
     cli_die(EXIT_RUNTIME, "%s", err);
 }
@@ -410,12 +680,18 @@ int main(int argc, char **argv)
         bench(&g, &c);
         return 0;
     }
+    if (c.video) video_start(&c, ffmpeg_path);
+    progress_start(c.frames);
     for (f = 0; f < c.frames; f++) {
         ride_to(&g, c.time + (double)f / c.fps);
         draw(&g, &c);
-        write_frame_or_die(&c, f, g.buf);
+        if (c.video) video_frame_or_die(&c, g.buf);
+        else write_frame_or_die(&c, f, g.buf);
         if (c.print_car) print_car(&g, f);
+        progress_frame(f + 1);
     }
+    if (c.video) video_finish_or_die(&c);
+    progress_end(1);
     scene_free(&g.sc);
     OSMesaDestroyContext(g.ctx);
     free(g.buf);

@@ -416,30 +416,11 @@ static void report_summary(const session *r)
             guard_stop_signal ? " (stopped by signal)" : "");
 }
 
-/* Where a car that could not crest rolled back and came to rest, into buf (empty if it did not):
- * for the summary, or (why = 1) as the reason --check fails. */
-static void valley_text(char *buf, size_t n, int why)
-{
-    coaster_valley v;
-    buf[0] = '\0';
-    if (!coaster_ride_valley(&ride, &v)) return;
-    if (v.at_rest && why)
-        snprintf(buf, n, "the car came to rest in a valley at %.1f m after %.1f s", v.rest_at, v.rest_time);
-    else if (v.at_rest && v.rolled_back)
-        snprintf(buf, n, "valley at %.1f m after %.1f s (rolled back at %.1f m after %.1f s, then came to rest)",
-                 v.rest_at, v.rest_time, v.back_at, v.back_time);
-    else if (v.at_rest)
-        snprintf(buf, n, "valley at %.1f m after %.1f s (the car stopped there)", v.rest_at, v.rest_time);
-    else
-        snprintf(buf, n, "%srolled back at %.1f m after %.1f s (still swinging)", why ? "the car " : "", v.back_at,
-                 v.back_time);
-}
-
 /* The summary's notes: the valley, and which rule a classic ride followed. */
 static void report_notes(const session *r)
 {
     char line[256];
-    valley_text(line, sizeof line, 0);
+    report_valley_text(&ride, line, sizeof line, 0);
     if (line[0]) fprintf(stderr, "coaster-ride: %s\n", line);
     if (coaster_ride_mode(&ride) != COASTER_MODE_CLASSIC) return;
     if (coaster_ride_classic_rule(&ride) == COASTER_CLASSIC_CONSTANT)
@@ -454,7 +435,7 @@ static int check_status(const session *r)
 {
     char why[512], valley[256];
     int n = 0;
-    valley_text(valley, sizeof valley, 1);
+    report_valley_text(&ride, valley, sizeof valley, 1);
     if (!r->c.check || (!report_outside(&r->rep) && !valley[0])) return 0;
     if (!r->c.quiet) return EXIT_ENVELOPE;
     why[0] = '\0';
@@ -473,7 +454,7 @@ static void write_json_or_die(session *r)
     static outfile o;
     char valley[256];
     ride_facts f;
-    valley_text(valley, sizeof valley, 0);
+    report_valley_text(&ride, valley, sizeof valley, 0);
     f.mode = coaster_mode_name(coaster_ride_mode(&ride));
     f.bank = coaster_bank_name(coaster_track_bank(&track));
     f.limits = r->c.track.limits == CLI_LIMITS_ASTM ? "astm" : "comfort";
@@ -482,6 +463,7 @@ static void write_json_or_die(session *r)
     f.top_speed = (float)r->top;
     f.valley = valley;
     f.stopped = guard_stop_signal != 0;
+    f.head = NULL;
     if (outfile_open(&o, r->c.json, r->err, sizeof r->err) != 0) cli_die(EXIT_RUNTIME, "%s", r->err);
     report_json(&r->rep, &f, &o);
     if (outfile_commit(&o, r->err, sizeof r->err) != 0) cli_die(EXIT_RUNTIME, "%s", r->err);
@@ -508,7 +490,7 @@ int main(int argc, char **argv)
     if (!r.c.quiet) {
         report_summary(&r);
         report_notes(&r);
-        report_print(&r.rep, &track);
+        report_print(&r.rep, &track, stderr, "coaster-ride: ");
     }
     if (r.c.json) write_json_or_die(&r);
     return check_status(&r);

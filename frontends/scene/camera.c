@@ -7,6 +7,12 @@
 #define FOLLOW_BACK 9.0f
 #define FOLLOW_UP 4.0f
 #define FOLLOW_TAU 0.35f /* seconds: how quickly the follow camera catches up */
+#define RIDE_EYE_UP 1.5f     /* metres above the track: a rider's eyes over the car */
+#define RIDE_EYE_AHEAD 1.4f  /* metres ahead of the car's point: clear of the teapot's spout */
+#define RIDE_AHEAD_S 0.6f    /* seconds of track ahead a rider looks at */
+#define RIDE_AHEAD_MIN 5.0f  /* metres */
+#define RIDE_AHEAD_MAX 18.0f
+#define RIDE_TAU 0.15f       /* seconds: how quickly the head turns */
 
 
 const char *camera_name(cam_mode m)
@@ -25,28 +31,46 @@ int camera_parse(const char *s, cam_mode *m)
 
 void camera_init(camera *c, cam_mode mode, const coaster_track *track)
 {
-    coaster_vec3 lo, hi, mid;
-    float ext;
-    coaster_track_bounds(track, &lo, &hi);
-    ext = fmaxf(hi.x - lo.x, hi.z - lo.z);
     memset(c, 0, sizeof *c);
     c->mode = mode;
-    mid.x = 0.5f * (lo.x + hi.x);
-    mid.y = 0.5f * (lo.y + hi.y);
-    mid.z = 0.5f * (lo.z + hi.z);
-    /* from the south-east, above, looking at the middle, as near as frames the whole track: its
-     * widest extent takes about 70% of a 16:9 view (60 degrees high), all of a 4:3 one */
-    {
-        float k = 0.72f * ext / sqrtf(0.55f * 0.55f + 0.5f * 0.5f + 0.75f * 0.75f);
-        c->pos.x = mid.x + 0.55f * k;
-        c->pos.y = mid.y + 0.5f * k;
-        c->pos.z = mid.z + 0.75f * k;
+    c->track = track;
+    camera_frame(c, track, 16.0f / 9.0f);
+}
+
+/* The points that must be in view: the centreline every few metres and the ground beneath. */
+#define FRAME_POINTS 400
+#define FRAME_MARGIN 0.9f /* of the half-view: 5% clear at each edge */
+
+/* Distance from the centre `mid` along -f at which point p fits the view (tx, ty: tangents of
+ * the half-angles); the largest over the points frames them all. */
+static float fit_distance(coaster_vec3 p, coaster_vec3 mid, coaster_vec3 f, coaster_vec3 r, coaster_vec3 u, float tx, float ty)
+{
+    coaster_vec3 d = vec_sub(p, mid);
+    float x = fabsf(vec_dot(d, r)), y = fabsf(vec_dot(d, u)), z = vec_dot(d, f);
+    return fmaxf(x / tx, y / ty) - z;
+}
+
+void camera_frame(camera *c, const coaster_track *track, float aspect)
+{
+    coaster_vec3 lo, hi, mid, f = vec_unit(vec_make(-0.55f, -0.5f, -0.75f)), r, u;
+    float ty = tanf(0.5f * CAM_FOVY_DEG * 3.14159265f / 180.0f) * FRAME_MARGIN, tx = ty * (aspect > 0.1f ? aspect : 1.0f);
+    float len = coaster_track_length(track), dist = 1.0f;
+    int i;
+    coaster_track_bounds(track, &lo, &hi);
+    mid = vec_scale(vec_add(lo, hi), 0.5f);
+    mid.y = 0.5f * (hi.y + fminf(lo.y, 0.0f)); /* the ground under the track is in the picture too */
+    r = vec_unit(vec_cross(f, vec_make(0, 1, 0)));
+    u = vec_cross(r, f);
+    for (i = 0; i < FRAME_POINTS && len > 0.0f; i++) {
+        coaster_sample s;
+        if (coaster_track_lean_at_distance(track, len * (float)i / FRAME_POINTS, &s, NULL) != COASTER_OK) continue;
+        dist = fmaxf(dist, fit_distance(s.pos, mid, f, r, u, tx, ty));
+        s.pos.y = fminf(lo.y, 0.0f);
+        dist = fmaxf(dist, fit_distance(s.pos, mid, f, r, u, tx, ty));
     }
-    {
-        float dx = mid.x - c->pos.x, dy = mid.y - c->pos.y, dz = mid.z - c->pos.z;
-        c->yaw = atan2f(dx, -dz);
-        c->pitch = atan2f(dy, sqrtf(dx * dx + dz * dz));
-    }
+    c->pos = vec_sub(mid, vec_scale(f, dist));
+    c->yaw = atan2f(f.x, -f.z);
+    c->pitch = asinf(f.y);
 }
 
 static coaster_vec3 follow_goal(const coaster_ride_state *s)
@@ -62,15 +86,31 @@ static coaster_vec3 follow_goal(const coaster_ride_state *s)
     return g;
 }
 
+/* The rider's eye: seated in the front car, its up the banked frame's. */
+static coaster_vec3 ride_eye(const coaster_ride_state *s)
+{
+    return vec_add(vec_add(s->pos, vec_scale(s->up, RIDE_EYE_UP)), vec_scale(s->tangent, RIDE_EYE_AHEAD));
+}
+
+/* Where a rider looks: at the track RIDE_AHEAD_S seconds ahead (RIDE_AHEAD_MIN..MAX metres), so
+ * at a crest the head drops with the track instead of staring at the sky. */
+static coaster_vec3 ride_goal(const camera *c, const coaster_ride_state *s)
+{
+    coaster_sample ahead;
+    float d = fminf(fmaxf(s->speed * RIDE_AHEAD_S, RIDE_AHEAD_MIN), RIDE_AHEAD_MAX);
+    if (!c->track || coaster_track_lean_at_distance(c->track, s->distance + d, &ahead, NULL) != COASTER_OK) return s->tangent;
+    /* half the track ahead, half the way the car points: a head turns less than the eyes */
+    return vec_unit(vec_add(vec_unit(vec_sub(ahead.pos, ride_eye(s))), s->tangent));
+}
+
 void camera_update(camera *c, const coaster_ride_state *s, float dt)
 {
-    coaster_vec3 g = follow_goal(s);
-    float a;
-    if (!c->follow_valid) { c->follow = g; c->follow_valid = 1; return; }
-    a = 1.0f - expf(-dt / FOLLOW_TAU); /* the report's lerp, made independent of the frame rate */
-    c->follow.x += (g.x - c->follow.x) * a;
-    c->follow.y += (g.y - c->follow.y) * a;
-    c->follow.z += (g.z - c->follow.z) * a;
+    coaster_vec3 g = follow_goal(s), l = ride_goal(c, s);
+    float a = 1.0f - expf(-dt / FOLLOW_TAU), b = 1.0f - expf(-dt / RIDE_TAU); /* the report's lerp, made independent of the frame rate */
+    if (!c->follow_valid || dt <= 0.0f) { c->follow = g; c->follow_valid = 1; }
+    else c->follow = vec_add(c->follow, vec_scale(vec_sub(g, c->follow), a));
+    if (!c->look_valid || dt <= 0.0f) { c->look = l; c->look_valid = 1; }
+    else c->look = vec_unit(vec_add(c->look, vec_scale(vec_sub(l, c->look), b)));
 }
 
 void camera_view(const camera *c, const coaster_ride_state *s, view *v)
@@ -89,12 +129,14 @@ void camera_view(const camera *c, const coaster_ride_state *s, view *v)
         v->target = vec_add(s->pos, vec_scale(wup, 1.0f));
         v->up = wup;
         return;
-    default:
-        /* in the seat: up the frame's up, looking along the track; banks and loops with it */
-        v->eye = vec_add(vec_add(s->pos, vec_scale(s->up, 1.5f)), vec_scale(s->tangent, 1.4f)); /* just ahead of the spout */
-        v->target = vec_add(v->eye, vec_add(s->tangent, vec_scale(s->up, -0.12f)));
-        v->up = s->up;
+    default: {
+        /* in the seat: up the frame's up (banks and loops with it), the head turned to the track ahead */
+        coaster_vec3 look = c->look_valid ? c->look : ride_goal(c, s);
+        v->eye = ride_eye(s);
+        v->target = vec_add(v->eye, look);
+        v->up = vec_unit(vec_sub(s->up, vec_scale(look, vec_dot(s->up, look))));
         return;
+    }
     }
 }
 

@@ -5,21 +5,31 @@
 
 typedef enum cam_mode { CAM_FREE, CAM_FOLLOW, CAM_RIDE, CAM_COUNT } cam_mode;
 
+#define CAM_FOVY_DEG 60.0f      /* the scene's vertical field of view (scene.c's FOVY) */
+
 typedef struct camera {
     cam_mode mode;
     coaster_vec3 pos;    /* free: eye */
     float yaw, pitch;    /* free: radians; yaw 0 looks along -z */
     coaster_vec3 follow; /* follow: the smoothed eye */
     int follow_valid;
+    coaster_vec3 look;   /* ride: the smoothed direction the rider's head looks in */
+    int look_valid;
+    const coaster_track *track; /* the track ridden (camera_init's), for the ride camera's look ahead */
 } camera;
 
 typedef struct view { coaster_vec3 eye, target, up; } view;
 
 const char *camera_name(cam_mode m);
 int camera_parse(const char *s, cam_mode *m);
-/* Free camera placed to overlook the whole track. */
+/* Set up for the track (kept by pointer: it must outlive the camera), the free camera framing it
+ * in a 16:9 view. */
 void camera_init(camera *c, cam_mode mode, const coaster_track *track);
-/* Follow camera: move the eye towards its goal behind and above the car (frame-rate independent). */
+/* Place the free camera, from the south-east and above, as near as lets the whole track (its
+ * centreline and the ground under it) fit a view of this aspect (width / height) with a margin. */
+void camera_frame(camera *c, const coaster_track *track, float aspect);
+/* Follow camera: move the eye towards its goal behind and above the car; ride camera: turn the
+ * head towards the track ahead (both frame-rate independent; dt 0 jumps there). */
 void camera_update(camera *c, const coaster_ride_state *s, float dt);
 void camera_view(const camera *c, const coaster_ride_state *s, view *v);
 /* Free camera movement in its own axes: forward, right, up (metres), and look (radians). */

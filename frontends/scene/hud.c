@@ -260,8 +260,8 @@ static void chart(const struct scene *s, const hud_info *hud, float x, float y, 
 }
 
 /* Lines under the readouts, each with its colour: the random track's seed, where the car rolled
- * back or rests, a classic ride's constant-velocity rule. Returns how many. */
-#define HUD_NOTES 4
+ * back or rests, a classic ride's constant-velocity rule, the program's note. Returns how many. */
+#define HUD_NOTES 5
 typedef struct hud_note { char text[96]; float r, g, b; } hud_note;
 static void note(hud_note *n, const char *str, float r, float g, float b)
 {
@@ -287,6 +287,7 @@ static int notes(const hud_info *hud, hud_note *out)
         note(&out[n++], "classic: constant velocity", 0.6f, 0.85f, 1.0f);
         note(&out[n++], "(the report's rule off its tuned curve)", 0.6f, 0.85f, 1.0f);
     }
+    if (hud->note && *hud->note) note(&out[n++], hud->note, 1.0f, 0.85f, 0.95f);
     return n;
 }
 

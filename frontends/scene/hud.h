@@ -27,6 +27,7 @@ typedef struct hud_info {
                                    per axis at 0.2 s, pale, and 12 s, deeper) */
     const coaster_judge *judge; /* astm: each axis's margin so far, green to red, under the chart; or NULL */
     const coaster_stats *stats; /* the statistics and ratings panel (bottom left), or NULL: not shown */
+    const char *note;           /* the program's own line under the readouts (the viewer's edit mode), or NULL */
 } hud_info;
 
 /* Draw the HUD over the scene s's w x h frame. */

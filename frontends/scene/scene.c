@@ -9,7 +9,7 @@
 #include "vec.h"
 
 #define TEAPOT_SCALE 0.42f
-#define FOVY 60.0 /* degrees; scene_project, which the viewer's picking uses, reads the same matrices */
+#define FOVY CAM_FOVY_DEG /* degrees (camera.h: the free camera frames the track by it); scene_project, which the viewer's picking uses, reads the same matrices */
 #define ZNEAR 0.1
 #define ZFAR 1200.0
 

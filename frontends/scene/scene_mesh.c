@@ -1,17 +1,12 @@
 /* scene_mesh.c - the scene's geometry in OpenGL 1.x immediate calls, for display lists:
- * the teapot from its patches, the track (rails, ties, posts), the report's line strip,
+ * the teapot from its patches, the track (trackmesh.c's rails, ties, posts), the report's line strip,
  * the control polygon (the surroundings are scenery.c). */
 #include <math.h>
 #include "scene_mesh.h"
-#include "supports.h"
+#include "trackmesh.h"
 #include "vec.h"
 
 #define TEAPOT_STEPS 10
-#define RAIL_HALF 0.55f
-#define RAIL_SIZE 0.07f
-#define SAMPLE_STEP 0.5f
-#define RAIL_SAMPLES_MAX 20000 /* per rail strip: 160k vertices at most */
-#define TIES_MAX 10000
 
 static void vtx(coaster_vec3 p) { glVertex3f(p.x, p.y, p.z); }
 static void nrm(coaster_vec3 n) { glNormal3f(n.x, n.y, n.z); }
@@ -56,101 +51,30 @@ void mesh_teapot(const teapot *pot)
     glEnd();
 }
 
-/* ---- the track ---------------------------------------------------------------- */
+/* ---- the track: trackmesh.c's geometry, as GL calls ------------------------------- */
 
-static void box_face(coaster_vec3 c, coaster_vec3 a, coaster_vec3 b, coaster_vec3 n) /* quad centred at c spanning +-a, +-b, facing n */
+static void gl_part(void *ctx, trackmesh_part part)
 {
-    nrm(n);
-    vtx(vec_sub(vec_sub(c, a), b)); vtx(vec_sub(vec_add(c, a), b)); vtx(vec_add(vec_add(c, a), b)); vtx(vec_add(vec_sub(c, a), b));
+    (void)ctx;
+    switch (part) {
+    case TRACKMESH_RAILS: glColor3f(0.75f, 0.1f, 0.12f); break; /* red rails */
+    case TRACKMESH_TIES: glColor3f(0.45f, 0.32f, 0.22f); break;
+    case TRACKMESH_POSTS: glColor3f(0.6f, 0.6f, 0.63f); break;
+    case TRACKMESH_FOOTINGS: glColor3f(0.72f, 0.7f, 0.66f); break;
+    }
 }
+static void gl_begin(void *ctx, trackmesh_prim prim) { (void)ctx; glBegin(prim == TRACKMESH_STRIP ? GL_QUAD_STRIP : GL_QUADS); }
+static void gl_normal(void *ctx, coaster_vec3 n) { (void)ctx; nrm(n); }
+static void gl_vertex(void *ctx, coaster_vec3 p) { (void)ctx; vtx(p); }
+static void gl_end(void *ctx) { (void)ctx; glEnd(); }
+static const trackmesh_sink gl_sink = {NULL, gl_part, gl_begin, gl_normal, gl_vertex, gl_end};
 
 void mesh_box(coaster_vec3 c, coaster_vec3 ax, coaster_vec3 ay, coaster_vec3 az) /* half-extent axes */
 {
-    box_face(vec_add(c, ax), ay, az, vec_unit(ax)); box_face(vec_sub(c, ax), az, ay, vec_unit(vec_scale(ax, -1)));
-    box_face(vec_add(c, ay), az, ax, vec_unit(ay)); box_face(vec_sub(c, ay), ax, az, vec_unit(vec_scale(ay, -1)));
-    box_face(vec_add(c, az), ax, ay, vec_unit(az)); box_face(vec_sub(c, az), ay, ax, vec_unit(vec_scale(az, -1)));
+    trackmesh_box(&gl_sink, c, ax, ay, az);
 }
 
-/* Samples along the track: one per `step` metres, but never more than `cap`, so any valid
- * track (up to 1e6 m across) draws in bounded time and memory; a huge track is drawn
- * coarser, which at its size no screen can tell. */
-static int samples(const coaster_track *tr, float step, int cap)
-{
-    float n = ceilf(coaster_track_length(tr) / step);
-    return n < 1.0f ? 1 : n > (float)cap ? cap : (int)n;
-}
-
-static void rails(const coaster_track *tr)
-{
-    int n = samples(tr, SAMPLE_STEP, RAIL_SAMPLES_MAX), i, side, k;
-    for (side = -1; side <= 1; side += 2) {
-        /* a square tube: four strips, each following the track frame */
-        for (k = 0; k < 4; k++) {
-            glBegin(GL_QUAD_STRIP);
-            for (i = 0; i <= n; i++) {
-                coaster_point p;
-                coaster_vec3 c, d1, d2, nn;
-                float a0 = (float)k * 1.5707963f + 0.7853982f, a1 = a0 + 1.5707963f;
-                coaster_track_at_distance(tr, (float)(i % n) * coaster_track_length(tr) / (float)n, &p, NULL);
-                c = vec_add(vec_add(p.pos, vec_scale(p.lateral, side * RAIL_HALF)), vec_scale(p.up, 0.2f));
-                d1 = vec_add(vec_scale(p.up, cosf(a0) * RAIL_SIZE), vec_scale(p.lateral, sinf(a0) * RAIL_SIZE));
-                d2 = vec_add(vec_scale(p.up, cosf(a1) * RAIL_SIZE), vec_scale(p.lateral, sinf(a1) * RAIL_SIZE));
-                nn = vec_unit(vec_add(d1, d2));
-                nrm(nn);
-                vtx(vec_add(c, d1));
-                vtx(vec_add(c, d2));
-            }
-            glEnd();
-        }
-    }
-}
-
-static void ties(const coaster_track *tr)
-{
-    int nties = coaster_track_length(tr) > (float)TIES_MAX ? TIES_MAX : (int)floorf(coaster_track_length(tr)), i; /* a tie a metre */
-    glColor3f(0.45f, 0.32f, 0.22f);
-    for (i = 0; i < nties; i++) {
-        coaster_point p;
-        coaster_track_at_distance(tr, (float)i * coaster_track_length(tr) / (float)nties, &p, NULL);
-        mesh_box(vec_add(p.pos, vec_scale(p.up, 0.1f)), vec_scale(p.lateral, RAIL_HALF + 0.15f), vec_scale(p.up, 0.05f), vec_scale(p.tangent, 0.12f));
-    }
-}
-
-/* An offset support's arm: a beam under the track from the column's top to the carried point. */
-static void arm(const support *s)
-{
-    coaster_vec3 a = vec_make(s->foot_x, s->top_y - 0.1f, s->foot_z), b = vec_make(s->carried.x, s->top_y - 0.1f, s->carried.z);
-    coaster_vec3 run = vec_sub(b, a), dir = vec_unit(run);
-    float half = 0.5f * vec_len(run) + 0.14f; /* into the column and past the centre */
-    mesh_box(vec_scale(vec_add(a, b), 0.5f), vec_scale(dir, half), vec_make(0, 0.1f, 0), vec_make(-dir.z * 0.12f, 0, dir.x * 0.12f));
-}
-
-/* The supports (supports.c says where they stand): columns, arms and concrete footings. */
-static void posts(const coaster_track *tr)
-{
-    static support sup[SUPPORTS_MAX];
-    int n = supports_place(tr, sup, SUPPORTS_MAX, NULL), i;
-    glColor3f(0.6f, 0.6f, 0.63f);
-    for (i = 0; i < n; i++) {
-        const support *s = &sup[i];
-        float half = 0.5f * (s->top_y - s->ground_y);
-        mesh_box(vec_make(s->foot_x, s->ground_y + half, s->foot_z), vec_make(0.14f, 0, 0), vec_make(0, half, 0), vec_make(0, 0, 0.14f));
-        if (s->offset) arm(s);
-    }
-    glColor3f(0.72f, 0.7f, 0.66f);
-    for (i = 0; i < n; i++)
-        mesh_box(vec_make(sup[i].foot_x, sup[i].ground_y + 0.15f, sup[i].foot_z), vec_make(0.4f, 0, 0), vec_make(0, 0.15f, 0), vec_make(0, 0, 0.4f));
-}
-
-void mesh_track(const coaster_track *tr)
-{
-    glColor3f(0.75f, 0.1f, 0.12f); /* red rails */
-    rails(tr);
-    glBegin(GL_QUADS);
-    ties(tr);
-    posts(tr);
-    glEnd();
-}
+void mesh_track(const coaster_track *tr) { trackmesh_track(tr, &gl_sink); }
 
 void mesh_curve(const coaster_track *tr)
 {

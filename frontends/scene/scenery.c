@@ -6,7 +6,7 @@
 #include "vec.h"
 
 #define PI_F 3.14159265f
-#define GROUND_EXT 1150.0f /* just inside the far plane */
+#define GROUND_EXT 1150 /* metres: just inside the far plane */
 #define GRID_EXT 120       /* the grid fades out by here */
 #define ROOF 6.5f          /* the station's roof above the track: over the follow camera (4 m up) */
 
@@ -39,26 +39,40 @@ void scenery_sky(coaster_vec3 eye)
     glDepthMask(GL_TRUE);
 }
 
-/* Tiles of `tile` metres over |x|, |z| < ext, skipping |x|, |z| < hole. */
-static void tiles(float ext, float hole, float tile)
+/* The ground's grid lines along one axis, in metres: every NEAR_TILE within NEAR_EXT (per-vertex
+ * fog and light stay smooth near the track), every FAR_TILE out to GROUND_EXT. */
+#define NEAR_TILE 10
+#define NEAR_EXT 200
+#define FAR_TILE 50
+#define FAR_LINES ((GROUND_EXT - NEAR_EXT) / FAR_TILE)
+#define GROUND_LINES (2 * FAR_LINES + 2 * NEAR_EXT / NEAR_TILE + 1)
+
+static int ground_lines(float *at)
 {
-    float x, z;
-    for (x = -ext; x < ext; x += tile)
-        for (z = -ext; z < ext; z += tile) {
-            if (x >= -hole && x + tile <= hole && z >= -hole && z + tile <= hole) continue;
-            glVertex3f(x, 0, z); glVertex3f(x, 0, z + tile); glVertex3f(x + tile, 0, z + tile); glVertex3f(x + tile, 0, z);
-        }
+    int n = 0, k;
+    for (k = FAR_LINES; k > 0; k--) at[n++] = (float)(-NEAR_EXT - k * FAR_TILE);
+    for (k = -NEAR_EXT; k <= NEAR_EXT; k += NEAR_TILE) at[n++] = (float)k;
+    for (k = 1; k <= FAR_LINES; k++) at[n++] = (float)(NEAR_EXT + k * FAR_TILE);
+    return n;
 }
 
 void scenery_ground(void)
 {
-    int i, j;
-    glBegin(GL_QUADS);
+    float at[GROUND_LINES];
+    int n = ground_lines(at), i, j;
     glNormal3f(0, 1, 0);
     glColor3f(0.36f, 0.52f, 0.3f);
-    tiles(200.0f, 0.0f, 10.0f); /* small near the track, so per-vertex fog and light stay smooth */
-    tiles(GROUND_EXT, 200.0f, 50.0f);
-    glEnd();
+    /* One grid of rows that share every vertex: fine tiles beside coarse ones would leave
+     * T-junctions along |x|, |z| = NEAR_EXT, and the rasterizer's rounding opened single
+     * pixels of sky there. */
+    for (j = 0; j + 1 < n; j++) {
+        glBegin(GL_QUAD_STRIP);
+        for (i = 0; i < n; i++) {
+            glVertex3f(at[i], 0, at[j]);
+            glVertex3f(at[i], 0, at[j + 1]);
+        }
+        glEnd();
+    }
     glDisable(GL_LIGHTING);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -92,6 +106,33 @@ static float lift_foot(const coaster_track *tr)
     return d;
 }
 
+#define PILLAR_CLEAR 1.8f /* metres from a pillar's axis to the track's centreline: the car passes */
+
+/* How near the track's centreline comes to the vertical line through (x, z) between the
+ * heights lo and hi (the track sampled every metre, at most 10000 samples). */
+static float nearest_track(const coaster_track *tr, float x, float z, float lo, float hi)
+{
+    float len = coaster_track_length(tr), best = 1e30f, step = len > 10000.0f ? len / 10000.0f : 1.0f, d;
+    for (d = 0.0f; d < len; d += step) {
+        coaster_sample s;
+        float dx, dz;
+        if (coaster_track_lean_at_distance(tr, d, &s, NULL) != COASTER_OK || s.pos.y < lo - 2.0f || s.pos.y > hi + 2.0f) continue;
+        dx = s.pos.x - x;
+        dz = s.pos.z - z;
+        if (dx * dx + dz * dz < best) best = dx * dx + dz * dz;
+    }
+    return sqrtf(best);
+}
+
+/* A pillar at c, moved out along `out` (0.5 m at a time, 8 m at most) until the track passes
+ * clear of it: a station on a curve must not stand a pillar in the car's way. */
+static coaster_vec3 clear_pillar(const coaster_track *tr, coaster_vec3 c, coaster_vec3 out, float top)
+{
+    int i;
+    for (i = 0; i < 16 && nearest_track(tr, c.x, c.z, 0.0f, top) < PILLAR_CLEAR; i++) c = vec_add(c, vec_scale(out, 0.5f));
+    return c;
+}
+
 void scenery_station(const coaster_track *tr)
 {
     const float len = 16.0f, foot = lift_foot(tr);
@@ -117,6 +158,7 @@ void scenery_station(const coaster_track *tr)
         for (k = 0; k < 4; k++) {
             coaster_vec3 c = vec_add(vec_make(m.pos.x, y + 0.5f * ROOF, m.pos.z),
                                      vec_add(vec_scale(along, k & 1 ? 0.95f : -0.95f), vec_scale(side, k & 2 ? 3.9f : -1.4f)));
+            c = clear_pillar(tr, c, vec_scale(side, k & 2 ? 1.0f : -1.0f), y + ROOF);
             mesh_box(c, vec_make(0.12f, 0, 0), vec_make(0, 0.5f * ROOF, 0), vec_make(0, 0, 0.12f));
         }
     }

@@ -8,7 +8,8 @@
 extern const GLfloat scenery_horizon[4];
 /* A dome of sky about the eye, zenith to horizon, drawn first without depth. */
 void scenery_sky(coaster_vec3 eye);
-/* Ground out to the far plane; a grid that fades out before it could shimmer. */
+/* Ground out to the far plane, one mesh without T-junctions (they let the sky through in single
+ * pixels); a grid that fades out before it could shimmer. */
 void scenery_ground(void);
 /* A platform and a roof where the first chain lift begins (or at the start). */
 void scenery_station(const coaster_track *tr);

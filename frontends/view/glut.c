@@ -32,6 +32,9 @@ static int map_key(int k)
     case GLFW_KEY_PAGE_DOWN: return GLW_KEY_PAGE_DOWN;
     case GLFW_KEY_F1: return GLW_KEY_F1;
     case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: return GLW_KEY_SHIFT;
+    case GLFW_KEY_INSERT: return GLW_KEY_INSERT;
+    case GLFW_KEY_DELETE: return GLW_KEY_DELETE;
+    case GLFW_KEY_BACKSPACE: return GLW_KEY_BACKSPACE;
     }
     return -1;
 }

@@ -8,6 +8,7 @@
 #include <GL/gl.h>
 #include "camera.h"
 #include "cli.h"
+#include "edit.h"
 #include "glut.h"
 #include "png_write.h"
 #include "scene.h"
@@ -15,10 +16,14 @@
 #include "figures.h"
 #include "guard.h"
 #include "trackload.h"
+#include "tracksave.h"
 #include "vec.h"
 
 #define MORPH_SECONDS 2.0f
 #define PICK_RADIUS 15.0f
+#ifndef CAM_FOVY_DEG
+#define CAM_FOVY_DEG 60.0f /* the scene's vertical field of view */
+#endif
 
 static const char keys_text[] =
     "C cycle camera   1 2 3 free / follow / ride\n"
@@ -27,9 +32,12 @@ static const char keys_text[] =
     "R new random track (morphs in)   T back to the start track, or to your edits\n"
     "O reload the track files (a bad file keeps the running track; asks first over edits)\n"
     "M cycle mode: physics, classic, constant   B bank: auto / none\n"
-    "K show control points; click or [ ] to select, drag to move\n"
+    "K show control points; click or [ ] to select, drag on the ground (Shift: up / down)\n"
+    "  a handle's opposite mirrors it (C1); J breaks the joints for a kink, or mends them\n"
     "arrows move the selected point, PageUp / PageDown height\n"
-    "Ctrl+S save the track   L the report's line strip\n"
+    "N or Insert split the selected segment; Delete or Backspace remove it\n"
+    "Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo (127 steps; a drag is one)\n"
+    "Ctrl+S save the track (comments kept)   L the report's line strip\n"
     "Space pause   + - time scale   P screenshot\n"
     "I ride statistics and ratings   F fullscreen   H this help   Esc quit";
 
@@ -44,7 +52,9 @@ static const char usage_head[] =
     "  --camera CAM          free | follow | ride (default follow)\n"
     "  --size WxH            window size (default 1280x720)\n"
     "  --fullscreen          start fullscreen\n"
-    "  --save FILE           where Ctrl+S saves the track (default coaster-track.txt)\n"
+    "  --save FILE           where Ctrl+S saves the track (default coaster-track.txt): the track files'\n"
+    "                        text one after another, their comments and unchanged lines kept\n"
+    "  --save-in-place       Ctrl+S writes each --track file back in place instead (those that changed)\n"
     "  --frames N            quit after N frames (scripts, tests)\n"
     "  --screenshot FILE     save the last frame as PNG\n"
     "  --script FILE         key and mouse events at given frames (see the man page)\n"
@@ -65,17 +75,19 @@ typedef struct config {
     int w, h, fullscreen;
     const char *save, *screenshot, *script;
     int save_given;             /* --save was given (else the default name, not checked for writing) */
+    int save_in_place;          /* --save-in-place: Ctrl+S writes each track file back */
     long frames;
     double frame_dt;
     int print_controls;
 } config;
 
 /* The viewer's whole state. One instance, in static storage (its four tracks are ~900 KiB
- * each), made in main and handed by pointer to every callback (glw_set_callbacks' and the
- * script's user pointer): no function but main names it. */
+ * each, the undo ring ~370 KiB), made in main and handed by pointer to every callback
+ * (glw_set_callbacks' and the script's user pointer): no function but main names it. */
 struct app {
     config c;
-    coaster_track track, base, target;
+    coaster_track track, base;
+    coaster_track target;       /* R's random track (the morph keeps its own copy), then tracksave's work track */
     coaster_track fresh;        /* O reads the files into this, and morphs in only if they were good */
     coaster_morph morph;
     coaster_ride ride;
@@ -95,7 +107,9 @@ struct app {
     int seeded, base_seeded;    /* the running track (or the one morphing in) and a->base are random ones */
     uint64_t seed, base_seed;   /* ... with these seeds (an edit makes the track no seed's) */
     int dragging;
-    float drag_x, drag_y;
+    edit ed;                    /* the edits: C1 mirror, drag constraint, insert, delete, undo ring */
+    tracksave ts;               /* the track files' text, for Ctrl+S */
+    char note[96];              /* the HUD's edit line */
     char shot[4096];
     coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
     coaster_ride shadow;        /* the ride again, tick by tick since then, for the two below */
@@ -164,21 +178,57 @@ static void rebank(struct app *a, coaster_bank mode)
     track_edited(a);
 }
 
-/* A control point moved: T now returns to this track, and the HUD says it is unsaved. */
+/* The track was edited (or an edit undone): T now returns to this track, and the HUD says
+ * whether it is unsaved. */
 static void point_edited(struct app *a)
 {
     track_edited(a);
     a->base = a->track;
-    a->unsaved = 1;
+    edit_mark_base(&a->ed);
+    a->unsaved = !edit_is_saved(&a->ed, &a->track);
     a->seeded = a->base_seeded = 0;
 }
 
+/* Before an edit: a running morph stops where it stands, and that shape is a step of its own; a
+ * drag under way ends (its step taken). */
+static void edit_prepare(struct app *a)
+{
+    coaster_morph_stop(&a->morph);
+    edit_morph_end(&a->ed, &a->track);
+    if (a->dragging) edit_drag_end(&a->ed, &a->track);
+    a->dragging = 0;
+}
+
+/* Ctrl+S: to --save (the track files' text one after another, kept where unchanged) or, with
+ * --save-in-place, into each track file that changed. The files written are named on the HUD
+ * and the terminal (stdout; stderr when an output is stdout). */
 static void save_track(struct app *a)
 {
-    char err[4200];
-    if (trackload_save(&a->track, a->c.save, err, sizeof err) != 0) { output_failed(a, err); return; }
+    char err[4200], wrote[4096], line[4400];
+    const signed char *origin = edit_origins(&a->ed, &a->track);
+    int kept = 1, s, from_files = 0;
+    for (s = 0; origin && s < a->track.count; s++) from_files |= origin[s] >= 0;
+    if (a->c.save_in_place) {
+        if (tracksave_write_each(&a->ts, &a->track, origin, &a->target, wrote, sizeof wrote, err, sizeof err) != 0) {
+            output_failed(a, err);
+            return;
+        }
+        if (wrote[0]) snprintf(line, sizeof line, "saved %s (in place)", wrote);
+        else snprintf(line, sizeof line, "nothing to save: the track files hold the track");
+    } else {
+        if (tracksave_write_one(&a->ts, &a->track, origin, &a->target, a->c.save, &kept, err, sizeof err) != 0) {
+            output_failed(a, err);
+            return;
+        }
+        snprintf(line, sizeof line, "saved %s%s", cli_shown(a->c.save),
+                 from_files && !kept ? " (whole: the track files' text could not be kept)" : "");
+    }
+    edit_mark_saved(&a->ed, &a->track);
     a->unsaved = 0;
-    say(a, "saved %s", a->c.save);
+    fprintf(!strcmp(a->c.save, "-") || (a->c.track.save_track && !strcmp(a->c.track.save_track, "-")) ? stderr : stdout,
+            "coaster-view: %s\n", line);
+    fflush(stdout);
+    say(a, "%s", line);
 }
 
 /* R: the next seed's random track morphs in; the seed goes to stdout and the HUD, so that
@@ -190,6 +240,7 @@ static void random_track(struct app *a)
     if (coaster_track_random(&a->target, seed, NULL) != COASTER_OK ||
         coaster_morph_start(&a->morph, &a->track, &a->target, MORPH_SECONDS, NULL) != COASTER_OK)
         return;
+    edit_morph_start(&a->ed, NULL, a->target.count); /* no line of the files holds it */
     printf("coaster-view: random track seed %llu\n", (unsigned long long)seed);
     fflush(stdout);
     a->seeded = 1;
@@ -209,15 +260,65 @@ static void select_step(struct app *a, int dir)
     a->sc.sel_pt = k % 3;
 }
 
+/* The arrows and PageUp / PageDown: one step each. */
 static void move_selected(struct app *a, coaster_vec3 d)
 {
     coaster_vec3 p;
     coaster_status st;
     if (a->sc.sel_seg < 0 || a->sc.sel_seg >= a->track.count) return;
-    coaster_morph_stop(&a->morph); /* an edit ends a morph where it stands */
+    edit_prepare(a);
     p = vec_add(a->track.cp[a->sc.sel_seg][a->sc.sel_pt], d);
-    if (coaster_track_move_point(&a->track, a->sc.sel_seg, a->sc.sel_pt, p, &st) == COASTER_OK) point_edited(a);
-    else say(a, "%s", st.message);
+    if (edit_move(&a->ed, &a->track, a->sc.sel_seg, a->sc.sel_pt, p, &st) != 0) { say(a, "%s", st.message); return; }
+    edit_commit(&a->ed, &a->track);
+    point_edited(a);
+}
+
+/* N / Insert: the selected segment split at its middle, the new joint selected. */
+static void insert_segment(struct app *a)
+{
+    coaster_status st;
+    char line[96];
+    int s = a->sc.sel_seg;
+    if (s < 0 || s >= a->track.count) { say(a, "%s", "select a point first (K, then click or [ ])"); return; }
+    edit_prepare(a);
+    if (edit_insert(&a->ed, &a->track, s, &st) != 0) { say(a, "%s", st.message); return; }
+    a->sc.sel_seg = s + 1;
+    a->sc.sel_pt = 0;
+    point_edited(a);
+    snprintf(line, sizeof line, "segment %d split in two (%d segments)", s, a->track.count);
+    say(a, "%s", line);
+}
+
+/* Delete / Backspace: the selected segment removed, the one before it spanning both (selected). */
+static void delete_segment(struct app *a)
+{
+    coaster_status st;
+    char line[96];
+    int s = a->sc.sel_seg;
+    if (s < 0 || s >= a->track.count) { say(a, "%s", "select a point first (K, then click or [ ])"); return; }
+    edit_prepare(a);
+    if (edit_delete(&a->ed, &a->track, s, &st) != 0) { say(a, "%s", st.message); return; }
+    a->sc.sel_seg = s > 0 ? s - 1 : a->track.count - 1;
+    a->sc.sel_pt = 0;
+    point_edited(a);
+    snprintf(line, sizeof line, "segment %d removed, its neighbours joined (%d segments)", s, a->track.count);
+    say(a, "%s", line);
+}
+
+/* Ctrl+Z / Ctrl+Y, Ctrl+Shift+Z. */
+static void undo_redo(struct app *a, int redo)
+{
+    char line[96];
+    edit_prepare(a);
+    if (!(redo ? edit_redo(&a->ed, &a->track) : edit_undo(&a->ed, &a->track))) {
+        say(a, "%s", redo ? "nothing to redo" : "nothing to undo");
+        return;
+    }
+    if (a->sc.sel_seg >= a->track.count) a->sc.sel_seg = a->track.count - 1;
+    point_edited(a);
+    snprintf(line, sizeof line, "%s (%d more to undo, %d to redo)", redo ? "redone" : "undone", edit_can_undo(&a->ed),
+             edit_can_redo(&a->ed));
+    say(a, "%s", line);
 }
 
 /* Camera-relative ground directions for the arrow keys. */
@@ -249,6 +350,38 @@ static void screenshot(struct app *a, const char *path)
     say(a, "screenshot %s", path);
 }
 
+/* O: the track files read again morph in (a bad file keeps the running track); Ctrl+S keeps
+ * their text from now on, and the undo steps before it keep their shapes. */
+static void reload_files(struct app *a)
+{
+    char err[4200];
+    if (a->unsaved && glw_time() > a->confirm_until) { /* the files would replace the edits */
+        a->confirm_until = glw_time() + 4.0;
+        say(a, "unsaved edits: O again reloads the files and drops them (Ctrl+S saves to %s)",
+            a->c.save_in_place ? "the track files" : cli_shown(a->c.save));
+        return;
+    }
+    if (trackload_load(&a->fresh, &a->c.track, err, sizeof err) != 0) {
+        /* the running track stays; the reason goes to the HUD and the terminal */
+        fprintf(stderr, "coaster-view: reload: %s\n", err);
+        say(a, "reload failed: %s", err);
+        return;
+    }
+    if (tracksave_load(&a->ts, &a->c.track, &a->fresh, &a->target, err, sizeof err) != 0)
+        fprintf(stderr, "coaster-view: warning: %s: Ctrl+S writes the track whole\n", err);
+    a->base = a->fresh;
+    a->unsaved = 0;
+    a->base_seeded = a->c.track.random;
+    a->base_seed = a->c.track.seed;
+    if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
+        edit_files_reread(&a->ed, a->c.track.random ? 0 : a->base.count);
+        edit_mark_saved(&a->ed, &a->base);
+        a->seeded = a->base_seeded;
+        a->seed = a->base_seed;
+        say(a, "reloaded the track%s", "");
+    }
+}
+
 /* R T O: another track morphs in; M B: the ride's mode and the track's bank. */
 static void track_key(struct app *a, int key)
 {
@@ -256,35 +389,13 @@ static void track_key(struct app *a, int key)
     case 'R': random_track(a); return;
     case 'T':
         if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
+            edit_morph_start(&a->ed, edit_base_origins(&a->ed), a->base.count);
             a->seeded = a->base_seeded;
             a->seed = a->base_seed;
             say(a, "back to %s", a->unsaved ? "your edited track (unsaved)" : "the start track");
         }
         return;
-    case 'O': {
-        char err[600];
-        if (a->unsaved && glw_time() > a->confirm_until) { /* the files would replace the edits */
-            a->confirm_until = glw_time() + 4.0;
-            say(a, "unsaved edits: O again reloads the files and drops them (Ctrl+S saves to %s)", a->c.save);
-            return;
-        }
-        if (trackload_load(&a->fresh, &a->c.track, err, sizeof err) != 0) {
-            /* the running track stays; the reason goes to the HUD and the terminal */
-            fprintf(stderr, "coaster-view: reload: %s\n", err);
-            say(a, "reload failed: %s", err);
-            return;
-        }
-        a->base = a->fresh;
-        a->unsaved = 0;
-        a->base_seeded = a->c.track.random;
-        a->base_seed = a->c.track.seed;
-        if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
-            a->seeded = a->base_seeded;
-            a->seed = a->base_seed;
-            say(a, "reloaded the track%s", "");
-        }
-        return;
-    }
+    case 'O': reload_files(a); return;
     case 'M': {
         coaster_mode m = coaster_ride_mode(&a->ride) == COASTER_MODE_PHYSICS ? COASTER_MODE_CLASSIC
                          : coaster_ride_mode(&a->ride) == COASTER_MODE_CLASSIC ? COASTER_MODE_CONSTANT : COASTER_MODE_PHYSICS;
@@ -301,13 +412,32 @@ static void track_key(struct app *a, int key)
     }
 }
 
+/* The editor's keys: Ctrl+S, Ctrl+Z, Ctrl+Y (Ctrl+Shift+Z), J, N or Insert, Delete or Backspace. */
+static int edit_key(struct app *a, int key, int mods)
+{
+    if (mods & GLW_MOD_CTRL) {
+        if (key == 'S') save_track(a);
+        else if (key == 'Z' || key == 'Y') undo_redo(a, key == 'Y' || (mods & GLW_MOD_SHIFT));
+        return key == 'S' || key == 'Z' || key == 'Y';
+    }
+    switch (key) {
+    case 'J':
+        a->ed.broken = !a->ed.broken;
+        say(a, "%s", a->ed.broken ? "joints broken: a handle moves alone (a kink); J mends them"
+                                  : "joints C1: a handle's opposite mirrors it");
+        return 1;
+    case 'N': case GLW_KEY_INSERT: insert_segment(a); return 1;
+    case GLW_KEY_DELETE: case GLW_KEY_BACKSPACE: delete_segment(a); return 1;
+    }
+    return 0;
+}
+
 static void keyboard(void *user, int key, int mods, int down)
 {
     struct app *a = user;
     coaster_vec3 f, r, d = {0, 0, 0};
     if (key >= 0 && key < 512) a->held[key] = down;
-    if (!down) return;
-    if ((mods & GLW_MOD_CTRL) && key == 'S') { save_track(a); return; }
+    if (!down || edit_key(a, key, mods)) return;
     switch (key) {
     case GLW_KEY_ESCAPE: glw_leave_main_loop(); return;
     case 'C': a->cam.mode = (cam_mode)((a->cam.mode + 1) % CAM_COUNT); return;
@@ -367,6 +497,16 @@ static int pick(struct app *a, float x, float y)
     return 1;
 }
 
+/* The ray from the eye through framebuffer pixel (x, y) of the last frame's view, with the view's
+ * axes as the scene builds them (scene.c: forward, right, up; CAM_FOVY_DEG high). */
+static coaster_vec3 cursor_ray(const struct app *a, float x, float y)
+{
+    const float w = (float)(a->fb_w > 0 ? a->fb_w : 1), h = (float)(a->fb_h > 0 ? a->fb_h : 1);
+    const float t = tanf(CAM_FOVY_DEG * 0.5f * 3.14159265f / 180.0f);
+    coaster_vec3 f = vec_unit(vec_sub(a->v.target, a->v.eye)), r = vec_unit(vec_cross(f, a->v.up)), u = vec_cross(r, f);
+    return vec_add(f, vec_add(vec_scale(r, (2.0f * x / w - 1.0f) * t * w / h), vec_scale(u, (1.0f - 2.0f * y / h) * t)));
+}
+
 static void mouse(void *user, int button, int state, int x, int y)
 {
     struct app *a = user;
@@ -377,35 +517,35 @@ static void mouse(void *user, int button, int state, int x, int y)
         return;
     }
     if (button != GLW_LEFT_BUTTON) return;
-    if (state == GLW_UP) { a->dragging = 0; return; }
+    if (state == GLW_UP) {
+        if (a->dragging) edit_drag_end(&a->ed, &a->track); /* press to release: one undo step */
+        a->dragging = 0;
+        return;
+    }
     if (a->sc.show_controls && pick(a, fx, fy)) {
+        edit_prepare(a);
         a->dragging = 1;
-        a->drag_x = fx;
-        a->drag_y = fy;
+        edit_drag_begin(&a->ed, a->track.cp[a->sc.sel_seg][a->sc.sel_pt], a->v.eye, cursor_ray(a, fx, fy),
+                        a->held[GLW_KEY_SHIFT]);
     }
 }
 
-/* Drag in the view plane at the point's depth: a pixel is as many metres as the view spans there. */
+/* A drag keeps the point under the cursor on the ground plane through it, or with Shift held on
+ * the upright plane facing the view, moving it up and down only. */
 static void motion(void *user, int x, int y)
 {
     struct app *a = user;
-    float fx, fy, dx, dy, dist, m;
-    coaster_vec3 p, f, r, u;
-    if (!a->dragging || a->sc.sel_seg < 0) return;
+    float fx, fy;
+    coaster_vec3 at, to;
+    coaster_status st;
+    if (!a->dragging || a->sc.sel_seg < 0 || a->sc.sel_seg >= a->track.count) return;
     glw_to_framebuffer(x, y, &fx, &fy);
-    dx = fx - a->drag_x;
-    dy = fy - a->drag_y;
-    a->drag_x = fx;
-    a->drag_y = fy;
-    p = a->track.cp[a->sc.sel_seg][a->sc.sel_pt];
-    /* the view's axes as the scene builds them (scene.c): forward, right, up */
-    f = vec_unit(vec_sub(a->v.target, a->v.eye));
-    r = vec_unit(vec_cross(f, a->v.up));
-    u = vec_cross(r, f);
-    dist = vec_dot(vec_sub(p, a->v.eye), f);
-    if (dist < 0.5f) dist = 0.5f;
-    m = 2.0f * dist * tanf(30.0f * 3.14159265f / 180.0f) / (float)(a->fb_h > 0 ? a->fb_h : 1);
-    move_selected(a, vec_scale(vec_sub(vec_scale(r, dx), vec_scale(u, dy)), m));
+    at = a->track.cp[a->sc.sel_seg][a->sc.sel_pt];
+    if (!edit_drag_to(&a->ed, at, a->v.eye, cursor_ray(a, fx, fy), a->held[GLW_KEY_SHIFT], &to) ||
+        !memcmp(&to, &at, sizeof to))
+        return;
+    if (edit_move(&a->ed, &a->track, a->sc.sel_seg, a->sc.sel_pt, to, &st) == 0) point_edited(a);
+    else say(a, "%s", st.message);
 }
 
 static void look(void *user, double dx, double dy)
@@ -450,6 +590,7 @@ static void idle(void *user)
     if (coaster_morph_active(&a->morph) && sim > 0) {
         int done = 0;
         if (coaster_morph_advance(&a->morph, &a->track, sim, &done, NULL) == COASTER_OK) track_edited(a);
+        if (done) edit_morph_end(&a->ed, &a->track); /* landed: one undo step */
     }
     a->fps_n++;
     if (now - a->fps_t >= 0.5) {
@@ -492,8 +633,14 @@ static void display(void *user)
     hud.classic = coaster_ride_classic_rule(&a->ride);
     hud.message = glw_time() < a->message_until || a->c.frame_dt > 0 ? a->message : NULL;
     if (!hud.message && a->unsaved) { /* until saved, the HUD keeps saying so */
-        snprintf(a->status, sizeof a->status, "unsaved edits (Ctrl+S saves to %s)", a->c.save);
+        if (a->c.save_in_place) snprintf(a->status, sizeof a->status, "unsaved edits (Ctrl+S writes the track files back)");
+        else snprintf(a->status, sizeof a->status, "unsaved edits (Ctrl+S saves to %s)", cli_shown(a->c.save));
         hud.message = a->status;
+    }
+    if (a->sc.show_controls || a->ed.broken) { /* the edit mode, while editing or while it kinks */
+        snprintf(a->note, sizeof a->note, "edit: %s joints (J)  undo %d  redo %d", a->ed.broken ? "BROKEN" : "C1",
+                 edit_can_undo(&a->ed), edit_can_redo(&a->ed));
+        hud.note = a->note;
     }
     scene_draw(&a->sc, &a->track, st, &a->v, a->fb_w, a->fb_h, &hud);
     if (a->c.print_controls && a->frame == 1) {
@@ -556,13 +703,18 @@ static void check_outputs_or_die(const config *c, const script *scr)
     guard_output_or_die("--save-track", c->track.save_track, &c->track);
     if (c->save_given) guard_output_or_die("--save", c->save, NULL);
     else guard_not_input_or_die("--save", c->save, NULL);
+    for (i = 0; c->save_in_place && i < c->track.ntracks; i++) { /* written back: each writable, and once */
+        int j;
+        guard_output_or_die("--save-in-place", c->track.tracks[i], NULL);
+        for (j = 0; j < i; j++) guard_distinct_or_die("--save-in-place: --track", c->track.tracks[j], "--track", c->track.tracks[i]);
+    }
     guard_distinct_or_die("--screenshot", c->screenshot, "--save-track", c->track.save_track);
     guard_distinct_or_die("--screenshot", c->screenshot, "--save", save);
     guard_distinct_or_die("--save-track", c->track.save_track, "--save", save);
     for (i = 0; (shot = script_shot_file(scr, i, &line)) != NULL; i++) check_script_shot_or_die(c, shot, line);
 }
 
-enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION };
+enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_INPLACE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -573,7 +725,7 @@ static void parse_args(config *c, int argc, char **argv)
         {"frames", required_argument, 0, O_FRAMES}, {"screenshot", required_argument, 0, O_SHOT},
         {"script", required_argument, 0, O_SCRIPT}, {"frame-dt", required_argument, 0, O_DT},
         {"print-controls", no_argument, 0, O_PRINT}, {"help", no_argument, 0, O_HELP},
-        {"version", no_argument, 0, O_VERSION},     {0, 0, 0, 0},
+        {"save-in-place", no_argument, 0, O_INPLACE}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0},
     };
     int opt;
     memset(c, 0, sizeof *c);
@@ -591,6 +743,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_SIZE: cli_size("--size", optarg, 16384, 16384, &c->w, &c->h); break;
         case O_FULL: c->fullscreen = 1; break;
         case O_SAVE: c->save = optarg; c->save_given = 1; break;
+        case O_INPLACE: c->save_in_place = 1; break;
         case O_FRAMES: c->frames = cli_long("--frames", optarg, 1, 100000000L); break;
         case O_SHOT: c->screenshot = optarg; cli_png_name("--screenshot", optarg); break;
         case O_SCRIPT: c->script = optarg; break;
@@ -608,6 +761,9 @@ static void parse_args(config *c, int argc, char **argv)
     }
     cli_check_rest(&c->track, argc, argv);
     if (c->screenshot && !c->frames) cli_die(EXIT_USAGE, "--screenshot needs --frames N (the last frame is saved)");
+    if (c->save_in_place && c->save_given) cli_die(EXIT_USAGE, "--save-in-place and --save: Ctrl+S writes one or the other");
+    if (c->save_in_place && !c->track.ntracks)
+        cli_die(EXIT_USAGE, "--save-in-place writes the --track files back: name them (not --random, not the default track)");
 }
 
 /* Everything before the window: the track and the script read, the outputs checked, the ride,
@@ -620,6 +776,10 @@ static void setup(struct app *a, int argc, char **argv)
     parse_args(&a->c, argc, argv);
     rc = trackload_load(&a->base, &a->c.track, err, sizeof err);
     if (rc) cli_die(rc, "%s", err);
+    if (tracksave_load(&a->ts, &a->c.track, &a->base, &a->target, err, sizeof err) != 0) {
+        if (a->c.save_in_place) cli_die(EXIT_USAGE, "--save-in-place: %s", err);
+        fprintf(stderr, "coaster-view: warning: %s: Ctrl+S writes the track whole\n", err);
+    }
     hooks.key = keyboard;
     hooks.mouse = mouse;
     hooks.motion = motion;
@@ -630,6 +790,7 @@ static void setup(struct app *a, int argc, char **argv)
     check_outputs_or_die(&a->c, &a->scr);
     trackload_save_or_die(&a->base, &a->c.track);
     a->track = a->base;
+    edit_init(&a->ed, &a->track, !a->c.track.random);
     if (teapot_load(&a->pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     coaster_ride_init(&a->ride, &a->track, &a->c.track.desc, NULL);
     coaster_envelope_init(&a->env, NULL);
@@ -670,5 +831,6 @@ int main(int argc, char **argv)
     scene_free(&a->sc);
     glw_shutdown();
     free(a->px);
+    tracksave_free(&a->ts);
     return a->failed ? EXIT_RUNTIME : 0;
 }

@@ -16,6 +16,7 @@ static int parse_key(const char *name, int *key, int *mods)
         {"esc", GLW_KEY_ESCAPE}, {"tab", GLW_KEY_TAB}, {"enter", GLW_KEY_ENTER}, {"left", GLW_KEY_LEFT},
         {"right", GLW_KEY_RIGHT}, {"up", GLW_KEY_UP}, {"down", GLW_KEY_DOWN}, {"pageup", GLW_KEY_PAGE_UP},
         {"pagedown", GLW_KEY_PAGE_DOWN}, {"f1", GLW_KEY_F1}, {"space", ' '}, {"shift", GLW_KEY_SHIFT},
+        {"insert", GLW_KEY_INSERT}, {"delete", GLW_KEY_DELETE}, {"backspace", GLW_KEY_BACKSPACE},
     };
     size_t i;
     *mods = 0;

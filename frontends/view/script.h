@@ -1,7 +1,8 @@
 /* script.h - key and mouse events at given frame numbers, so tests drive the
  * viewer the way a person does. One event per line: FRAME VERB ARGS
  *   key NAME | keydown NAME | keyup NAME      NAME: a letter or digit, [ ] + - space,
- *        esc tab left right up down pageup pagedown f1, with ctrl+ / shift+ prefixes
+ *        esc tab left right up down pageup pagedown f1 shift insert delete backspace, with
+ *        ctrl+ / shift+ prefixes (ctrl+z, ctrl+shift+z); keydown shift .. keyup shift holds Shift
  *   press X Y [left|right] | release X Y [left|right] | move X Y   (window pixels)
  *   screenshot FILE | quit
  * '#' starts a comment. Frames count from 1; events run before their frame is drawn.

@@ -79,14 +79,16 @@ def test_absurd_flags_exit_2_quickly():
 
 
 def test_unknown_flag_suggests_the_nearest_and_h_is_help():
-    names = ["coaster-ride", "coaster-render", "coaster-view", "coaster-prebuild"]
+    names = ["coaster-ride", "coaster-render", "coaster-view", "coaster-prebuild", "coaster-track"]
     typos = {"coaster-ride": ("--sconds", "--seconds"), "coaster-render": ("--camra", "--camera"),
-             "coaster-view": ("--scrennshot", "--screenshot"), "coaster-prebuild": ("--bnak", "--bank")}
+             "coaster-view": ("--scrennshot", "--screenshot"), "coaster-prebuild": ("--bnak", "--bank"),
+             "coaster-track": ("--tolerence", "--tolerance")}
     for p in names:
         typo, want = typos[p]
-        r = run([prog(p), typo, "x"], timeout=20)
+        cmd = ["import"] if p == "coaster-track" else []  # its options follow a command
+        r = run([prog(p), *cmd, typo, "x"], timeout=20)
         one_line_error(r, 2, f"unknown option '{typo}'; did you mean '{want}'?")
-        r = run([prog(p), "--qqqqqqqq"], timeout=20)
+        r = run([prog(p), *cmd, "--qqqqqqqq"], timeout=20)
         one_line_error(r, 2, "unknown option '--qqqqqqqq' (see --help)")
         assert "did you mean" not in r.stderr
         if p == "coaster-ride":  # an ambiguous abbreviation names its candidates; a run-on word, the option it begins

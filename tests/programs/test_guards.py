@@ -129,10 +129,12 @@ def test_view_outputs_fail_at_the_start():
         assert r.returncode == 0 and read(os.path.join(d, "coaster-track.txt")).startswith("# coaster track"), r.stderr
         write(os.path.join(d, "coaster-track.txt"), "1 key K\n")
         one_line_error(run([VIEW, "--frames", "2", "--script", "coaster-track.txt"], env=env, cwd=d), 2, "--save", "the script")
-        # --save may name a track file: that is how an edited track is kept
+        # --save may name a track file: that is how an edited track is kept (here the three files'
+        # text, one after another: nothing was edited)
+        whole = read(mine) + read(DEFAULT[1]) + read(DEFAULT[2])
         r = run([VIEW, "--frames", "2", "--track", mine, "--track", DEFAULT[1], "--track", DEFAULT[2],
                  "--script", script, "--save", mine], env=env)
-        assert r.returncode == 0 and read(mine).startswith("# coaster track"), r.stderr
+        assert r.returncode == 0 and read(mine) == whole, r.stderr
 
 
 # ---- 4: inputs that are not regular files ----------------------------------------------------

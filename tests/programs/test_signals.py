@@ -250,8 +250,8 @@ def view_files(env):
     """--save and script screenshots into regular files, one each frame: signalled once a
     temporary is seen (or both were written once)."""
     failures = []
-    saved = subprocess.run([RIDE, "--save-track", "-", "--seconds", "0", "--quiet"], capture_output=True, text=True,
-                           cwd=ROOT).stdout  # what Ctrl+S writes of the default track
+    # what Ctrl+S writes of the default track, unedited: its three files' text, one after another
+    saved = "".join(read(os.path.join(ROOT, "data", f"track-{k}.txt")) for k in (1, 2, 3))
     for sig in SIGNALS:
         d = tmpdir()
         save, shot = write(os.path.join(d, "s.txt"), OLD), write(os.path.join(d, "p.png"), OLD)

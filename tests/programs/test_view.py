@@ -112,11 +112,37 @@ def default_points():
     return pts
 
 
+def pick_handle(pts, dx=60, dy=-15, prefer=((1, 1),), only=None):
+    """A handle (point 1 or 2 of a segment) that a press picks (no other point within 20 px) and a
+    drag by (dx, dy) keeps in the 640x360 window; those in `prefer` first, and among `only` if given."""
+    def fits(k):
+        x, y = pts[k]
+        near = min((x - u) ** 2 + (y - v) ** 2 for j, (u, v) in pts.items() if j != k)
+        return k[1] in (1, 2) and 10 < x < 630 and 10 < y < 350 and 10 < x + dx < 630 and 10 < y + dy < 350 and near > 400
+    for k in list(prefer) + sorted(pts):
+        if k in pts and fits(k) and (only is None or k in only):
+            return k
+    raise AssertionError(f"no handle to drag in {pts}")
+
+
+def opposite(k, n):
+    """The handle across the joint from handle k of an n-segment track, as (segment, point)."""
+    s, i = k
+    return ((s - 1) % n, 2) if i == 1 else ((s + 1) % n, 1)
+
+
+def flat(k):
+    """(segment, point) as the index into the files' list of points, four a segment."""
+    return 4 * k[0] + k[1]
+
+
 def test_drag_moves_a_point_and_saves():
+    """A dragged handle moves, its opposite mirrors it through the joint (C1), nothing else moves,
+    and the file keeps the default track's comments."""
     d = tmpdir()
     pts = controls(d)
-    x, y = pts[(1, 1)]
-    assert 0 < x < 640 and 0 < y < 360, pts
+    h = pick_handle(pts)
+    x, y = pts[h]
     saved = os.path.join(d, "saved.txt")
     s = script(d, "drag.txt", f"""1 key K
 3 press {x:.0f} {y:.0f}
@@ -127,12 +153,19 @@ def test_drag_moves_a_point_and_saves():
 """)
     r = view("--size", "640x360", "--camera", "free", "--frames", "10", "--script", s, "--save", saved)
     assert r.returncode == 0, r.stderr
+    assert r.stdout == f"coaster-view: saved {saved}\n", r.stdout
     back = read_points(saved)
     base = default_points()
     assert len(back) == len(base) == 12
     moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-4]
-    assert moved == [5], moved  # segment 1, point 1: only that handle moved
-    assert max(abs(a - b) for a, b in zip(back[5], base[5])) > 1.0
+    o = opposite(h, 3)
+    assert moved == sorted([flat(h), flat(o)]), (h, moved)  # the handle and its opposite only
+    assert max(abs(a - b) for a, b in zip(back[flat(h)], base[flat(h)])) > 1.0
+    joint = back[4 * h[0]] if h[1] == 1 else back[4 * h[0] + 3]
+    assert max(abs(2 * j - a - b) for j, a, b in zip(joint, back[flat(h)], back[flat(o)])) < 1e-3  # mirrored
+    with open(saved) as f:
+        text = f.read()
+    assert "# coaster default track, curve 1 of 3" in text and "# Brake run" in text, text
     # and the saved file is a track the other programs take
     r = run([prog("coaster-ride"), "--track", saved, "--seconds", "5", "--quiet"])
     assert r.returncode == 0, r.stderr
@@ -144,7 +177,8 @@ def test_edits_survive_r_t_and_o():
     over unsaved edits only asks; the save then holds the edit."""
     d = tmpdir()
     pts = controls(d)
-    x, y = pts[(1, 1)]
+    h = pick_handle(pts)
+    x, y = pts[h]
     saved = os.path.join(d, "saved.txt")
     s = script(d, "edits.txt", f"""1 key K
 3 press {x:.0f} {y:.0f}
@@ -162,7 +196,8 @@ def test_edits_survive_r_t_and_o():
     back = read_points(saved)
     base = default_points()
     moved = [i for i in range(12) if max(abs(a - b) for a, b in zip(back[i], base[i])) > 1e-3]
-    assert moved == [5], moved  # the random track is gone, the edit is back, O did not drop it
+    # the random track is gone, the edit (the handle and its mirror) is back, O did not drop it
+    assert moved == sorted([flat(h), flat(opposite(h, 3))]), (h, moved)
 
 
 def test_joint_drag_moves_both_segments():
@@ -174,8 +209,15 @@ def test_joint_drag_moves_both_segments():
                                f"5 release {x:.0f} {y - 30:.0f}\n6 key pageup\n7 key ctrl+s\n")
     r = view("--size", "640x360", "--camera", "free", "--frames", "8", "--script", s, "--save", saved)
     assert r.returncode == 0, r.stderr
-    back = read_points(saved)
-    assert back[3] == back[4] and back[3] != (30.0, 19.0, 0.0), back[3:5]
+    back, base = read_points(saved), default_points()
+    assert back[3] == back[4] and back[3] != base[3], back[3:5]
+    # dragged on the ground plane (its height kept), then PageUp raised it half a metre
+    assert back[3][1] == base[3][1] + 0.5, back[3]
+    # and its handles came along: the joint's shape (C1) is kept
+    delta = [a - b for a, b in zip(back[3], base[3])]
+    for i in (2, 5):
+        assert max(abs(a - b - e) for a, b, e in zip(back[i], base[i], delta)) < 1e-4, (i, back[i], base[i], delta)
+    assert [i for i in range(12) if back[i] != base[i]] == [2, 3, 4, 5]
 
 
 def test_failed_reload_keeps_the_running_track():
