@@ -23,6 +23,7 @@
 #include "scene.h"
 #include "supports.h"
 #include "trackload.h"
+#include "train.h"
 #include "vec.h"
 
 #define MAX_SIDE 16384
@@ -44,6 +45,7 @@ typedef struct config {
     int stats;          /* --stats: the HUD's statistics and ratings panel */
     int immediate;
     int show_curve, show_controls;
+    int teapot;         /* --car teapot: the report's car instead of the train */
     long bench;
 } config;
 
@@ -52,6 +54,8 @@ static const char usage_text[] =
     "Draw the coaster scene offscreen (OpenGL 1.x through OSMesa) to PNG, or to a video through ffmpeg.\n"
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
+    "  --car train|teapot    a train of four cars (default; the ride camera in the front seat) or the\n"
+    "                        report's teapot\n"
     "  --time S              ride S seconds, then draw (default 10)\n"
     "  --size WxH            image size (default 1280x720)\n"
     "  --out FILE.png        output (default coaster.png); with --frames, one %d field (frame%04d.png);\n"
@@ -139,7 +143,7 @@ static void video_args_or_die(const config *c)
 }
 
 enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_STATS, O_IMM, O_CURVE, O_CONTROLS,
-       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO };
+       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO, O_CAR };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -154,6 +158,7 @@ static void parse_args(config *c, int argc, char **argv)
         {"controls", no_argument, 0, O_CONTROLS},   {"help", no_argument, 0, O_HELP},
         {"version", no_argument, 0, O_VERSION},     {"bench", required_argument, 0, O_BENCH},
         {"print-supports", no_argument, 0, O_SUPPORTS}, {"video", required_argument, 0, O_VIDEO},
+        {"car", required_argument, 0, O_CAR},
         {0, 0, 0, 0},
     };
     int opt, fields;
@@ -186,6 +191,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_CURVE: c->show_curve = 1; break;
         case O_CONTROLS: c->show_controls = 1; break;
         case O_BENCH: c->bench = cli_long("--bench", optarg, 1, 1000000); break;
+        case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
         case 'h':
         case O_HELP: cli_print_exit(usage_text);
         case O_VERSION: {
@@ -668,6 +674,8 @@ int main(int argc, char **argv)
     context_or_die(&g, &c);
     camera_init(&g.cam, c.camera, &track);
     scene_init(&g.sc, &pot);
+    g.sc.train = !c.teapot;
+    if (g.sc.train) camera_seat(&g.cam, TRAIN_EYE_AHEAD, TRAIN_EYE_UP, TRAIN_LENGTH);
     g.sc.immediate = c.immediate;
     g.sc.show_hud = !c.no_hud;
     g.sc.show_curve = c.show_curve;

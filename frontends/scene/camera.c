@@ -7,10 +7,8 @@
 #define FOLLOW_BACK 9.0f
 #define FOLLOW_UP 4.0f
 #define FOLLOW_TAU 0.35f /* seconds: how quickly the follow camera catches up */
-#define RIDE_EYE_UP 1.5f     /* metres above the track: a rider's eyes over the car */
-#define RIDE_EYE_AHEAD 1.4f  /* metres ahead of the car's point: clear of the teapot's spout */
 #define RIDE_AHEAD_S 0.6f    /* seconds of track ahead a rider looks at */
-#define RIDE_AHEAD_MIN 5.0f  /* metres */
+#define RIDE_AHEAD_MIN 8.0f  /* metres */
 #define RIDE_AHEAD_MAX 18.0f
 #define RIDE_TAU 0.15f       /* seconds: how quickly the head turns */
 
@@ -34,7 +32,15 @@ void camera_init(camera *c, cam_mode mode, const coaster_track *track)
     memset(c, 0, sizeof *c);
     c->mode = mode;
     c->track = track;
+    camera_seat(c, CAM_TEAPOT_AHEAD, CAM_TEAPOT_UP, 0.0f);
     camera_frame(c, track, 16.0f / 9.0f);
+}
+
+void camera_seat(camera *c, float ahead, float up, float length)
+{
+    c->seat_ahead = ahead;
+    c->seat_up = up;
+    c->follow_back = FOLLOW_BACK + length;
 }
 
 /* The points that must be in view: the centreline every few metres and the ground beneath. */
@@ -73,23 +79,23 @@ void camera_frame(camera *c, const coaster_track *track, float aspect)
     c->pitch = asinf(f.y);
 }
 
-static coaster_vec3 follow_goal(const coaster_ride_state *s)
+static coaster_vec3 follow_goal(const camera *c, const coaster_ride_state *s)
 {
     /* behind the car along its direction of travel, above it in world up (so loops do not spin the view) */
     coaster_vec3 back = s->tangent;
     float h = vec_len_xz(back);
     coaster_vec3 g;
     if (h > 1e-3f) { back.x /= h; back.z /= h; } else { back.x = 0; back.z = 1; }
-    g.x = s->pos.x - back.x * FOLLOW_BACK;
+    g.x = s->pos.x - back.x * c->follow_back;
     g.y = s->pos.y + FOLLOW_UP;
-    g.z = s->pos.z - back.z * FOLLOW_BACK;
+    g.z = s->pos.z - back.z * c->follow_back;
     return g;
 }
 
 /* The rider's eye: seated in the front car, its up the banked frame's. */
-static coaster_vec3 ride_eye(const coaster_ride_state *s)
+static coaster_vec3 ride_eye(const camera *c, const coaster_ride_state *s)
 {
-    return vec_add(vec_add(s->pos, vec_scale(s->up, RIDE_EYE_UP)), vec_scale(s->tangent, RIDE_EYE_AHEAD));
+    return vec_add(vec_add(s->pos, vec_scale(s->up, c->seat_up)), vec_scale(s->tangent, c->seat_ahead));
 }
 
 /* Where a rider looks: at the track RIDE_AHEAD_S seconds ahead (RIDE_AHEAD_MIN..MAX metres), so
@@ -99,13 +105,13 @@ static coaster_vec3 ride_goal(const camera *c, const coaster_ride_state *s)
     coaster_sample ahead;
     float d = fminf(fmaxf(s->speed * RIDE_AHEAD_S, RIDE_AHEAD_MIN), RIDE_AHEAD_MAX);
     if (!c->track || coaster_track_lean_at_distance(c->track, s->distance + d, &ahead, NULL) != COASTER_OK) return s->tangent;
-    /* half the track ahead, half the way the car points: a head turns less than the eyes */
-    return vec_unit(vec_add(vec_unit(vec_sub(ahead.pos, ride_eye(s))), s->tangent));
+    /* mostly the track ahead, a little the way the car points: a head leads the body */
+    return vec_unit(vec_add(vec_scale(vec_unit(vec_sub(ahead.pos, ride_eye(c, s))), 3.0f), s->tangent));
 }
 
 void camera_update(camera *c, const coaster_ride_state *s, float dt)
 {
-    coaster_vec3 g = follow_goal(s), l = ride_goal(c, s);
+    coaster_vec3 g = follow_goal(c, s), l = ride_goal(c, s);
     float a = 1.0f - expf(-dt / FOLLOW_TAU), b = 1.0f - expf(-dt / RIDE_TAU); /* the report's lerp, made independent of the frame rate */
     if (!c->follow_valid || dt <= 0.0f) { c->follow = g; c->follow_valid = 1; }
     else c->follow = vec_add(c->follow, vec_scale(vec_sub(g, c->follow), a));
@@ -125,14 +131,14 @@ void camera_view(const camera *c, const coaster_ride_state *s, view *v)
         return;
     }
     case CAM_FOLLOW:
-        v->eye = c->follow_valid ? c->follow : follow_goal(s);
+        v->eye = c->follow_valid ? c->follow : follow_goal(c, s);
         v->target = vec_add(s->pos, vec_scale(wup, 1.0f));
         v->up = wup;
         return;
     default: {
         /* in the seat: up the frame's up (banks and loops with it), the head turned to the track ahead */
         coaster_vec3 look = c->look_valid ? c->look : ride_goal(c, s);
-        v->eye = ride_eye(s);
+        v->eye = ride_eye(c, s);
         v->target = vec_add(v->eye, look);
         v->up = vec_unit(vec_sub(s->up, vec_scale(look, vec_dot(s->up, look))));
         return;

@@ -6,6 +6,8 @@
 typedef enum cam_mode { CAM_FREE, CAM_FOLLOW, CAM_RIDE, CAM_COUNT } cam_mode;
 
 #define CAM_FOVY_DEG 60.0f      /* the scene's vertical field of view (scene.c's FOVY) */
+#define CAM_TEAPOT_AHEAD 1.4f   /* the teapot's rider (camera_init's seat): ahead of its point, clear of the spout */
+#define CAM_TEAPOT_UP 1.5f      /* and above it */
 
 typedef struct camera {
     cam_mode mode;
@@ -16,6 +18,9 @@ typedef struct camera {
     coaster_vec3 look;   /* ride: the smoothed direction the rider's head looks in */
     int look_valid;
     const coaster_track *track; /* the track ridden (camera_init's), for the ride camera's look ahead */
+    float seat_ahead, seat_up;  /* ride: the eye from the car's point, along its tangent and up
+                                   (camera_init: clear of the teapot; camera_seat for a train) */
+    float follow_back;          /* follow: metres behind the car's point (behind the whole train) */
 } camera;
 
 typedef struct view { coaster_vec3 eye, target, up; } view;
@@ -25,6 +30,9 @@ int camera_parse(const char *s, cam_mode *m);
 /* Set up for the track (kept by pointer: it must outlive the camera), the free camera framing it
  * in a 16:9 view. */
 void camera_init(camera *c, cam_mode mode, const coaster_track *track);
+/* The car's size to the cameras: the ride camera's eye `ahead` and `up` metres from the car's
+ * point in its frame, and the follow camera `length` metres further back (a train's length). */
+void camera_seat(camera *c, float ahead, float up, float length);
 /* Place the free camera, from the south-east and above, as near as lets the whole track (its
  * centreline and the ground under it) fit a view of this aspect (width / height) with a margin. */
 void camera_frame(camera *c, const coaster_track *track, float aspect);

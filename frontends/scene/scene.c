@@ -4,6 +4,7 @@
 #include <string.h>
 #include "hud.h"
 #include "scene.h"
+#include "train.h"
 #include "scene_mesh.h"
 #include "scenery.h"
 #include "vec.h"
@@ -22,6 +23,7 @@ void scene_init(scene *s, const teapot *pot)
     s->pot = pot;
     s->track_dirty = 1;
     s->show_hud = 1;
+    s->train = 1;
     s->sel_seg = s->sel_pt = -1;
 }
 
@@ -32,7 +34,9 @@ void scene_free(scene *s)
     if (s->teapot_list) glDeleteLists(s->teapot_list, 1);
     if (s->track_list) glDeleteLists(s->track_list, 1);
     if (s->ground_list) glDeleteLists(s->ground_list, 1);
-    s->teapot_list = s->track_list = s->ground_list = 0;
+    if (s->car_list[0]) glDeleteLists(s->car_list[0], 1);
+    if (s->car_list[1]) glDeleteLists(s->car_list[1], 1);
+    s->teapot_list = s->track_list = s->ground_list = s->car_list[0] = s->car_list[1] = 0;
 }
 
 void scene_history(scene *s, const coaster_ride_state *st)
@@ -80,11 +84,30 @@ static void emit_track(const void *tr)
 }
 static void emit_ground(const void *unused) { (void)unused; scenery_ground(); }
 
-static void draw_car(scene *s, const coaster_ride_state *st)
+static void emit_car(const void *front) { train_mesh_car(*(const int *)front); }
+
+/* The train: each car at its own distance behind the lead car (the ride's point), in the track's
+ * frame there. */
+static void draw_train(scene *s, const coaster_track *tr, const coaster_ride_state *st)
+{
+    static const int kind[2] = {0, 1};
+    int i;
+    for (i = 0; i < TRAIN_CARS; i++) {
+        coaster_point p;
+        train_place(tr, st->distance, i, &p);
+        glPushMatrix();
+        train_transform(&p);
+        cached(s, &s->car_list[i == 0], NULL, emit_car, &kind[i == 0]);
+        glPopMatrix();
+    }
+}
+
+static void draw_car(scene *s, const coaster_track *tr, const coaster_ride_state *st)
 {
     const coaster_vec3 t = st->tangent, u = st->up, l = st->lateral;
     GLfloat m[16] = {t.x, t.y, t.z, 0, u.x, u.y, u.z, 0, l.x, l.y, l.z, 0, 0, 0, 0, 1};
     static const GLfloat diffuse[4] = {1.0f, 0.36f, 0.08f, 1}, spec[4] = {0.9f, 0.9f, 0.85f, 1};
+    if (s->train) { draw_train(s, tr, st); return; }
     glPushMatrix();
     glTranslatef(st->pos.x + u.x * 0.25f, st->pos.y + u.y * 0.25f, st->pos.z + u.z * 0.25f);
     glMultMatrixf(m);
@@ -151,7 +174,7 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
         glEnable(GL_DEPTH_TEST);
     }
     glEnable(GL_LIGHTING);
-    draw_car(s, st);
+    draw_car(s, tr, st);
     if (s->show_hud && hud) hud_draw(s, st, w, h, hud);
 }
 

@@ -21,7 +21,8 @@ typedef struct scene_sample {
 
 typedef struct scene {
     const teapot *pot;
-    GLuint teapot_list, track_list, ground_list;
+    GLuint teapot_list, track_list, ground_list, car_list[2]; /* car_list: a car, the front car */
+    int train;                  /* the car: 1 the train (train.h), 0 the report's teapot */
     int track_dirty;
     int immediate;              /* draw as the report did: every vertex every frame (benchmark baseline) */
     int show_curve;             /* the report's line strip of the table's samples */

@@ -16,6 +16,7 @@
 #include "figures.h"
 #include "guard.h"
 #include "trackload.h"
+#include "train.h"
 #include "tracksave.h"
 #include "vec.h"
 
@@ -39,7 +40,8 @@ static const char keys_text[] =
     "Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo (127 steps; a drag is one)\n"
     "Ctrl+S save the track (comments kept)   L the report's line strip\n"
     "Space pause   + - time scale   P screenshot\n"
-    "I ride statistics and ratings   F fullscreen   H this help   Esc quit";
+    "I ride statistics and ratings   V train / teapot   G frame the whole track (free camera)\n"
+    "F fullscreen   H this help   Esc quit";
 
 /* Printed as an interactive window opens (not with --frames or --script): the main keys. */
 static const char keys_line[] =
@@ -50,6 +52,7 @@ static const char usage_head[] =
     "Watch and edit the coaster in a window (OpenGL 1.x through GLFW).\n"
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
+    "  --car train|teapot    a train of four cars (default) or the report's teapot (the V key swaps)\n"
     "  --size WxH            window size (default 1280x720)\n"
     "  --fullscreen          start fullscreen\n"
     "  --save FILE           where Ctrl+S saves the track (default coaster-track.txt): the track files'\n"
@@ -79,6 +82,7 @@ typedef struct config {
     long frames;
     double frame_dt;
     int print_controls;
+    int teapot;                 /* --car teapot */
 } config;
 
 /* The viewer's whole state. One instance, in static storage (its four tracks are ~900 KiB
@@ -231,6 +235,12 @@ static void save_track(struct app *a)
     say(a, "%s", line);
 }
 
+/* The free camera overlooks the whole of `tr` (the track morphing in, or the running one: G). */
+static void frame_track(struct app *a, const coaster_track *tr)
+{
+    camera_frame(&a->cam, tr, (float)a->fb_w / (float)(a->fb_h > 0 ? a->fb_h : 1));
+}
+
 /* R: the next seed's random track morphs in; the seed goes to stdout and the HUD, so that
  * --random SEED rides it again. */
 static void random_track(struct app *a)
@@ -241,6 +251,7 @@ static void random_track(struct app *a)
         coaster_morph_start(&a->morph, &a->track, &a->target, MORPH_SECONDS, NULL) != COASTER_OK)
         return;
     edit_morph_start(&a->ed, NULL, a->target.count); /* no line of the files holds it */
+    frame_track(a, &a->target);
     printf("coaster-view: random track seed %llu\n", (unsigned long long)seed);
     fflush(stdout);
     a->seeded = 1;
@@ -376,6 +387,7 @@ static void reload_files(struct app *a)
     if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
         edit_files_reread(&a->ed, a->c.track.random ? 0 : a->base.count);
         edit_mark_saved(&a->ed, &a->base);
+        frame_track(a, &a->base);
         a->seeded = a->base_seeded;
         a->seed = a->base_seed;
         say(a, "reloaded the track%s", "");
@@ -432,6 +444,14 @@ static int edit_key(struct app *a, int key, int mods)
     return 0;
 }
 
+/* The train (1) or the report's teapot (0); the cameras take its size. */
+static void set_car(struct app *a, int train)
+{
+    a->sc.train = train;
+    if (train) camera_seat(&a->cam, TRAIN_EYE_AHEAD, TRAIN_EYE_UP, TRAIN_LENGTH);
+    else camera_seat(&a->cam, CAM_TEAPOT_AHEAD, CAM_TEAPOT_UP, 0.0f);
+}
+
 static void keyboard(void *user, int key, int mods, int down)
 {
     struct app *a = user;
@@ -458,6 +478,8 @@ static void keyboard(void *user, int key, int mods, int down)
     case '-': if (a->time_scale > 1.0f / 16) a->time_scale /= 2; return;
     case 'H': case GLW_KEY_F1: a->show_help = !a->show_help; return;
     case 'I': a->show_stats = !a->show_stats; return;
+    case 'V': set_car(a, !a->sc.train); return;
+    case 'G': frame_track(a, &a->track); return;
     case 'F': glw_toggle_fullscreen(); return;
     case 'P': {
         char name[64];
@@ -714,7 +736,8 @@ static void check_outputs_or_die(const config *c, const script *scr)
     for (i = 0; (shot = script_shot_file(scr, i, &line)) != NULL; i++) check_script_shot_or_die(c, shot, line);
 }
 
-enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_INPLACE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION };
+enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_INPLACE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION,
+       O_CAR };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -725,7 +748,8 @@ static void parse_args(config *c, int argc, char **argv)
         {"frames", required_argument, 0, O_FRAMES}, {"screenshot", required_argument, 0, O_SHOT},
         {"script", required_argument, 0, O_SCRIPT}, {"frame-dt", required_argument, 0, O_DT},
         {"print-controls", no_argument, 0, O_PRINT}, {"help", no_argument, 0, O_HELP},
-        {"save-in-place", no_argument, 0, O_INPLACE}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0},
+        {"save-in-place", no_argument, 0, O_INPLACE}, {"version", no_argument, 0, O_VERSION},
+        {"car", required_argument, 0, O_CAR},       {0, 0, 0, 0},
     };
     int opt;
     memset(c, 0, sizeof *c);
@@ -749,6 +773,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_SCRIPT: c->script = optarg; break;
         case O_DT: c->frame_dt = cli_double("--frame-dt", optarg, 1e-4, 1.0); break;
         case O_PRINT: c->print_controls = 1; break;
+        case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
         case 'h':
         case O_HELP: help();
         case O_VERSION: {
@@ -801,6 +826,7 @@ static void setup(struct app *a, int argc, char **argv)
     a->time_scale = 1;
     camera_init(&a->cam, a->c.camera, &a->track);
     scene_init(&a->sc, &a->pot);
+    set_car(a, !a->c.teapot);
 }
 
 int main(int argc, char **argv)

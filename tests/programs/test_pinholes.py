@@ -15,8 +15,8 @@ RENDER = prog("coaster-render")
 SIZE = ["--size", "960x540", "--no-hud"]
 
 
-def is_sky(p):
-    return p[2] > 190 and p[2] >= p[1] and p[2] - p[0] > 20
+def is_sky(p):  # not the train's deeper blue (its red under a third of its blue)
+    return p[2] > 190 and p[2] >= p[1] and p[2] - p[0] > 20 and p[0] > 0.3 * p[2]
 
 
 def is_grass(p):

@@ -34,8 +34,8 @@ def near_teapot(img, x, y, radius=3):
     return False
 
 
-def is_sky(p):  # the gradient from the horizon's pale blue to the zenith's deep one
-    return p[2] > 190 and p[2] >= p[1] and p[2] - p[0] > 20
+def is_sky(p):  # the gradient from the horizon's pale blue to the zenith's deep one (not the train's deeper blue)
+    return p[2] > 190 and p[2] >= p[1] and p[2] - p[0] > 20 and p[0] > 0.3 * p[2]
 
 
 def is_ground(p):  # grass, lit or fogged towards the horizon
@@ -92,7 +92,7 @@ def test_each_camera():
     imgs = {}
     for cam in ("follow", "free", "ride"):
         # at 16 s the car is in the banked drop, with more of the scene in view than on the long straight lift
-        img, (x, y, side) = render(os.path.join(d, cam + ".png"), "--camera", cam, "--time", "16")
+        img, (x, y, side) = render(os.path.join(d, cam + ".png"), "--camera", cam, "--time", "16", "--car", "teapot")
         assert (img.w, img.h) == (640, 360)
         colours = set(img.px(x_, y_) for x_ in range(0, 640, 7) for y_ in range(0, 360, 7))
         assert len(colours) > 50, f"{cam}: nearly blank"
@@ -108,12 +108,31 @@ def test_each_camera():
 
 def test_car_moves_and_renders_are_deterministic():
     d = tmpdir()
-    a, pa = render(os.path.join(d, "a.png"), "--camera", "free", "--time", "20")
-    b, pb = render(os.path.join(d, "b.png"), "--camera", "free", "--time", "24")
+    a, pa = render(os.path.join(d, "a.png"), "--camera", "free", "--time", "20", "--car", "teapot")
+    b, pb = render(os.path.join(d, "b.png"), "--camera", "free", "--time", "24", "--car", "teapot")
     assert abs(pa[0] - pb[0]) + abs(pa[1] - pb[1]) > 10, (pa, pb)
     assert near_teapot(a, pa[0], pa[1]) and near_teapot(b, pb[0], pb[1])
-    c, pc = render(os.path.join(d, "c.png"), "--camera", "free", "--time", "20")
+    c, pc = render(os.path.join(d, "c.png"), "--camera", "free", "--time", "20", "--car", "teapot")
     assert pc == pa and diff_count(a, c) == 0
+
+
+def is_train(p):  # the cars' deep blue tubs, lit or shaded (the sky is paler: more red and green)
+    return p[2] > 60 and p[0] < 0.35 * p[2] and p[1] < 0.55 * p[2]
+
+
+def test_the_train_rides_where_the_car_is():
+    """By default four cars ride the track, the lead car at the ride's point: the follow camera
+    sees blue tubs around the car's pixel and a train's length of them, the teapot none."""
+    d = tmpdir()
+    t, (x, y, _) = render(os.path.join(d, "t.png"), "--camera", "follow", "--time", "16", "--no-hud")
+    p, _ = render(os.path.join(d, "p.png"), "--camera", "follow", "--time", "16", "--car", "teapot", "--no-hud")
+    near = [(xx, yy) for xx in range(int(x) - 12, int(x) + 13) for yy in range(int(y) - 12, int(y) + 13)
+            if 0 <= xx < t.w and 0 <= yy < t.h and is_train(t.px(xx, yy))]
+    assert len(near) > 20, f"no train at the car's pixel ({x}, {y})"
+    blue_t = sum(1 for q in t.pixels() if is_train(q))
+    blue_p = sum(1 for q in p.pixels() if is_train(q))
+    assert blue_t > 1500 and blue_p < 50, (blue_t, blue_p)
+    one_line_error(run([RENDER, "--car", "bus"]), 2, "--car: 'bus' is not train or teapot")
 
 
 def test_golden_image():
