@@ -27,6 +27,11 @@
 #include "vec.h"
 
 #define MAX_SIDE 16384
+/* Anti-aliasing passes by default: none, as each pass costs a frame on Mesa's software renderer
+ * (2 passes 2.4x, 4 passes 3.9x the frame time at 1280x720 here: make bench prints it), past the
+ * 2x a default may cost. */
+#define AA_DEFAULT 1
+#define AA_DEFAULT_TEXT "1, off"
 
 typedef struct config {
     cli_track_opts track;
@@ -41,11 +46,13 @@ typedef struct config {
     double fps;
     int print_car;
     int print_supports;
-    int no_hud;
+    int hud;            /* --hud: HUD_COMPACT, HUD_FULL, HUD_OFF (--no-hud) */
+    int print_hud;      /* --print-hud: the HUD's text lines on stdout */
     int stats;          /* --stats: the HUD's statistics and ratings panel */
     int immediate;
     int show_curve, show_controls;
     int teapot;         /* --car teapot: the report's car instead of the train */
+    int aa;             /* --aa N: jittered passes into the accumulation buffer (1: none) */
     long bench;
 } config;
 
@@ -54,6 +61,8 @@ static const char usage_text[] =
     "Draw the coaster scene offscreen (OpenGL 1.x through OSMesa) to PNG, or to a video through ffmpeg.\n"
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
+    "  --aa N                anti-aliasing: N jittered passes averaged in the accumulation buffer\n"
+    "                        (1..16; default " AA_DEFAULT_TEXT "; 1 turns it off)\n"
     "  --car train|teapot    a train of four cars (default; the ride camera in the front seat) or the\n"
     "                        report's teapot\n"
     "  --time S              ride S seconds, then draw (default 10)\n"
@@ -68,7 +77,8 @@ static const char usage_text[] =
     "                        its progress on stderr (frame n of N, the time left)\n"
     "  --curve               also draw the report's line strip of the 1000-step table\n"
     "  --controls            show the control polygon and points\n"
-    "  --no-hud              leave the HUD out\n"
+    "  --hud MODE            compact (default), full or off (--no-hud)\n"
+    "  --print-hud           print each frame's HUD text on stdout\n"
     "  --stats               the HUD's statistics and ratings panel (bottom left): the ride from\n"
     "                        its start to the frame, as coaster-ride's summary says them\n"
     "  --print-car           print the car's pixel position in each frame (for scripts): frame N time S\n"
@@ -142,8 +152,8 @@ static void video_args_or_die(const config *c)
         cli_die(EXIT_USAGE, "--size %dx%d: an .mp4 (H.264, 4:2:0) needs an even width and height", c->w, c->h);
 }
 
-enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_STATS, O_IMM, O_CURVE, O_CONTROLS,
-       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO, O_CAR };
+enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_HUD, O_PRINT_HUD, O_STATS, O_IMM, O_CURVE, O_CONTROLS,
+       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO, O_CAR, O_AA };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -153,12 +163,13 @@ static void parse_args(config *c, int argc, char **argv)
         {"size", required_argument, 0, O_SIZE},     {"out", required_argument, 0, O_OUT},
         {"frames", required_argument, 0, O_FRAMES}, {"fps", required_argument, 0, O_FPS},
         {"print-car", no_argument, 0, O_PRINT},     {"no-hud", no_argument, 0, O_NOHUD},
-        {"stats", no_argument, 0, O_STATS},
+        {"stats", no_argument, 0, O_STATS},         {"hud", required_argument, 0, O_HUD},
+        {"print-hud", no_argument, 0, O_PRINT_HUD},
         {"immediate", no_argument, 0, O_IMM},       {"curve", no_argument, 0, O_CURVE},
         {"controls", no_argument, 0, O_CONTROLS},   {"help", no_argument, 0, O_HELP},
         {"version", no_argument, 0, O_VERSION},     {"bench", required_argument, 0, O_BENCH},
         {"print-supports", no_argument, 0, O_SUPPORTS}, {"video", required_argument, 0, O_VIDEO},
-        {"car", required_argument, 0, O_CAR},
+        {"car", required_argument, 0, O_CAR},       {"aa", required_argument, 0, O_AA},
         {0, 0, 0, 0},
     };
     int opt, fields;
@@ -170,6 +181,7 @@ static void parse_args(config *c, int argc, char **argv)
     c->out = "coaster.png";
     c->frames = 1;
     c->fps = 30;
+    c->aa = AA_DEFAULT;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
         if (cli_track_option(&c->track, opt, optarg)) continue;
@@ -185,13 +197,18 @@ static void parse_args(config *c, int argc, char **argv)
         case O_FPS: c->fps = cli_double("--fps", optarg, 0.001, 10000); break;
         case O_PRINT: c->print_car = 1; break;
         case O_SUPPORTS: c->print_supports = 1; break;
-        case O_NOHUD: c->no_hud = 1; break;
+        case O_NOHUD: c->hud = HUD_OFF; break;
+        case O_HUD:
+            if ((c->hud = hud_layout_parse(optarg)) < 0) cli_die(EXIT_USAGE, "--hud: '%s' is not full, compact or off", optarg);
+            break;
+        case O_PRINT_HUD: c->print_hud = 1; break;
         case O_STATS: c->stats = 1; break;
         case O_IMM: c->immediate = 1; break;
         case O_CURVE: c->show_curve = 1; break;
         case O_CONTROLS: c->show_controls = 1; break;
         case O_BENCH: c->bench = cli_long("--bench", optarg, 1, 1000000); break;
         case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
+        case O_AA: c->aa = (int)cli_long("--aa", optarg, 1, 16); break;
         case 'h':
         case O_HELP: cli_print_exit(usage_text);
         case O_VERSION: {
@@ -224,6 +241,7 @@ static void claim_stdout(const config *c)
     if (c->print_supports) guard_stdout_or_die("--print-supports");
     else if (c->bench) guard_stdout_or_die("--bench");
     else if (c->print_car) guard_stdout_or_die("--print-car");
+    else if (c->print_hud) guard_stdout_or_die("--print-hud");
 }
 
 /* ---- progress ------------------------------------------------------------------------ */
@@ -524,6 +542,8 @@ typedef struct stage {
     double dt;
     int keep;             /* the statistics and the limits follow the ride from its start */
     ride_figures fig;
+    coaster_envelope env; /* the loads met, and the longest time outside comfort: the HUD's verdict */
+    hud_excursion exc;
 } stage;
 
 /* A frame's time up to which the HUD's statistics follow the whole ride: past it, the frames
@@ -534,7 +554,7 @@ static void context_or_die(stage *g, const config *c)
 {
     static unsigned char probe[4 * 4];
     GLint maxw = 0, maxh = 0;
-    g->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    g->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, c->aa > 1 ? 16 : 0, NULL); /* 16-bit accumulation */
     if (!g->ctx) cli_die(EXIT_RUNTIME, "OSMesa: cannot create a context");
     if (!OSMesaMakeCurrent(g->ctx, probe, GL_UNSIGNED_BYTE, 1, 1)) cli_die(EXIT_RUNTIME, "OSMesa: cannot make a context current");
     OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxw);
@@ -545,6 +565,20 @@ static void context_or_die(stage *g, const config *c)
     if (!g->buf) cli_die(EXIT_RUNTIME, "--size %dx%d: out of memory for the framebuffer", c->w, c->h);
     if (!OSMesaMakeCurrent(g->ctx, g->buf, GL_UNSIGNED_BYTE, c->w, c->h))
         cli_die(EXIT_RUNTIME, "OSMesa: cannot make a %dx%d context current", c->w, c->h);
+}
+
+/* The scene without its HUD: once, or --aa jittered passes averaged in the accumulation buffer
+ * (the fixed-function way to anti-alias offscreen); the HUD goes on top once, crisp. */
+static void draw_passes(stage *g, const config *c, const view *v)
+{
+    int k;
+    for (k = 0; k < c->aa; k++) {
+        scene_aa_offset(k, c->aa, &g->sc.jitter_x, &g->sc.jitter_y);
+        scene_draw(&g->sc, &track, &g->st, v, c->w, c->h, NULL);
+        if (c->aa > 1) glAccum(k == 0 ? GL_LOAD : GL_ACCUM, 1.0f / (float)c->aa);
+    }
+    if (c->aa > 1) glAccum(GL_RETURN, 1.0f);
+    g->sc.jitter_x = g->sc.jitter_y = 0.0f;
 }
 
 static void draw(stage *g, const config *c)
@@ -562,12 +596,17 @@ static void draw(stage *g, const config *c)
     hud.seed = (unsigned long long)c->track.seed;
     if (coaster_ride_valley(&ride, &valley)) hud.valley = &valley;
     hud.classic = coaster_ride_classic_rule(&ride);
+    hud.layout = c->hud;
+    hud.print = c->print_hud && !c->bench ? stdout : NULL;
     if (g->keep) {
+        hud.envelope = &g->env;
+        hud.excursion = &g->exc;
         hud.judge = &g->fig.judge;
         hud.stats = c->stats ? &g->fig.stats : NULL;
     }
     camera_view(&g->cam, &g->st, &v);
-    scene_draw(&g->sc, &track, &g->st, &v, c->w, c->h, &hud);
+    draw_passes(g, c, &v);
+    scene_draw_hud(&g->sc, &g->st, c->w, c->h, &hud);
     glFinish();
 }
 
@@ -588,12 +627,20 @@ static void bench(stage *g, const config *c)
     printf("frames %ld seconds %.4f fps %.2f\n", c->bench, secs, (double)c->bench / secs);
 }
 
+/* One tick's state for the statistics, the limits and the HUD's envelope. */
+static void figures_tick(stage *g, const coaster_ride_state *s)
+{
+    figures_add(&g->fig, s, g->dt);
+    coaster_envelope_add(&g->env, s, g->dt);
+    hud_excursion_add(&g->exc, &g->env, s, g->dt);
+}
+
 /* One tick of the fast part of the ride, for the statistics and the limits only. */
 static void follow(stage *g)
 {
     coaster_ride_state s;
     coaster_ride_query(&ride, &track, 0, &s, NULL);
-    figures_add(&g->fig, &s, g->dt);
+    figures_tick(g, &s);
 }
 
 /* Ride to the frame's time: far from it without looking (the camera settles within a second
@@ -615,7 +662,7 @@ static void ride_to(stage *g, double when)
         coaster_ride_query(&ride, &track, 0, &g->st, NULL);
         camera_update(&g->cam, &g->st, (float)g->dt);
         scene_history(&g->sc, &g->st);
-        if (g->keep) figures_add(&g->fig, &g->st, g->dt);
+        if (g->keep) figures_tick(g, &g->st);
     }
 }
 
@@ -677,7 +724,8 @@ int main(int argc, char **argv)
     g.sc.train = !c.teapot;
     if (g.sc.train) camera_seat(&g.cam, TRAIN_EYE_AHEAD, TRAIN_EYE_UP, TRAIN_LENGTH);
     g.sc.immediate = c.immediate;
-    g.sc.show_hud = !c.no_hud;
+    g.sc.show_hud = c.hud != HUD_OFF;
+    coaster_envelope_init(&g.env, NULL);
     g.sc.show_curve = c.show_curve;
     g.sc.show_controls = c.show_controls;
     coaster_ride_query(&ride, &track, 0, &g.st, NULL);

@@ -1,18 +1,52 @@
-/* hud.c - the heads-up display: mode, bank, camera, speed, loads, the loads chart, the
- * force envelope, messages and help, in stb_easy_font's vector glyphs. */
+/* hud.c - the heads-up display: speed, height, loads, the loads chart and the force envelope's
+ * verdict in words (compact, the default), or the full panel (mode, bank, camera, time, loads so
+ * far, margins); messages, help and the statistics panel. Text is stb_easy_font's glyphs, which
+ * are quads on a whole-unit grid: drawn at whole-pixel positions and a whole-number scale they
+ * land on pixels exactly, with no blended edge. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <stb/stb_easy_font.h>
 #include "hud.h"
 #include "scene.h"
 
-/* stb_easy_font needs ~270 bytes of quads per character: draw line by line. */
-static void text(float x, float y, float sc, const char *str, float r, float g, float b)
+#define LINE 11.0f /* a text line's height, in font units */
+
+static FILE *hud_out; /* --print-hud: where text() also writes its lines */
+static int hud_shadow; /* compact: no panel behind the text, a dark copy one step down and right */
+
+static const char *const layout_name[HUD_LAYOUTS] = {"compact", "full", "off"};
+const char *hud_layout_name(int layout)
+{
+    return layout >= 0 && layout < HUD_LAYOUTS ? layout_name[layout] : "compact";
+}
+int hud_layout_parse(const char *name)
+{
+    int i;
+    for (i = 0; i < HUD_LAYOUTS; i++)
+        if (strcmp(name, layout_name[i]) == 0) return i;
+    return -1;
+}
+
+static void glyphs(const char *buf, float x, float y, float sc, int quads)
+{
+    glPushMatrix();
+    glTranslatef(x, y, 0);
+    glScalef(sc, sc, 1);
+    glVertexPointer(2, GL_FLOAT, 16, buf);
+    glDrawArrays(GL_QUADS, 0, quads * 4);
+    glPopMatrix();
+}
+
+/* Lines of text from (x, y), rounded to whole pixels; print: also to hud_out. stb_easy_font needs
+ * ~270 bytes of quads per character: drawn line by line. */
+static void draw_text(float x, float y, float sc, const char *str, float r, float g, float b, int print)
 {
     static char buf[200000];
     char line[512];
     int row = 0;
-    glColor3f(r, g, b);
+    x = floorf(x + 0.5f);
+    y = floorf(y + 0.5f);
     glEnableClientState(GL_VERTEX_ARRAY);
     while (*str) {
         size_t n = strcspn(str, "\n"), i;
@@ -23,18 +57,29 @@ static void text(float x, float y, float sc, const char *str, float r, float g, 
         /* the font has glyphs for 32..126 only: anything else (UTF-8, a tab) shows as '?' */
         for (i = 0; i < n; i++)
             if ((unsigned char)line[i] < 32 || (unsigned char)line[i] > 126) line[i] = '?';
+        if (print && hud_out) fprintf(hud_out, "%s\n", line);
         quads = stb_easy_font_print(0, 0, line, NULL, buf, sizeof buf);
-        glPushMatrix();
-        glTranslatef(x, y + (float)row * 11.0f * sc, 0);
-        glScalef(sc, sc, 1);
-        glVertexPointer(2, GL_FLOAT, 16, buf);
-        glDrawArrays(GL_QUADS, 0, quads * 4);
-        glPopMatrix();
+        if (hud_shadow) {
+            glColor4f(0, 0, 0, 0.7f);
+            glyphs(buf, x + sc, y + (float)row * LINE * sc + sc, sc, quads);
+        }
+        glColor3f(r, g, b);
+        glyphs(buf, x, y + (float)row * LINE * sc, sc, quads);
         str += n;
         if (*str == '\n') str++;
         row++;
     }
     glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+/* A line of the HUD's own text (--print-hud says it); label: the chart's scale, the help. */
+static void text(float x, float y, float sc, const char *str, float r, float g, float b)
+{
+    draw_text(x, y, sc, str, r, g, b, 1);
+}
+static void label(float x, float y, float sc, const char *str, float r, float g, float b)
+{
+    draw_text(x, y, sc, str, r, g, b, 0);
 }
 
 /* The width text() gives a line (the font knows 32..126 only; others are drawn as '?'). */
@@ -48,20 +93,25 @@ static float text_width(const char *str)
     return (float)stb_easy_font_width(line);
 }
 
-static void panel(float x0, float y0, float x1, float y1)
+static void fill(float x0, float y0, float x1, float y1)
 {
-    glColor4f(0.05f, 0.07f, 0.1f, 0.6f);
     glBegin(GL_QUADS);
     glVertex2f(x0, y0); glVertex2f(x1, y0); glVertex2f(x1, y1); glVertex2f(x0, y1);
     glEnd();
 }
 
-/* The text scale: in proportion to the window's height (2 at 1080 lines), never below the
- * font's own size, so 320x180 is readable and 3840x2160 not tiny. */
+static void panel(float x0, float y0, float x1, float y1)
+{
+    glColor4f(0.05f, 0.07f, 0.1f, 0.6f);
+    fill(x0, y0, x1, y1);
+}
+
+/* The text scale: a whole number (crisp glyphs), from the frame's height: 1 up to 719 lines,
+ * 2 at 720p, 3 at 1080p, 6 at 2160p; never below the font's own size. */
 static float hud_scale(int w, int h)
 {
-    float sc = (float)(h < w ? h : w) / 540.0f;
-    return sc < 1.0f ? 1.0f : sc;
+    int sc = (h < w ? h : w) / 360;
+    return sc < 1 ? 1.0f : (float)sc;
 }
 
 static void setup_2d(int w, int h)
@@ -78,11 +128,95 @@ static void setup_2d(int w, int h)
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
+/* ---- the envelope in words ------------------------------------------------------------ */
+
+void hud_excursion_add(hud_excursion *x, const coaster_envelope *env, const coaster_ride_state *s, double dt)
+{
+    const coaster_limits *l;
+    float lat, over = 0.0f, load = 0.0f, limit = 0.0f;
+    int axis = 0;
+    if (!x || !env || !s || !(dt >= 0.0)) return;
+    if (env->seconds < x->seen_) memset(x, 0, sizeof *x); /* the envelope started again */
+    x->seen_ = env->seconds;
+    l = &env->limits;
+    lat = fabsf(s->g_lat);
+    /* the axis most past its limit this tick (a load that is not a number passes none) */
+    if (s->g_vert > l->vert_max) axis = 1, over = s->g_vert - l->vert_max, load = s->g_vert, limit = l->vert_max;
+    if (s->g_vert < l->vert_min && l->vert_min - s->g_vert > over)
+        axis = 2, over = l->vert_min - s->g_vert, load = s->g_vert, limit = l->vert_min;
+    if (lat > l->lat_max && lat - l->lat_max > over) axis = 3, over = lat - l->lat_max, load = lat, limit = l->lat_max;
+    if (!axis) {
+        x->run_axis_ = 0;
+        x->run_s_ = 0.0;
+        return;
+    }
+    if (!x->run_axis_) x->run_at_ = s->distance, x->run_over_ = -1.0f;
+    x->run_s_ += dt;
+    if (over > x->run_over_)
+        x->run_axis_ = axis, x->run_over_ = over, x->run_load_ = load, x->run_limit_ = limit;
+    if (x->run_s_ >= x->seconds) { /* the longest so far (this one, growing) */
+        x->axis = x->run_axis_;
+        x->load = x->run_load_;
+        x->limit = x->run_limit_;
+        x->seconds = x->run_s_;
+        x->distance = x->run_at_;
+    }
+}
+
+/* "lateral 0.69 g over 0.5 g for 0.19 s at 312 m" */
+static void excursion_words(char *line, size_t n, const hud_excursion *x)
+{
+    static const char *const what[4] = {"", "vertical %+.2f g over %+.3g g", "vertical %+.2f g under %+.3g g",
+                                        "lateral %.2f g over %.3g g"};
+    int k = snprintf(line, n, what[x->axis], x->load, x->limit);
+    if (k > 0 && (size_t)k < n) snprintf(line + k, n - (size_t)k, " for %.2f s at %.0f m", x->seconds, x->distance);
+}
+
+/* The limits by duration's verdict: ok, or the axis with the least margin, past its limit. */
+static int astm_verdict(const coaster_judge *j, char *line, size_t n)
+{
+    const coaster_event *w = NULL;
+    int a;
+    for (a = 0; a < COASTER_AXES; a++)
+        if (j->worst[a].segment >= 0 && (!w || j->worst[a].margin < w->margin)) w = &j->worst[a];
+    if (!j->exceeded) {
+        snprintf(line, n, "ok - within the astm limits");
+        return 0;
+    }
+    if (w && w->margin < 0.0f)
+        snprintf(line, n, "%s %.2f g over its %.3g g limit for %.2f s at %.0f m",
+                 coaster_axis_name((coaster_axis)(w - j->worst)), w->load, w->limit, w->seconds, w->distance);
+    else
+        snprintf(line, n, "outside the astm limits (a load that is not a number)");
+    return 1;
+}
+
+/* The verdict of the active limits in words and its colour: 1 if there is one yet. */
+static int verdict(const hud_info *hud, char *line, size_t n, float rgb[3])
+{
+    int out;
+    if (hud->limits == HUD_LIMITS_ASTM) {
+        if (!hud->judge || !(hud->judge->seconds > 0)) return 0;
+        out = astm_verdict(hud->judge, line, n);
+    } else {
+        const coaster_envelope *e = hud->envelope;
+        if (!e || !(e->seconds > 0)) return 0;
+        out = e->outside;
+        if (!out) snprintf(line, n, "ok - within comfort");
+        else if (hud->excursion && hud->excursion->axis) excursion_words(line, n, hud->excursion);
+        else snprintf(line, n, "outside comfort (a load that is not a number)");
+    }
+    rgb[0] = out ? 1.0f : 0.7f;
+    rgb[1] = out ? 0.5f : 1.0f;
+    rgb[2] = 0.7f;
+    return 1;
+}
+
 /* ---- the loads chart ------------------------------------------------------------------
  * The last 12 s of vertical, lateral and longitudinal load (scene_history's samples, the newest
  * at the right) on one chart, over the active limits shaded in each axis's colour; thin lines
- * mark the segment joints, brighter ones the laps; a legend above the box, the scale at its
- * right, both off the curves. */
+ * mark the segment joints, brighter ones the laps. The legend is the line above the box, the g
+ * scale at its left and the seconds under it: nothing is drawn over the curves. */
 #define CHART_AXES 3 /* vertical, lateral, longitudinal */
 #define CHART_BANDS 6
 static const float chart_rgb[CHART_AXES][3] = {
@@ -152,13 +286,6 @@ static void chart_range(const struct scene *s, const chart_band *b, int nb, floa
     *hi += pad;
 }
 
-static void fill(float x0, float y0, float x1, float y1)
-{
-    glBegin(GL_QUADS);
-    glVertex2f(x0, y0); glVertex2f(x1, y0); glVertex2f(x1, y1); glVertex2f(x0, y1);
-    glEnd();
-}
-
 /* Where a chart's box is and the loads it spans. */
 typedef struct chart_box { float x, y, w, h, lo, hi; } chart_box;
 static float chart_y(const chart_box *c, float g)
@@ -201,7 +328,7 @@ static void chart_curves(const struct scene *s, const chart_box *c, float sc)
 {
     static const int order[CHART_AXES] = {0, 2, 1};
     int i, k;
-    glLineWidth(sc < 1.5f ? 1.0f : (float)(int)(sc + 0.5f));
+    glLineWidth(sc);
     for (k = 0; k < CHART_AXES; k++) {
         const int a = order[k];
         glColor4f(chart_rgb[a][0], chart_rgb[a][1], chart_rgb[a][2], 1.0f);
@@ -218,46 +345,87 @@ static void chart_curves(const struct scene *s, const chart_box *c, float sc)
     glEnd();
 }
 
-/* The legend in the line above the box; the bands' extremes and 0 g at its right. */
-static void chart_labels(const hud_info *hud, const chart_box *c, const chart_band *b, int nb, float sc)
+#define GREY 0.75f, 0.75f, 0.8f
+
+/* A tick of sc pixels' width from (x0, y0) to (x1, y1), in the labels' grey. */
+static void tick(float x0, float y0, float x1, float y1)
 {
-    char line[16];
-    float x = c->x, top = b[0].hi, bottom = b[0].lo, ty = 3.5f * sc; /* half the glyphs' height */
-    int i;
-    for (i = 0; i < CHART_AXES; i++) {
-        text(x, c->y - 11.0f * sc, sc, chart_name[i], chart_rgb[i][0], chart_rgb[i][1], chart_rgb[i][2]);
-        x += (text_width(chart_name[i]) + 6.0f) * sc;
-    }
-    text(x, c->y - 11.0f * sc, sc,
-         hud->limits == HUD_LIMITS_ASTM ? "g, last 12 s; astm 0.2/12 s" : "g, last 12 s; comfort limits", 0.75f, 0.75f,
-         0.8f);
-    for (i = 1; i < nb; i++) {
-        if (b[i].hi > top) top = b[i].hi;
-        if (b[i].lo < bottom) bottom = b[i].lo;
-    }
-    snprintf(line, sizeof line, "%+.1f", top);
-    text(c->x + c->w + 3 * sc, chart_y(c, top) - ty, sc, line, 0.75f, 0.75f, 0.8f);
-    snprintf(line, sizeof line, "%+.1f", bottom);
-    text(c->x + c->w + 3 * sc, chart_y(c, bottom) - ty, sc, line, 0.75f, 0.75f, 0.8f);
-    if (chart_y(c, bottom) - chart_y(c, 0) > 9.0f * sc && chart_y(c, 0) - chart_y(c, top) > 9.0f * sc)
-        text(c->x + c->w + 3 * sc, chart_y(c, 0) - ty, sc, " 0", 0.75f, 0.75f, 0.8f);
+    glColor4f(GREY, 1.0f);
+    fill(x0, y0, x1, y1);
 }
 
-/* The chart in w x h from (x, y): the legend's line, then the box, the scale at its right. */
-static void chart(const struct scene *s, const hud_info *hud, float x, float y, float w, float h, float sc)
+/* The g axis at the box's left: the bands' extremes and 0 g (when apart), right-aligned, ticked. */
+static void chart_g_axis(const chart_box *c, const chart_band *b, int nb, float sc)
+{
+    char line[3][16];
+    float g[3];
+    int i, n = 2;
+    g[0] = b[0].hi, g[1] = b[0].lo, g[2] = 0.0f;
+    for (i = 1; i < nb; i++) {
+        if (b[i].hi > g[0]) g[0] = b[i].hi;
+        if (b[i].lo < g[1]) g[1] = b[i].lo;
+    }
+    if (chart_y(c, g[1]) - chart_y(c, 0) > 8.0f * sc && chart_y(c, 0) - chart_y(c, g[0]) > 8.0f * sc) n = 3;
+    for (i = 0; i < n; i++) {
+        const float y = floorf(chart_y(c, g[i]) + 0.5f);
+        if (g[i] == 0.0f) snprintf(line[i], sizeof line[i], "0");
+        else snprintf(line[i], sizeof line[i], "%+.1f", g[i]);
+        tick(c->x - 3 * sc, y - (float)(int)(sc / 2), c->x, y - (float)(int)(sc / 2) + sc);
+        label(c->x - (text_width(line[i]) + 4) * sc, y - 3.0f * sc, sc, line[i], GREY);
+    }
+}
+
+/* The seconds under the box: 12 s ago at its left, 6 s, now at its right; ticked. */
+static void chart_t_axis(const chart_box *c, float sc)
+{
+    static const char *const name[3] = {"-12 s", "-6 s", "now"};
+    const float y = c->y + c->h;
+    int i;
+    for (i = 0; i < 3; i++) {
+        const float x = floorf(c->x + c->w * (float)i / 2.0f + 0.5f), tw = text_width(name[i]) * sc;
+        const float at = i == 0 ? x : i == 1 ? x - tw / 2 : x - tw;
+        tick(x - (i == 2 ? sc : 0), y, x + (i == 2 ? 0 : sc), y + 3 * sc);
+        label(at, y + 4 * sc, sc, name[i], GREY);
+    }
+}
+
+/* The legend, above the box: the unit, each curve's name in its colour, the limits shaded. */
+static void chart_legend(const hud_info *hud, float x, float y, float sc)
+{
+    int i;
+    label(x, y, sc, "g:", GREY);
+    x += (text_width("g:") + 4.0f) * sc;
+    for (i = 0; i < CHART_AXES; i++) {
+        label(x, y, sc, chart_name[i], chart_rgb[i][0], chart_rgb[i][1], chart_rgb[i][2]);
+        x += (text_width(chart_name[i]) + 5.0f) * sc;
+    }
+    label(x, y, sc, hud->limits == HUD_LIMITS_ASTM ? "astm 0.2/12 s" : "comfort", GREY);
+}
+
+/* The g scale's width at the box's left, in font units. */
+#define CHART_GW 24.0f
+
+/* The chart from (x, y): the legend's line, then a bw x bh box (font units) with its g scale at
+ * the left and the seconds under it. Returns the bottom of the seconds' line. */
+static float chart(const struct scene *s, const hud_info *hud, float x, float y, float bw, float bh, float sc)
 {
     chart_band b[CHART_BANDS];
     const int nb = chart_bands(hud, b);
     chart_box c;
-    c.x = x;
-    c.y = y + 11.0f * sc + 2.0f * sc;
-    c.w = w - 30.0f * sc;
-    c.h = h - (c.y - y);
+    c.x = floorf(x + CHART_GW * sc);
+    c.y = floorf(y + (LINE + 1.0f) * sc);
+    c.w = bw * sc;
+    c.h = bh * sc;
     chart_range(s, b, nb, &c.lo, &c.hi);
     chart_ground(s, &c, b, nb);
     chart_curves(s, &c, sc);
-    chart_labels(hud, &c, b, nb, sc);
+    chart_legend(hud, c.x, y, sc);
+    chart_g_axis(&c, b, nb, sc);
+    chart_t_axis(&c, sc);
+    return c.y + c.h + 12.0f * sc;
 }
+
+/* ---- the readouts ------------------------------------------------------------------------ */
 
 /* Lines under the readouts, each with its colour: the random track's seed, where the car rolled
  * back or rests, a classic ride's constant-velocity rule, the program's note. Returns how many. */
@@ -291,24 +459,40 @@ static int notes(const hud_info *hud, hud_note *out)
     return n;
 }
 
-/* The first readouts: mode, speed, height, loads, the frame rate or the time. */
-static void readout_lines(const coaster_ride_state *st, const hud_info *hud, float x, float y, float sc, float lh)
+/* The notes from y, one a line; returns the y under them. */
+static float draw_notes(const hud_info *hud, float x, float y, float sc)
+{
+    hud_note nt[HUD_NOTES];
+    const int nn = notes(hud, nt);
+    int i;
+    for (i = 0; i < nn; i++) text(x, y + (float)i * LINE * sc, sc, nt[i].text, nt[i].r, nt[i].g, nt[i].b);
+    return y + (float)nn * LINE * sc;
+}
+
+/* A chain or the floor speed adds energy (lift); in classic, the report's constant velocity. */
+static const char *lift_word(const coaster_ride_state *st)
+{
+    return !st->lift ? "" : st->mode == COASTER_MODE_CLASSIC ? "  constant v" : "  lift";
+}
+
+/* Compact: speed and height, the loads, the verdict, the notes and a small chart, on no panel. */
+static float compact(const struct scene *s, const coaster_ride_state *st, const hud_info *hud, float sc, int h)
 {
     char line[512];
-    snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
-             hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
-    text(x, y, sc, line, 1, 1, 1);
-    /* lift: a chain or the floor speed adds energy; in classic, the report's constant velocity */
-    snprintf(line, sizeof line, "speed %5.1f m/s  %5.1f km/h%s", st->speed, st->speed * 3.6f,
-             !st->lift ? "" : st->mode == COASTER_MODE_CLASSIC ? "  constant v" : "  lift");
-    text(x, y + lh, sc, line, 1, 0.9f, 0.5f);
-    snprintf(line, sizeof line, "height %5.1f m   lap %llu", st->height, (unsigned long long)st->lap);
-    text(x, y + 2 * lh, sc, line, 1, 1, 1);
-    snprintf(line, sizeof line, "g vertical %+5.2f  lateral %+5.2f  long %+5.2f", st->g_vert, st->g_lat, st->g_long);
-    text(x, y + 3 * lh, sc, line, 0.7f, 1, 0.7f);
-    if (hud->fps >= 0) snprintf(line, sizeof line, "%.0f fps   time x%.2g   H: help", hud->fps, hud->time_scale);
-    else snprintf(line, sizeof line, "t = %.2f s", st->time_s);
-    text(x, y + 4 * lh, sc, line, 0.8f, 0.8f, 0.9f);
+    float rgb[3], x = 10, y = 10;
+    snprintf(line, sizeof line, "speed %.1f m/s  %.0f km/h  height %.1f m%s%s", st->speed, st->speed * 3.6f,
+             st->height, lift_word(st), hud->paused ? "  PAUSED" : "");
+    text(x, y, sc, line, 1, 0.9f, 0.5f);
+    snprintf(line, sizeof line, "g vert %+.2f  lat %+.2f  long %+.2f", st->g_vert, st->g_lat, st->g_long);
+    text(x, y += LINE * sc, sc, line, 0.7f, 1, 0.7f);
+    y += LINE * sc;
+    if (verdict(hud, line, sizeof line, rgb)) {
+        text(x, y, sc, line, rgb[0], rgb[1], rgb[2]);
+        y += LINE * sc;
+    }
+    y = draw_notes(hud, x, y, sc);
+    if (h >= 300) y = chart(s, hud, x, y + 2 * sc, 120, 32, sc); /* below 300 lines: no room for it */
+    return y;
 }
 
 /* Green with 40% of its limit or more to spare, through yellow to red once past it (a rider
@@ -342,28 +526,71 @@ static void margins(const coaster_judge *j, float x, float y, float sc)
     }
 }
 
-/* The readouts, the notes, the chart and the envelope; returns the panel's bottom edge. */
-static float readouts(const struct scene *s, const coaster_ride_state *st, const hud_info *hud, float sc, int h)
+/* The full panel's first readouts: mode, speed, height, loads, the frame rate or the time. */
+static void readout_lines(const coaster_ride_state *st, const hud_info *hud, float x, float y, float sc)
 {
     char line[512];
-    hud_note nt[HUD_NOTES];
-    const int small = h < 300, nn = notes(hud, nt); /* small: no room for the chart */
-    /* the chart: its legend's line and a box some 56 lines high (at scale 1) under it */
-    const float lh = 11.0f * sc, x = 10, y = 10, chart_h = small ? 0.0f : lh + 60 * sc, chart_top = y + (5 + nn) * lh,
-                below = chart_top + chart_h + 2 + lh * (hud->envelope ? 1 : 0),
-                bottom = below + lh * (hud->judge && hud->limits == HUD_LIMITS_ASTM ? 1 : 0) + 6;
-    int i;
-    panel(x - 6, y - 6, x + 300 * sc, bottom);
-    readout_lines(st, hud, x, y, sc, lh);
-    for (i = 0; i < nn; i++) text(x, y + (5 + i) * lh, sc, nt[i].text, nt[i].r, nt[i].g, nt[i].b);
-    if (!small) chart(s, hud, x, chart_top + 2, 290 * sc, chart_h - 4, sc);
-    if (hud->envelope && hud->envelope->seconds > 0) {
-        const coaster_envelope *e = hud->envelope;
-        snprintf(line, sizeof line, "g %+.1f..%+.1f  lat %.2f  air %.1fs %s", e->vert_min, e->vert_max, e->lat_max,
-                 e->airtime, e->outside ? "OUTSIDE" : "ok");
-        text(x, chart_top + chart_h + 2, sc, line, e->outside ? 1.0f : 0.7f, e->outside ? 0.5f : 1.0f, 0.7f);
+    const float lh = LINE * sc;
+    snprintf(line, sizeof line, "mode %s  bank %s  camera %s%s", coaster_mode_name(st->mode),
+             hud->bank ? hud->bank : "auto", hud->camera, hud->paused ? "  PAUSED" : "");
+    text(x, y, sc, line, 1, 1, 1);
+    snprintf(line, sizeof line, "speed %5.1f m/s  %5.1f km/h%s", st->speed, st->speed * 3.6f, lift_word(st));
+    text(x, y + lh, sc, line, 1, 0.9f, 0.5f);
+    snprintf(line, sizeof line, "height %5.1f m   lap %llu", st->height, (unsigned long long)st->lap);
+    text(x, y + 2 * lh, sc, line, 1, 1, 1);
+    snprintf(line, sizeof line, "g vertical %+5.2f  lateral %+5.2f  long %+5.2f", st->g_vert, st->g_lat, st->g_long);
+    text(x, y + 3 * lh, sc, line, 0.7f, 1, 0.7f);
+    if (hud->fps >= 0) snprintf(line, sizeof line, "%.0f fps   time x%.2g   H: help   U: HUD", hud->fps, hud->time_scale);
+    else snprintf(line, sizeof line, "t = %.2f s", st->time_s);
+    text(x, y + 4 * lh, sc, line, 0.8f, 0.8f, 0.9f);
+}
+
+/* The full panel's lines under the chart: the verdict, the loads so far, a brief excursion (under
+ * the hold time, so not outside), the margins. Drawn when draw is set; returns the y under them. */
+static float envelope_lines(const hud_info *hud, float x, float y, float sc, int draw)
+{
+    char line[512];
+    float rgb[3];
+    const coaster_envelope *e = hud->envelope;
+    const hud_excursion *xc = hud->excursion;
+    const float lh = LINE * sc;
+    if (verdict(hud, line, sizeof line, rgb)) {
+        if (draw) text(x, y, sc, line, rgb[0], rgb[1], rgb[2]);
+        y += lh;
     }
-    if (hud->judge && hud->limits == HUD_LIMITS_ASTM) margins(hud->judge, x, below, sc);
+    if (e && e->seconds > 0) {
+        snprintf(line, sizeof line, "so far: vertical %+.1f to %+.1f g, lateral up to %.2f g, airtime %.1f s",
+                 e->vert_min, e->vert_max, e->lat_max, e->airtime);
+        if (draw) text(x, y, sc, line, 0.8f, 0.8f, 0.9f);
+        y += lh;
+        if (!e->outside && xc && xc->axis && hud->limits != HUD_LIMITS_ASTM) {
+            int k = snprintf(line, sizeof line, "briefly ");
+            excursion_words(line + k, sizeof line - (size_t)k, xc);
+            if (draw) text(x, y, sc, line, 0.9f, 0.9f, 0.6f);
+            y += lh;
+        }
+    }
+    if (hud->judge && hud->limits == HUD_LIMITS_ASTM) {
+        if (draw) margins(hud->judge, x, y, sc);
+        y += lh;
+    }
+    return y;
+}
+
+/* Full: the panel of readouts, notes, the chart and the envelope; returns its bottom edge. */
+static float full(const struct scene *s, const coaster_ride_state *st, const hud_info *hud, float sc, int h)
+{
+    const float x = 10, y = 10, top = y + 5 * LINE * sc;
+    hud_note nt[HUD_NOTES];
+    const int small = h < 300; /* no room for the chart */
+    const float chart_top = top + (float)notes(hud, nt) * LINE * sc,
+                chart_h = small ? 0.0f : (LINE + 1 + 56 + 12 + 2) * sc,
+                bottom = envelope_lines(hud, x, chart_top + chart_h, sc, 0) + 6;
+    panel(x - 6, y - 6, x + 340 * sc, bottom);
+    readout_lines(st, hud, x, y, sc);
+    draw_notes(hud, x, top, sc);
+    if (!small) chart(s, hud, x, chart_top + 2 * sc, 290, 56, sc);
+    envelope_lines(hud, x, chart_top + chart_h, sc, 1);
     return bottom;
 }
 
@@ -380,7 +607,7 @@ static void stats_panel(const coaster_stats *s, int h, float sc)
 {
     char lines[5][160];
     coaster_ratings rt;
-    const float lh = 11.0f * sc, y = (float)h - 7 * lh - 12; /* above the message line */
+    const float lh = LINE * sc, y = (float)h - 7 * lh - 12; /* above the message line */
     int i;
     if (coaster_rate(s, &rt, NULL) != COASTER_OK) return;
     snprintf(lines[0], sizeof lines[0], "length %.0f m  height %.1f..%.1f m  drop %.1f m  top %.1f m/s  lap %.1f s",
@@ -396,11 +623,16 @@ static void stats_panel(const coaster_stats *s, int h, float sc)
 
 void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud)
 {
-    const float sc = hud_scale(w, h), lh = 11.0f * sc;
-    float bottom;
+    const float sc = hud_scale(w, h), lh = LINE * sc;
+    float bottom = 4;
     setup_2d(w, h);
-    bottom = readouts(s, st, hud, sc, h);
-    if (hud->stats && h >= 300 && (float)w >= 24 + 430 * sc) stats_panel(hud->stats, h, sc); /* room for it */
+    hud_out = hud->print;
+    hud_shadow = hud->layout == HUD_COMPACT;
+    if (hud->layout == HUD_FULL) bottom = full(s, st, hud, sc, h);
+    else if (hud->layout != HUD_OFF) bottom = compact(s, st, hud, sc, h);
+    hud_shadow = 0; /* the panels below have their own ground */
+    if (hud->layout != HUD_OFF && hud->stats && h >= 300 && (float)w >= 24 + 430 * sc) /* room for it */
+        stats_panel(hud->stats, h, sc);
     if (hud->message && *hud->message) {
         panel(4, (float)h - lh - 16, 16 + text_width(hud->message) * sc, (float)h - 4);
         text(10, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);
@@ -410,8 +642,10 @@ void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h,
         const char *p;
         for (p = hud->help; *p; p++) lines += *p == '\n';
         panel(4, bottom + 8, 16 + 480 * sc, bottom + 20 + lines * lh);
-        text(10, bottom + 14, sc, hud->help, 1, 1, 1);
+        label(10, bottom + 14, sc, hud->help, 1, 1, 1);
     }
+    if (hud_out) fprintf(hud_out, "\n"); /* the frame's lines end */
+    hud_out = NULL;
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);

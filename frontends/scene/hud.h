@@ -1,6 +1,7 @@
 /* hud.h - the heads-up display drawn over the scene (see hud.c). */
 #ifndef COASTER_HUD_H
 #define COASTER_HUD_H
+#include <stdio.h>
 #include "coaster.h"
 
 struct scene;
@@ -8,10 +9,35 @@ struct scene;
 #define HUD_LIMITS_COMFORT 0    /* hud_info.limits (the values of CLI_LIMITS_*) */
 #define HUD_LIMITS_ASTM 1
 
+/* hud_info.layout: how much the HUD shows (coaster-render --hud, coaster-view's U key) */
+#define HUD_COMPACT 0           /* the default (zeroed): speed, height, loads, the verdict, a small chart */
+#define HUD_FULL 1              /* the panel: mode, bank, camera, time, the larger chart, loads so far, margins */
+#define HUD_OFF 2               /* nothing but the message line and the help overlay, when asked for */
+#define HUD_LAYOUTS 3
+const char *hud_layout_name(int layout);
+int hud_layout_parse(const char *name); /* full | compact | off; -1 for anything else */
+
+/* The longest excursion past the comfort box so far, for the envelope's line in words (the
+ * envelope itself keeps no axis or place). Fed tick by tick right after coaster_envelope_add:
+ * an envelope started again (fewer seconds than last seen) starts it again too. */
+typedef struct hud_excursion {
+    int axis;                   /* 0 none yet, 1 vertical over its maximum, 2 under its minimum, 3 lateral */
+    float load, limit;          /* g: the excursion's extreme, the limit it passed */
+    double seconds;             /* how long it lasted */
+    float distance;             /* loop distance where it began, m */
+    /* private: the excursion under way, and the envelope's time last seen */
+    int run_axis_;
+    float run_load_, run_limit_, run_at_, run_over_;
+    double run_s_, seen_;
+} hud_excursion;
+void hud_excursion_add(hud_excursion *x, const coaster_envelope *env, const coaster_ride_state *s, double dt);
+
 typedef struct hud_info {
+    int layout;                 /* HUD_COMPACT, HUD_FULL, HUD_OFF */
     const char *camera;
     const char *bank;           /* the track's bank mode */
-    const coaster_envelope *envelope; /* loads met so far, shown under the chart, or NULL */
+    const coaster_envelope *envelope; /* loads met so far, said in words, or NULL */
+    const hud_excursion *excursion;   /* ... and the longest time outside the comfort box, or NULL */
     float fps;                  /* < 0: not shown */
     const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
     const char *help;           /* the help overlay's text, or NULL */
@@ -25,9 +51,10 @@ typedef struct hud_info {
                                    0 comfort's box (the default, zeroed: the envelope's limits, else
                                    coaster_limits_default's), 1 astm's by duration (coaster_limit_astm,
                                    per axis at 0.2 s, pale, and 12 s, deeper) */
-    const coaster_judge *judge; /* astm: each axis's margin so far, green to red, under the chart; or NULL */
+    const coaster_judge *judge; /* astm: each axis's margin so far, and the verdict; or NULL */
     const coaster_stats *stats; /* the statistics and ratings panel (bottom left), or NULL: not shown */
     const char *note;           /* the program's own line under the readouts (the viewer's edit mode), or NULL */
+    FILE *print;                /* non-NULL: each text line drawn is also written here (--print-hud) */
 } hud_info;
 
 /* Draw the HUD over the scene s's w x h frame. */

@@ -139,7 +139,10 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
     glEnable(GL_NORMALIZE);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glFrustum(-right, right, -top, top, ZNEAR, ZFAR);
+    {   /* a jittered pass moves the whole image by a part of a pixel */
+        double jx = 2.0 * right * s->jitter_x / (double)(w > 0 ? w : 1), jy = 2.0 * top * s->jitter_y / (double)(h > 0 ? h : 1);
+        glFrustum(-right - jx, right - jx, -top - jy, top - jy, ZNEAR, ZFAR);
+    }
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     look_at(v);
@@ -175,7 +178,29 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
     }
     glEnable(GL_LIGHTING);
     draw_car(s, tr, st);
+    scene_draw_hud(s, st, w, h, hud);
+}
+
+void scene_draw_hud(scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud)
+{
     if (s->show_hud && hud) hud_draw(s, st, w, h, hud);
+}
+
+static float halton(int i, int base)
+{
+    float f = 1.0f, r = 0.0f;
+    for (; i > 0; i /= base) {
+        f /= (float)base;
+        r += f * (float)(i % base);
+    }
+    return r;
+}
+
+void scene_aa_offset(int k, int n, float *dx, float *dy)
+{
+    if (n <= 1) { *dx = *dy = 0.0f; return; }
+    *dx = halton(k + 1, 2) - 0.5f;
+    *dy = halton(k + 1, 3) - 0.5f;
 }
 
 int scene_project(const scene *s, coaster_vec3 p, float *x, float *y)

@@ -23,6 +23,7 @@ typedef struct scene {
     const teapot *pot;
     GLuint teapot_list, track_list, ground_list, car_list[2]; /* car_list: a car, the front car */
     int train;                  /* the car: 1 the train (train.h), 0 the report's teapot */
+    float jitter_x, jitter_y;   /* the projection moved by this part of a pixel (anti-aliasing passes) */
     int track_dirty;
     int immediate;              /* draw as the report did: every vertex every frame (benchmark baseline) */
     int show_curve;             /* the report's line strip of the table's samples */
@@ -45,6 +46,10 @@ void scene_history(scene *s, const coaster_ride_state *st);
 /* Draw everything into the current GL context's w x h viewport. */
 void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st, const view *v, int w, int h,
                 const hud_info *hud);
+/* The HUD alone over what is drawn (after scene_draw with hud NULL: the anti-aliased passes). */
+void scene_draw_hud(scene *s, const coaster_ride_state *st, int w, int h, const hud_info *hud);
+/* Sub-pixel offset k of n for anti-aliasing passes (a Halton sequence, centred: -0.5..0.5). */
+void scene_aa_offset(int k, int n, float *dx, float *dy);
 /* Where a world point lands in the last frame, in pixels from the top-left; 0 (and x = y = 0) if
  * behind the eye. */
 int scene_project(const scene *s, coaster_vec3 p, float *x, float *y);

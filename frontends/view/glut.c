@@ -89,6 +89,10 @@ static void on_error(int code, const char *msg)
     else fprintf(stderr, "%s: GLFW error %d: %s\n", prog_name, code, msg);
 }
 
+static int samples_wanted;
+
+void glw_samples(int n) { samples_wanted = n > 1 ? n : 0; }
+
 int glw_init(const char *prog, int w, int h, const char *title, int fs, char *err, unsigned long errlen)
 {
     GLFWmonitor *mon = NULL;
@@ -104,6 +108,7 @@ int glw_init(const char *prog, int w, int h, const char *title, int fs, char *er
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, samples_wanted); /* a multisampled framebuffer, where the driver has one */
     if (fs) {
         const GLFWvidmode *mode;
         mon = glfwGetPrimaryMonitor();
@@ -119,6 +124,7 @@ int glw_init(const char *prog, int w, int h, const char *title, int fs, char *er
     fullscreen = mon != NULL;
     initialised = 1;
     glfwMakeContextCurrent(win);
+    if (samples_wanted) glEnable(GL_MULTISAMPLE);
     glfwSwapInterval(1); /* vsync */
     glfwSetKeyCallback(win, on_key);
     glfwSetMouseButtonCallback(win, on_button);

@@ -28,6 +28,9 @@ typedef struct glw_callbacks {
     void (*idle)(void *user);                                   /* once per loop, before display */
 } glw_callbacks;
 
+/* Before glw_init: ask for a framebuffer of n samples a pixel (anti-aliasing; 1: none). A driver
+ * without one gives a plain framebuffer. */
+void glw_samples(int n);
 /* prog names the program in the messages GLFW's later errors print on stderr. */
 int glw_init(const char *prog, int w, int h, const char *title, int fullscreen, char *err, unsigned long errlen);
 /* After glw_init: the callbacks, and the pointer each of them is given. */

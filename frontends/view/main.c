@@ -41,7 +41,7 @@ static const char keys_text[] =
     "Ctrl+S save the track (comments kept)   L the report's line strip\n"
     "Space pause   + - time scale   P screenshot\n"
     "I ride statistics and ratings   V train / teapot   G frame the whole track (free camera)\n"
-    "F fullscreen   H this help   Esc quit";
+    "U HUD: compact / full / off   F fullscreen   H this help   Esc quit";
 
 /* Printed as an interactive window opens (not with --frames or --script): the main keys. */
 static const char keys_line[] =
@@ -53,6 +53,8 @@ static const char usage_head[] =
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
     "  --car train|teapot    a train of four cars (default) or the report's teapot (the V key swaps)\n"
+    "  --aa N                anti-aliasing: a framebuffer of N samples a pixel where the driver has\n"
+    "                        one (1..16; default 1: off, as Mesa's software renderer pays for each)\n"
     "  --size WxH            window size (default 1280x720)\n"
     "  --fullscreen          start fullscreen\n"
     "  --save FILE           where Ctrl+S saves the track (default coaster-track.txt): the track files'\n"
@@ -83,6 +85,7 @@ typedef struct config {
     double frame_dt;
     int print_controls;
     int teapot;                 /* --car teapot */
+    int aa;                     /* --aa N: samples a pixel asked of the driver */
 } config;
 
 /* The viewer's whole state. One instance, in static storage (its four tracks are ~900 KiB
@@ -116,6 +119,8 @@ struct app {
     char note[96];              /* the HUD's edit line */
     char shot[4096];
     coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
+    hud_excursion exc;          /* ... and their longest time outside comfort (the HUD's verdict) */
+    int hud_layout;             /* U: HUD_COMPACT, HUD_FULL, HUD_OFF */
     coaster_ride shadow;        /* the ride again, tick by tick since then, for the two below */
     ride_figures fig;           /* the limits by duration (the HUD's margins) and the I key's statistics */
     int show_stats;
@@ -478,6 +483,7 @@ static void keyboard(void *user, int key, int mods, int down)
     case '-': if (a->time_scale > 1.0f / 16) a->time_scale /= 2; return;
     case 'H': case GLW_KEY_F1: a->show_help = !a->show_help; return;
     case 'I': a->show_stats = !a->show_stats; return;
+    case 'U': a->hud_layout = (a->hud_layout + 1) % HUD_LAYOUTS; return;
     case 'V': set_car(a, !a->sc.train); return;
     case 'G': frame_track(a, &a->track); return;
     case 'F': glw_toggle_fullscreen(); return;
@@ -624,7 +630,10 @@ static void idle(void *user)
         float alpha = 0;
         coaster_ride_advance(&a->ride, &a->track, sim, &alpha, NULL);
         coaster_ride_query(&a->ride, &a->track, alpha, &a->st, NULL);
-        if (sim > 0) coaster_envelope_add(&a->env, &a->st, sim); /* sampled per frame */
+        if (sim > 0) { /* sampled per frame */
+            coaster_envelope_add(&a->env, &a->st, sim);
+            hud_excursion_add(&a->exc, &a->env, &a->st, sim);
+        }
         stats_follow(a);
         camera_update(&a->cam, &a->st, (float)dt);
         scene_history(&a->sc, &a->st);
@@ -641,7 +650,9 @@ static void display(void *user)
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(a->cam.mode);
     hud.bank = coaster_bank_name(coaster_track_bank(&a->track));
+    hud.layout = a->hud_layout;
     hud.envelope = &a->env;
+    hud.excursion = &a->exc;
     hud.fps = a->fps;
     hud.paused = a->paused;
     hud.time_scale = a->time_scale;
@@ -737,7 +748,7 @@ static void check_outputs_or_die(const config *c, const script *scr)
 }
 
 enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_INPLACE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION,
-       O_CAR };
+       O_CAR, O_AA };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -749,7 +760,8 @@ static void parse_args(config *c, int argc, char **argv)
         {"script", required_argument, 0, O_SCRIPT}, {"frame-dt", required_argument, 0, O_DT},
         {"print-controls", no_argument, 0, O_PRINT}, {"help", no_argument, 0, O_HELP},
         {"save-in-place", no_argument, 0, O_INPLACE}, {"version", no_argument, 0, O_VERSION},
-        {"car", required_argument, 0, O_CAR},       {0, 0, 0, 0},
+        {"car", required_argument, 0, O_CAR},       {"aa", required_argument, 0, O_AA},
+        {0, 0, 0, 0},
     };
     int opt;
     memset(c, 0, sizeof *c);
@@ -774,6 +786,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_DT: c->frame_dt = cli_double("--frame-dt", optarg, 1e-4, 1.0); break;
         case O_PRINT: c->print_controls = 1; break;
         case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
+        case O_AA: c->aa = (int)cli_long("--aa", optarg, 1, 16); break;
         case 'h':
         case O_HELP: help();
         case O_VERSION: {
@@ -838,6 +851,7 @@ int main(int argc, char **argv)
     cli_prog = "coaster-view";
     guard_signals_start(0); /* before GLFW and Mesa start threads */
     setup(a, argc, argv);
+    glw_samples(a->c.aa);
     if (glw_init(cli_prog, a->c.w, a->c.h, "coaster", a->c.fullscreen, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     memset(&cb, 0, sizeof cb);
     cb.display = display;

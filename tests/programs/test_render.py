@@ -135,6 +135,21 @@ def test_the_train_rides_where_the_car_is():
     one_line_error(run([RENDER, "--car", "bus"]), 2, "--car: 'bus' is not train or teapot")
 
 
+def test_aa_adds_edge_tones_and_is_off_by_default():
+    """--aa 8 averages jittered passes: the same frame has many more tones along its edges (rails,
+    ties, posts against grass and sky); the default is off, the same picture as --aa 1."""
+    d = tmpdir()
+    args = ["--camera", "free", "--time", "20", "--size", "320x180", "--no-hud"]
+    r = [run([RENDER, *args, *aa, "--out", os.path.join(d, f"{n}.png")]) for n, aa in
+         (("off", ["--aa", "1"]), ("on", ["--aa", "8"]), ("default", []))]
+    assert all(x.returncode == 0 for x in r), [x.stderr for x in r]
+    off, on = read_png(os.path.join(d, "off.png")), read_png(os.path.join(d, "on.png"))
+    tones = [len(set(img.pixels())) for img in (off, on)]
+    assert tones[1] > 2 * tones[0], tones
+    assert open(os.path.join(d, "off.png"), "rb").read() == open(os.path.join(d, "default.png"), "rb").read()
+    one_line_error(run([RENDER, "--aa", "17"]), 2, "--aa")
+
+
 def test_golden_image():
     d = tmpdir()
     img, _ = render(os.path.join(d, "g.png"), "--camera", "follow", "--time", "12")

@@ -37,6 +37,17 @@ def script(d, name, text):
     return path
 
 
+def test_aa_asks_for_a_multisampled_window():
+    """--aa 4 asks GLFW for 4 samples a pixel: the window opens (Xvfb's Mesa has them) and the
+    frame has more tones than without; --aa out of range is a usage error."""
+    d = tmpdir()
+    a, _ = shot(d, "a1.png", "--camera", "free", "--frames", "20", "--aa", "1")
+    b, _ = shot(d, "a4.png", "--camera", "free", "--frames", "20", "--aa", "4")
+    ta, tb = len(set(a.pixels())), len(set(b.pixels()))
+    assert tb > ta, (ta, tb)
+    one_line_error(view("--aa", "0", "--frames", "1"), 2, "--aa")
+
+
 def test_each_camera_renders():
     d = tmpdir()
     imgs = []
