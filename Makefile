@@ -212,8 +212,8 @@ run-tests: $(TEST_BIN)
 QUICK_TEST_BIN := $(filter-out %/test_soak,$(TEST_BIN))
 test:
 	$(MAKE) --no-print-directory NO_DEPS=1 -s all tests
-	@BUILD=$(BUILD) tools/quick-test $(sort $(filter %/test_view.py %/test_hostile.py %/test_ride.py %/test_render.py,$(PROGRAM_TESTS))) \
-	    $(filter-out %/test_view.py %/test_hostile.py %/test_ride.py %/test_render.py,$(PROGRAM_TESTS)) $(QUICK_TEST_BIN)
+	@BUILD=$(BUILD) tools/quick-test $(sort $(filter %/test_edit.py %/test_view.py %/test_hostile.py %/test_ride.py %/test_render.py,$(PROGRAM_TESTS))) \
+	    $(filter-out %/test_edit.py %/test_view.py %/test_hostile.py %/test_ride.py %/test_render.py,$(PROGRAM_TESTS)) $(QUICK_TEST_BIN)
 
 # The programs as users run them (python3, standard library only).
 PROGRAM_TESTS := $(wildcard tests/programs/test_*.py)
@@ -358,7 +358,7 @@ run:
 docs-screens: programs
 	@mkdir -p docs
 	for c in free follow ride; do xvfb-run -a -s "-screen 0 1400x900x24" ./$(BUILD)/coaster-view --camera $$c --frames 1200 \
-	    --frame-dt 0.0166667 --size 960x540 --screenshot docs/view-$$c.png; done
+	    --frame-dt 0.0166667 --size 960x540 --aa 8 --screenshot docs/view-$$c.png; done
 
 # The measured figures in docs/embedded.md, rewritten from a fresh run of the tools that measure
 # them (tools/docs-figures): run after a change that moves them.
@@ -372,10 +372,17 @@ docs-figures:
 golden: programs
 	BUILD=$(BUILD) python3 tests/programs/test_render.py --refresh-golden
 
-# Pictures for the README: one render per camera.
+# Pictures for the README and docs/: one render per camera, and the designed ride's (the station,
+# seed 5's loop and its inverted top, seed 35's supports, seed 16's train on a drop), anti-aliased.
+DOCS_RENDER = ./$(BUILD)/coaster-render --size 960x540 --aa 8
 docs-renders: programs
 	@mkdir -p docs
-	for c in follow free ride; do ./$(BUILD)/coaster-render --camera $$c --time 20 --size 960x540 --out docs/render-$$c.png; done
+	for c in follow free ride; do $(DOCS_RENDER) --camera $$c --time 20 --out docs/render-$$c.png; done
+	$(DOCS_RENDER) --camera follow --time 2 --out docs/design-station.png
+	$(DOCS_RENDER) --random 5 --camera free --time 54.7 --out docs/design-loop.png
+	$(DOCS_RENDER) --random 5 --camera ride --time 54.75 --out docs/design-inverted.png
+	$(DOCS_RENDER) --random 35 --camera free --time 10 --out docs/design-supports.png
+	$(DOCS_RENDER) --random 16 --camera follow --time 43.9 --out docs/design-train.png
 
 clean:
 	rm -rf $(BUILD)

@@ -53,6 +53,7 @@ typedef struct config {
     int show_curve, show_controls;
     int teapot;         /* --car teapot: the report's car instead of the train */
     int aa;             /* --aa N: jittered passes into the accumulation buffer (1: none) */
+    int no_scenery;     /* --no-scenery: no trees */
     long bench;
 } config;
 
@@ -63,6 +64,7 @@ static const char usage_text[] =
     "  --camera CAM          free | follow | ride (default follow)\n"
     "  --aa N                anti-aliasing: N jittered passes averaged in the accumulation buffer\n"
     "                        (1..16; default " AA_DEFAULT_TEXT "; 1 turns it off)\n"
+    "  --no-scenery          no trees around the layout\n"
     "  --car train|teapot    a train of four cars (default; the ride camera in the front seat) or the\n"
     "                        report's teapot\n"
     "  --time S              ride S seconds, then draw (default 10)\n"
@@ -87,7 +89,9 @@ static const char usage_text[] =
     "                        arm_x arm_z, metres), and exit without drawing\n"
     "  --immediate           draw as the report did, every vertex every frame (benchmark)\n"
     "  --bench N             draw N frames without writing them and print the frame rate\n"
-    "  --help, --version\n"
+    "  --help, --version\n";
+/* (two strings: C99 compilers need not take one over 4095 bytes) */
+static const char usage_more[] =
     "\n"
     "Examples:\n"
     "  coaster-render --camera ride --time 16 --out drop.png\n"
@@ -153,7 +157,51 @@ static void video_args_or_die(const config *c)
 }
 
 enum { O_CAMERA = 3000, O_TIME, O_SIZE, O_OUT, O_FRAMES, O_FPS, O_PRINT, O_NOHUD, O_HUD, O_PRINT_HUD, O_STATS, O_IMM, O_CURVE, O_CONTROLS,
-       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO, O_CAR, O_AA };
+       O_HELP, O_VERSION, O_BENCH, O_SUPPORTS, O_VIDEO, O_CAR, O_AA, O_NOSCENERY };
+
+#ifdef __GNUC__
+__attribute__((noreturn))
+#endif
+static void help(void)
+{
+    static char text[sizeof usage_text + sizeof usage_more];
+    snprintf(text, sizeof text, "%s%s", usage_text, usage_more);
+    cli_print_exit(text);
+}
+
+static void defaults(config *c)
+{
+    memset(c, 0, sizeof *c);
+    c->camera = CAM_FOLLOW;
+    c->time = 10;
+    c->w = 1280;
+    c->h = 720;
+    c->out = "coaster.png";
+    c->frames = 1;
+    c->fps = 30;
+    c->aa = AA_DEFAULT;
+}
+
+/* --out's %d fields: one for a sequence, none for a single picture. */
+static void out_fields_or_die(const config *c)
+{
+    int fields = count_fields(c->out);
+    if (fields == -2) cli_die(EXIT_USAGE, "--out: '%s' has a %%d field wider than 255", c->out);
+    if (fields < 0) cli_die(EXIT_USAGE, "--out: '%s' has a %% field other than %%d", c->out);
+    if (c->frames > 1 && fields != 1) cli_die(EXIT_USAGE, "--out: '%s' needs one %%d field for --frames %ld", c->out, c->frames);
+    if (c->frames == 1 && fields > 1) cli_die(EXIT_USAGE, "--out: '%s' has more than one %%d field", c->out);
+}
+
+/* The picture's look: the car, anti-aliasing, the scenery. 1 if opt was one of them. */
+static int look_option(config *c, int opt)
+{
+    switch (opt) {
+    case O_CAR: c->teapot = !train_or_die("--car", optarg); return 1;
+    case O_AA: c->aa = (int)cli_long("--aa", optarg, 1, 16); return 1;
+    case O_NOSCENERY: c->no_scenery = 1; return 1;
+    default: return 0;
+    }
+}
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -170,21 +218,14 @@ static void parse_args(config *c, int argc, char **argv)
         {"version", no_argument, 0, O_VERSION},     {"bench", required_argument, 0, O_BENCH},
         {"print-supports", no_argument, 0, O_SUPPORTS}, {"video", required_argument, 0, O_VIDEO},
         {"car", required_argument, 0, O_CAR},       {"aa", required_argument, 0, O_AA},
+        {"no-scenery", no_argument, 0, O_NOSCENERY},
         {0, 0, 0, 0},
     };
-    int opt, fields;
-    memset(c, 0, sizeof *c);
-    c->camera = CAM_FOLLOW;
-    c->time = 10;
-    c->w = 1280;
-    c->h = 720;
-    c->out = "coaster.png";
-    c->frames = 1;
-    c->fps = 30;
-    c->aa = AA_DEFAULT;
+    int opt;
+    defaults(c);
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
-        if (cli_track_option(&c->track, opt, optarg)) continue;
+        if (cli_track_option(&c->track, opt, optarg) || look_option(c, opt)) continue;
         switch (opt) {
         case O_CAMERA:
             if (camera_parse(optarg, &c->camera) != 0) cli_die(EXIT_USAGE, "--camera: '%s' is not free, follow or ride", optarg);
@@ -207,10 +248,8 @@ static void parse_args(config *c, int argc, char **argv)
         case O_CURVE: c->show_curve = 1; break;
         case O_CONTROLS: c->show_controls = 1; break;
         case O_BENCH: c->bench = cli_long("--bench", optarg, 1, 1000000); break;
-        case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
-        case O_AA: c->aa = (int)cli_long("--aa", optarg, 1, 16); break;
         case 'h':
-        case O_HELP: cli_print_exit(usage_text);
+        case O_HELP: help();
         case O_VERSION: {
             char v[128];
             snprintf(v, sizeof v, "coaster-render %s (libcoaster %s, OSMesa)\n", COASTER_VERSION, coaster_version());
@@ -220,15 +259,8 @@ static void parse_args(config *c, int argc, char **argv)
         }
     }
     cli_check_rest(&c->track, argc, argv);
-    if (c->video) {
-        video_args_or_die(c);
-        return;
-    }
-    fields = count_fields(c->out);
-    if (fields == -2) cli_die(EXIT_USAGE, "--out: '%s' has a %%d field wider than 255", c->out);
-    if (fields < 0) cli_die(EXIT_USAGE, "--out: '%s' has a %% field other than %%d", c->out);
-    if (c->frames > 1 && fields != 1) cli_die(EXIT_USAGE, "--out: '%s' needs one %%d field for --frames %ld", c->out, c->frames);
-    if (c->frames == 1 && fields > 1) cli_die(EXIT_USAGE, "--out: '%s' has more than one %%d field", c->out);
+    if (c->video) video_args_or_die(c);
+    else out_fields_or_die(c);
 }
 
 static coaster_track track;
@@ -722,6 +754,7 @@ int main(int argc, char **argv)
     camera_init(&g.cam, c.camera, &track);
     scene_init(&g.sc, &pot);
     g.sc.train = !c.teapot;
+    g.sc.no_scenery = c.no_scenery;
     if (g.sc.train) camera_seat(&g.cam, TRAIN_EYE_AHEAD, TRAIN_EYE_UP, TRAIN_LENGTH);
     g.sc.immediate = c.immediate;
     g.sc.show_hud = c.hud != HUD_OFF;

@@ -16,10 +16,6 @@ static FILE *hud_out; /* --print-hud: where text() also writes its lines */
 static int hud_shadow; /* compact: no panel behind the text, a dark copy one step down and right */
 
 static const char *const layout_name[HUD_LAYOUTS] = {"compact", "full", "off"};
-const char *hud_layout_name(int layout)
-{
-    return layout >= 0 && layout < HUD_LAYOUTS ? layout_name[layout] : "compact";
-}
 int hud_layout_parse(const char *name)
 {
     int i;
@@ -354,24 +350,33 @@ static void tick(float x0, float y0, float x1, float y1)
     fill(x0, y0, x1, y1);
 }
 
-/* The g axis at the box's left: the bands' extremes and 0 g (when apart), right-aligned, ticked. */
-static void chart_g_axis(const chart_box *c, const chart_band *b, int nb, float sc)
+/* The g scale's marks: the bands' extremes and 0 g. Returns the widest label, in font units. */
+typedef struct g_marks { float g[3]; char text[3][16]; } g_marks;
+static float chart_marks(const chart_band *b, int nb, g_marks *m)
 {
-    char line[3][16];
-    float g[3];
-    int i, n = 2;
-    g[0] = b[0].hi, g[1] = b[0].lo, g[2] = 0.0f;
+    float wide = 0.0f;
+    int i;
+    m->g[0] = b[0].hi, m->g[1] = b[0].lo, m->g[2] = 0.0f;
     for (i = 1; i < nb; i++) {
-        if (b[i].hi > g[0]) g[0] = b[i].hi;
-        if (b[i].lo < g[1]) g[1] = b[i].lo;
+        if (b[i].hi > m->g[0]) m->g[0] = b[i].hi;
+        if (b[i].lo < m->g[1]) m->g[1] = b[i].lo;
     }
-    if (chart_y(c, g[1]) - chart_y(c, 0) > 8.0f * sc && chart_y(c, 0) - chart_y(c, g[0]) > 8.0f * sc) n = 3;
+    for (i = 0; i < 3; i++) {
+        snprintf(m->text[i], sizeof m->text[i], i == 2 ? "0" : "%+.1f", m->g[i]);
+        if (text_width(m->text[i]) > wide) wide = text_width(m->text[i]);
+    }
+    return wide;
+}
+
+/* The g axis at the box's left: the marks (0 g when clear of the others), right-aligned, ticked. */
+static void chart_g_axis(const chart_box *c, const g_marks *m, float sc)
+{
+    int i, n = 2;
+    if (chart_y(c, m->g[1]) - chart_y(c, 0) > 8.0f * sc && chart_y(c, 0) - chart_y(c, m->g[0]) > 8.0f * sc) n = 3;
     for (i = 0; i < n; i++) {
-        const float y = floorf(chart_y(c, g[i]) + 0.5f);
-        if (g[i] == 0.0f) snprintf(line[i], sizeof line[i], "0");
-        else snprintf(line[i], sizeof line[i], "%+.1f", g[i]);
-        tick(c->x - 3 * sc, y - (float)(int)(sc / 2), c->x, y - (float)(int)(sc / 2) + sc);
-        label(c->x - (text_width(line[i]) + 4) * sc, y - 3.0f * sc, sc, line[i], GREY);
+        const float y = floorf(chart_y(c, m->g[i]) + 0.5f), half = (float)(int)(sc / 2);
+        tick(c->x - 3 * sc, y - half, c->x, y - half + sc);
+        label(c->x - (text_width(m->text[i]) + 4) * sc, y - 3.0f * sc, sc, m->text[i], GREY);
     }
 }
 
@@ -402,17 +407,15 @@ static void chart_legend(const hud_info *hud, float x, float y, float sc)
     label(x, y, sc, hud->limits == HUD_LIMITS_ASTM ? "astm 0.2/12 s" : "comfort", GREY);
 }
 
-/* The g scale's width at the box's left, in font units. */
-#define CHART_GW 24.0f
-
 /* The chart from (x, y): the legend's line, then a bw x bh box (font units) with its g scale at
- * the left and the seconds under it. Returns the bottom of the seconds' line. */
+ * the left (as wide as its marks) and the seconds under it. Returns the bottom of the seconds' line. */
 static float chart(const struct scene *s, const hud_info *hud, float x, float y, float bw, float bh, float sc)
 {
     chart_band b[CHART_BANDS];
     const int nb = chart_bands(hud, b);
     chart_box c;
-    c.x = floorf(x + CHART_GW * sc);
+    g_marks m;
+    c.x = floorf(x + (chart_marks(b, nb, &m) + 4.0f) * sc);
     c.y = floorf(y + (LINE + 1.0f) * sc);
     c.w = bw * sc;
     c.h = bh * sc;
@@ -420,7 +423,7 @@ static float chart(const struct scene *s, const hud_info *hud, float x, float y,
     chart_ground(s, &c, b, nb);
     chart_curves(s, &c, sc);
     chart_legend(hud, c.x, y, sc);
-    chart_g_axis(&c, b, nb, sc);
+    chart_g_axis(&c, &m, sc);
     chart_t_axis(&c, sc);
     return c.y + c.h + 12.0f * sc;
 }
@@ -480,8 +483,8 @@ static float compact(const struct scene *s, const coaster_ride_state *st, const 
 {
     char line[512];
     float rgb[3], x = 10, y = 10;
-    snprintf(line, sizeof line, "speed %.1f m/s  %.0f km/h  height %.1f m%s%s", st->speed, st->speed * 3.6f,
-             st->height, lift_word(st), hud->paused ? "  PAUSED" : "");
+    snprintf(line, sizeof line, "%.1f m/s  %.0f km/h  height %.1f m%s%s", st->speed, st->speed * 3.6f, st->height,
+             lift_word(st), hud->paused ? "  PAUSED" : "");
     text(x, y, sc, line, 1, 0.9f, 0.5f);
     snprintf(line, sizeof line, "g vert %+.2f  lat %+.2f  long %+.2f", st->g_vert, st->g_lat, st->g_long);
     text(x, y += LINE * sc, sc, line, 0.7f, 1, 0.7f);
@@ -586,7 +589,7 @@ static float full(const struct scene *s, const coaster_ride_state *st, const hud
     const float chart_top = top + (float)notes(hud, nt) * LINE * sc,
                 chart_h = small ? 0.0f : (LINE + 1 + 56 + 12 + 2) * sc,
                 bottom = envelope_lines(hud, x, chart_top + chart_h, sc, 0) + 6;
-    panel(x - 6, y - 6, x + 340 * sc, bottom);
+    panel(x - 6, y - 6, x + 372 * sc, bottom);
     readout_lines(st, hud, x, y, sc);
     draw_notes(hud, x, top, sc);
     if (!small) chart(s, hud, x, chart_top + 2 * sc, 290, 56, sc);

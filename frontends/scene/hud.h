@@ -14,7 +14,6 @@ struct scene;
 #define HUD_FULL 1              /* the panel: mode, bank, camera, time, the larger chart, loads so far, margins */
 #define HUD_OFF 2               /* nothing but the message line and the help overlay, when asked for */
 #define HUD_LAYOUTS 3
-const char *hud_layout_name(int layout);
 int hud_layout_parse(const char *name); /* full | compact | off; -1 for anything else */
 
 /* The longest excursion past the comfort box so far, for the envelope's line in words (the

@@ -77,10 +77,13 @@ static void cached(const scene *s, GLuint *list, int *dirty, void (*emit)(const 
 }
 
 static void emit_teapot(const void *pot) { mesh_teapot(pot); }
-static void emit_track(const void *tr)
+typedef struct track_arg { const coaster_track *tr; int trees; } track_arg;
+static void emit_track(const void *arg)
 {
-    mesh_track(tr);
-    scenery_station(tr);
+    const track_arg *a = arg;
+    mesh_track(a->tr);
+    scenery_station(a->tr);
+    if (a->trees) scenery_trees(a->tr);
 }
 static void emit_ground(const void *unused) { (void)unused; scenery_ground(); }
 
@@ -168,7 +171,12 @@ void scene_draw(scene *s, const coaster_track *tr, const coaster_ride_state *st,
 
     cached(s, &s->ground_list, NULL, emit_ground, NULL);
     scenery_shadow(st->pos);
-    cached(s, &s->track_list, &s->track_dirty, emit_track, tr);
+    {
+        track_arg ta;
+        ta.tr = tr;
+        ta.trees = !s->no_scenery;
+        cached(s, &s->track_list, &s->track_dirty, emit_track, &ta);
+    }
     glDisable(GL_LIGHTING);
     if (s->show_curve) mesh_curve(tr);
     if (s->show_controls) {

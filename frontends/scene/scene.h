@@ -23,6 +23,7 @@ typedef struct scene {
     const teapot *pot;
     GLuint teapot_list, track_list, ground_list, car_list[2]; /* car_list: a car, the front car */
     int train;                  /* the car: 1 the train (train.h), 0 the report's teapot */
+    int no_scenery;             /* --no-scenery: no trees */
     float jitter_x, jitter_y;   /* the projection moved by this part of a pixel (anti-aliasing passes) */
     int track_dirty;
     int immediate;              /* draw as the report did: every vertex every frame (benchmark baseline) */

@@ -1,6 +1,7 @@
 /* scenery.c - see scenery.h. Fixed-function OpenGL 1.x, immediate calls (the ground and the
  * station go into the scene's display lists). */
 #include <math.h>
+#include <stdint.h>
 #include "scene_mesh.h"
 #include "scenery.h"
 #include "vec.h"
@@ -188,3 +189,48 @@ void scenery_shadow(coaster_vec3 car)
     glDisable(GL_BLEND);
     glEnable(GL_LIGHTING);
 }
+
+/* ---- trees: a few, around the layout and clear of it ----------------------------------- */
+#define TREES_MAX 90
+#define TREE_CLEAR 9.0f   /* metres from the track's centreline (and so from its supports' arms) */
+#define TREE_RING 45.0f   /* trees stand within this of the track's bounds */
+
+/* One tree: a trunk and an eight-sided cone of leaves, lit by its faces' normals. */
+static void tree(float x, float z, float h)
+{
+    int k;
+    glBegin(GL_QUADS);
+    glColor3f(0.36f, 0.25f, 0.16f);
+    mesh_box(vec_make(x, 0.25f * h, z), vec_make(0.18f, 0, 0), vec_make(0, 0.25f * h, 0), vec_make(0, 0, 0.18f));
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.16f, 0.38f, 0.16f);
+    for (k = 0; k < 8; k++) {
+        float a0 = (float)k * PI_F / 4.0f, a1 = a0 + PI_F / 4.0f, am = 0.5f * (a0 + a1), r = 0.32f * h;
+        coaster_vec3 n = vec_unit(vec_make(cosf(am), 0.45f, sinf(am)));
+        glNormal3f(n.x, n.y, n.z);
+        glVertex3f(x + r * cosf(a0), 0.35f * h, z + r * sinf(a0));
+        glVertex3f(x, h, z);
+        glVertex3f(x + r * cosf(a1), 0.35f * h, z + r * sinf(a1));
+    }
+    glEnd();
+}
+
+void scenery_trees(const coaster_track *tr)
+{
+    coaster_vec3 lo, hi;
+    uint32_t r = 2463534242u; /* the same trees for the same track, on every run */
+    int i, placed = 0;
+    coaster_track_bounds(tr, &lo, &hi);
+    for (i = 0; i < 4 * TREES_MAX && placed < TREES_MAX; i++) {
+        float x, z, h;
+        r ^= r << 13; r ^= r >> 17; r ^= r << 5;
+        x = lo.x - TREE_RING + (hi.x - lo.x + 2.0f * TREE_RING) * (float)(r & 0xffff) / 65535.0f;
+        z = lo.z - TREE_RING + (hi.z - lo.z + 2.0f * TREE_RING) * (float)(r >> 16) / 65535.0f;
+        h = 5.0f + 4.0f * (float)((r >> 8) & 255) / 255.0f;
+        if (nearest_track(tr, x, z, 0.0f, h + 2.0f) < TREE_CLEAR) continue;
+        tree(x, z, h);
+        placed++;
+    }
+}
+

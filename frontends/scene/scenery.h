@@ -13,6 +13,8 @@ void scenery_sky(coaster_vec3 eye);
 void scenery_ground(void);
 /* A platform and a roof where the first chain lift begins (or at the start). */
 void scenery_station(const coaster_track *tr);
+/* A few trees around the layout, 9 m clear of the track's centreline, the same for the same track. */
+void scenery_trees(const coaster_track *tr);
 /* A soft dark blob on the ground under the car, fainter the higher it is. */
 void scenery_shadow(coaster_vec3 car);
 #endif

@@ -62,6 +62,7 @@ typedef struct config {
     const char *positional[CLI_MAX_TRACKS];
     int npositional;
     int check, c2, c1, nl2, obj, quiet, set_step, set_tolerance;
+    int out_given, bank_given;  /* -o, --bank given (--bank auto is the default's value too) */
     float step, tolerance;
 } config;
 
@@ -98,7 +99,12 @@ static void check_options(const config *c)
                      c->track.desc.min_speed != 0 || c->track.limits;
     only_for(c, !c->json || c->cmd == CMD_INFO, "--json", "info");
     only_for(c, !c->check || c->cmd == CMD_INFO, "--check", "info");
-    only_for(c, !ride_flags || c->cmd == CMD_INFO, "the ride's options", "info");
+    only_for(c, !ride_flags || c->cmd == CMD_INFO, "the ride's options (--mode, --speed, ...)", "info");
+    only_for(c, !c->out_given || c->cmd != CMD_INFO, "-o", "random, smooth, export and import (info writes stdout and --json)");
+    only_for(c, !c->quiet || c->cmd != CMD_INFO, "-q", "random, smooth, export and import");
+    only_for(c, !c->bank_given || c->cmd == CMD_INFO || c->cmd == CMD_EXPORT, "--bank",
+             "info and export (the track format holds no bank mode)");
+    only_for(c, !c->track.ntracks || (c->cmd != CMD_RANDOM && c->cmd != CMD_IMPORT), "--track", "info, smooth and export");
     only_for(c, !(c->c1 || c->c2) || c->cmd == CMD_SMOOTH, "--c1/--c2", "smooth");
     only_for(c, !(c->nl2 || c->obj) || c->cmd == CMD_EXPORT || c->cmd == CMD_IMPORT, "--nl2/--obj", "export and import");
     only_for(c, !c->set_step || (c->cmd == CMD_EXPORT && c->nl2), "--step", "export --nl2");
@@ -115,9 +121,10 @@ static void check_options(const config *c)
 
 static void option(config *c, int opt, char **argv, const struct option *opts)
 {
+    if (opt == CLI_OPT_BANK) c->bank_given = 1;
     if (cli_track_option(&c->track, opt, optarg)) return;
     switch (opt) {
-    case 'o': c->out = optarg; return;
+    case 'o': c->out = optarg; c->out_given = 1; return;
     case 'q': c->quiet = 1; return;
     case O_JSON: c->json = optarg; return;
     case O_CHECK: c->check = 1; return;
@@ -126,7 +133,7 @@ static void option(config *c, int opt, char **argv, const struct option *opts)
     case O_NL2: c->nl2 = 1; return;
     case O_OBJ: c->obj = 1; return;
     case O_STEP: c->step = (float)cli_double("--step", optarg, 0.01, 100); c->set_step = 1; return;
-    case O_TOL: c->tolerance = (float)cli_double("--tolerance", optarg, 0.0001, 10); c->set_tolerance = 1; return;
+    case O_TOL: c->tolerance = (float)cli_double("--tolerance", optarg, 0.0001, NL2_TOLERANCE_MAX); c->set_tolerance = 1; return;
     case 'h': cli_print_exit(usage_text);
     case O_VERSION: version();
     default: cli_bad_option(opt, argv, opts);
@@ -162,9 +169,12 @@ static void parse_args(config *c, int argc, char **argv)
     }
     check_options(c);
     if (c->cmd != CMD_RANDOM && c->cmd != CMD_IMPORT) {
-        if (c->track.random && c->npositional) cli_die(EXIT_USAGE, "--random and track files exclude each other");
-        memcpy(c->track.tracks, c->positional, sizeof c->positional);
-        c->track.ntracks = c->npositional;
+        int i;
+        if (c->track.random && (c->npositional || c->track.ntracks)) cli_die(EXIT_USAGE, "--random and track files exclude each other");
+        for (i = 0; i < c->npositional; i++) { /* after any --track FILE, in the order given */
+            if (c->track.ntracks >= CLI_MAX_TRACKS) cli_die(EXIT_USAGE, "at most %d track files", CLI_MAX_TRACKS);
+            c->track.tracks[c->track.ntracks++] = c->positional[i];
+        }
     }
 }
 
@@ -185,7 +195,7 @@ static void save_or_die(const config *c, const coaster_track *t)
 {
     char err[4200], what[160];
     if (trackload_save(t, c->out, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
-    snprintf(what, sizeof what, "%d segments, %.1f m", t->count, coaster_track_length(t));
+    snprintf(what, sizeof what, "%d segment%s, %.1f m", t->count, t->count == 1 ? "" : "s", coaster_track_length(t));
     wrote(c, what);
 }
 

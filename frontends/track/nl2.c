@@ -131,18 +131,24 @@ static void too_many_curve(const char *name, fit_rows fr, int need, char *err, s
         fr.tol = sqrt(lo * hi);
         if (fit_partition(&fr, CAP, start, cp, row_u) <= CAP) hi = fr.tol; else lo = fr.tol;
     }
-    snprintf(err, errlen, "%s: the fit needs %d segments, more than COASTER_MAX_SEGMENTS (%d): rebuild with make "
-             "CAPS=-DCOASTER_MAX_SEGMENTS=%d, or try a larger --tolerance (about %g m)", cli_shown(name), need, CAP,
-             suggest_cap(need), round_up3(hi / NL2_FIT_MARGIN));
+    if (hi / NL2_FIT_MARGIN > NL2_TOLERANCE_MAX)
+        snprintf(err, errlen, "%s: the fit needs %d segments, more than COASTER_MAX_SEGMENTS (%d): rebuild with make "
+                 "CAPS=-DCOASTER_MAX_SEGMENTS=%d (no --tolerance up to %g m fits)", cli_shown(name), need, CAP,
+                 suggest_cap(need), NL2_TOLERANCE_MAX);
+    else
+        snprintf(err, errlen, "%s: the fit needs %d segments, more than COASTER_MAX_SEGMENTS (%d): rebuild with make "
+                 "CAPS=-DCOASTER_MAX_SEGMENTS=%d, or try a larger --tolerance (about %g m)", cli_shown(name), need, CAP,
+                 suggest_cap(need), round_up3(hi / NL2_FIT_MARGIN));
 }
 
-/* The roll needs more: no tolerance helps. At least `need` (each split may call for more: a
- * half again, to a multiple of 32). */
+/* The roll needs more: at least `need` (each split may call for more: a half again, to a multiple
+ * of 32); a larger tolerance leaves the roll fewer pieces to split, so it may help. */
 static void too_many_roll(const char *name, int need, int curve, char *err, size_t errlen)
 {
     snprintf(err, errlen, "%s: the fit needs at least %d segments (the curve alone %d, the roll within %.2g degrees "
-             "the rest), more than COASTER_MAX_SEGMENTS (%d) whatever the tolerance: rebuild with make "
-             "CAPS=-DCOASTER_MAX_SEGMENTS=%d", cli_shown(name), need, curve, NL2_ROLL_FIT_DEG, CAP, (need * 3 / 2 + 31) / 32 * 32);
+             "the rest), more than COASTER_MAX_SEGMENTS (%d): rebuild with make CAPS=-DCOASTER_MAX_SEGMENTS=%d, or try "
+             "a larger --tolerance (fewer pieces for the curve)", cli_shown(name), need, curve, NL2_ROLL_FIT_DEG, CAP,
+             (need * 3 / 2 + 31) / 32 * 32);
 }
 
 /* Each segment's bank line: the rows' roll against the upright track at its first row (the

@@ -11,6 +11,7 @@
  * degree of the track's between rows (a 400 m ride: 4000 rows, ~0.5 MB). */
 #define NL2_STEP_DEFAULT 0.1f
 #define NL2_TOLERANCE_DEFAULT 0.01f /* metres, import's fit */
+#define NL2_TOLERANCE_MAX 10.0      /* the largest --tolerance taken */
 #define NL2_ROLL_FIT_DEG 0.85       /* import splits a segment where the built roll misses a row's by more */
 
 /* What an import did, for the tool's report. */

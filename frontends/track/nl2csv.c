@@ -8,17 +8,18 @@
 #include "nl2csv.h"
 
 #define COLS 13
-#define FIELD_MAX 64 /* longer fields are cut, for the message only */
+#define FIELD_MAX 64 /* a field longer than this less one is refused, not cut */
 
 static const char *const header[COLS] = {"No.", "PosX", "PosY", "PosZ", "FrontX", "FrontY", "FrontZ",
                                          "LeftX", "LeftY", "LeftZ", "UpX", "UpY", "UpZ"};
 
 /* One line's fields: tab- (or comma-) separated, blanks and quotes around each dropped. */
-typedef struct fields { int count; char text[COLS + 1][FIELD_MAX]; } fields;
+typedef struct fields { int count, too_long; char text[COLS + 1][FIELD_MAX]; } fields;
 
 static void split(const char *s, const char *end, fields *f)
 {
     f->count = 0;
+    f->too_long = -1;
     for (;;) {
         const char *e = s, *a, *b;
         while (e < end && *e != '\t' && *e != ',') e++;
@@ -27,6 +28,7 @@ static void split(const char *s, const char *end, fields *f)
         while (b > a && (b[-1] == ' ' || b[-1] == '"')) b--;
         if (f->count <= COLS) {
             size_t n = (size_t)(b - a) < FIELD_MAX - 1 ? (size_t)(b - a) : FIELD_MAX - 1;
+            if ((size_t)(b - a) >= FIELD_MAX && f->too_long < 0) f->too_long = f->count;
             memcpy(f->text[f->count], a, n);
             f->text[f->count][n] = '\0';
         }
@@ -82,6 +84,10 @@ static int numbers(const fields *f, double v[COLS], char *what, size_t wlen)
     int i;
     if (f->count != COLS) {
         snprintf(what, wlen, "expected %d tab-separated numbers (No., Pos, Front, Left, Up), found %d fields", COLS, f->count);
+        return -1;
+    }
+    if (f->too_long >= 0) {
+        snprintf(what, wlen, "%s is longer than %d characters", header[f->too_long], FIELD_MAX - 1);
         return -1;
     }
     for (i = 0; i < COLS; i++) {
@@ -177,7 +183,13 @@ int nl2_read(const char *name, const char *text, size_t len, nl2_rows *rows, cha
     static fields f;
     rows->n = 0; rows->repeated = 0; rows->last_line = 0;
     if (len >= 3 && memcmp(s, "\xEF\xBB\xBF", 3) == 0) s += 3;
-    if (memchr(text, '\0', len)) { snprintf(err, errlen, "%s: a NUL byte: not a CSV text file", cli_shown(name)); return EXIT_USAGE; }
+    if (memchr(text, '\0', len)) {
+        const char *z = memchr(text, '\0', len), *q;
+        int at = 1;
+        for (q = text; q < z; q++) at += *q == '\n';
+        snprintf(err, errlen, "%s:%d: a NUL byte: not a CSV text file", cli_shown(name), at);
+        return EXIT_USAGE;
+    }
     while (s < end) {
         const char *e = memchr(s, '\n', (size_t)(end - s)), *stop;
         if (!e) e = end;

@@ -44,8 +44,22 @@ static void report_moved(const coaster_track *before, const coaster_track *after
             "%.4f -> %.4f 1/m\n", what, n, n == 1 ? "" : "s", k0, k1, j0, j1);
 }
 
-/* C1 where a joint kinks: its incoming handle becomes the mirror of the outgoing one (as
- * coaster_track_make_c1 does everywhere); joints without a kink keep their handles. */
+static float handle_len(coaster_vec3 joint, coaster_vec3 h)
+{
+    float dx = h.x - joint.x, dy = h.y - joint.y, dz = h.z - joint.z;
+    return sqrtf(dx * dx + dy * dy + dz * dz);
+}
+
+/* *h becomes the mirror of `other` through the joint. */
+static void mirror(coaster_vec3 *h, coaster_vec3 joint, coaster_vec3 other)
+{
+    h->x = 2.0f * joint.x - other.x;
+    h->y = 2.0f * joint.y - other.y;
+    h->z = 2.0f * joint.z - other.z;
+}
+
+/* C1 where a joint kinks: the shorter of its two handles becomes the mirror of the longer (so a
+ * zero-length handle takes its direction from the other); joints without a kink keep theirs. */
 static coaster_result mirror_kinks(coaster_track *t, coaster_status *st)
 {
     int s, n = t->count;
@@ -55,9 +69,8 @@ static coaster_result mirror_kinks(coaster_track *t, coaster_status *st)
         coaster_result r = coaster_track_joint(t, (s + 1) % n, &j, st); /* read from the build, before any change */
         if (r != COASTER_OK) return r;
         if (j.kink_deg <= SMOOTH_KINK) continue;
-        t->cp[s][2].x = 2.0f * next[0].x - next[1].x;
-        t->cp[s][2].y = 2.0f * next[0].y - next[1].y;
-        t->cp[s][2].z = 2.0f * next[0].z - next[1].z;
+        if (handle_len(next[0], next[1]) >= handle_len(next[0], t->cp[s][2])) mirror(&t->cp[s][2], next[0], next[1]);
+        else mirror(&t->cp[(s + 1) % n][1], next[0], t->cp[s][2]); /* no outgoing handle: it follows the incoming one */
     }
     return COASTER_OK;
 }

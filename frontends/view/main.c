@@ -53,6 +53,7 @@ static const char usage_head[] =
     "\n" CLI_TRACK_HELP
     "  --camera CAM          free | follow | ride (default follow)\n"
     "  --car train|teapot    a train of four cars (default) or the report's teapot (the V key swaps)\n"
+    "  --no-scenery          no trees around the layout\n"
     "  --aa N                anti-aliasing: a framebuffer of N samples a pixel where the driver has\n"
     "                        one (1..16; default 1: off, as Mesa's software renderer pays for each)\n"
     "  --size WxH            window size (default 1280x720)\n"
@@ -86,6 +87,7 @@ typedef struct config {
     int print_controls;
     int teapot;                 /* --car teapot */
     int aa;                     /* --aa N: samples a pixel asked of the driver */
+    int no_scenery;             /* --no-scenery: no trees */
 } config;
 
 /* The viewer's whole state. One instance, in static storage (its four tracks are ~900 KiB
@@ -748,7 +750,7 @@ static void check_outputs_or_die(const config *c, const script *scr)
 }
 
 enum { O_CAMERA = 4000, O_SIZE, O_FULL, O_SAVE, O_INPLACE, O_FRAMES, O_SHOT, O_SCRIPT, O_DT, O_PRINT, O_HELP, O_VERSION,
-       O_CAR, O_AA };
+       O_CAR, O_AA, O_NOSCENERY };
 
 static void parse_args(config *c, int argc, char **argv)
 {
@@ -761,6 +763,7 @@ static void parse_args(config *c, int argc, char **argv)
         {"print-controls", no_argument, 0, O_PRINT}, {"help", no_argument, 0, O_HELP},
         {"save-in-place", no_argument, 0, O_INPLACE}, {"version", no_argument, 0, O_VERSION},
         {"car", required_argument, 0, O_CAR},       {"aa", required_argument, 0, O_AA},
+        {"no-scenery", no_argument, 0, O_NOSCENERY},
         {0, 0, 0, 0},
     };
     int opt;
@@ -787,6 +790,7 @@ static void parse_args(config *c, int argc, char **argv)
         case O_PRINT: c->print_controls = 1; break;
         case O_CAR: c->teapot = !train_or_die("--car", optarg); break;
         case O_AA: c->aa = (int)cli_long("--aa", optarg, 1, 16); break;
+        case O_NOSCENERY: c->no_scenery = 1; break;
         case 'h':
         case O_HELP: help();
         case O_VERSION: {
@@ -840,6 +844,7 @@ static void setup(struct app *a, int argc, char **argv)
     camera_init(&a->cam, a->c.camera, &a->track);
     scene_init(&a->sc, &a->pot);
     set_car(a, !a->c.teapot);
+    a->sc.no_scenery = a->c.no_scenery;
 }
 
 int main(int argc, char **argv)

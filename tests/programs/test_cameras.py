@@ -44,6 +44,7 @@ def check_ride(track, fps):
     return len(frames)
 
 
+@slow
 def test_ride_camera_sees_the_track_ahead_on_the_default_ride():
     n = check_ride([], 8)
     assert n > 250, n

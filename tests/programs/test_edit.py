@@ -6,7 +6,7 @@ import os
 import shutil
 
 import test_view as tv
-from harness import main, one_line_error, prog, run, tmpdir, write
+from harness import main, one_line_error, prog, run, slow, tmpdir, write
 from pngread import diff_count
 from test_view import controls, flat, opposite, pick_handle, read_points, script, view
 from xvfb import Xvfb
@@ -115,7 +115,7 @@ def test_a_handle_drag_keeps_the_joint_c1():
     a, _ = tv.shot(d, "c1.png", "--frames", "4", "--script", script(d, "k.txt", "1 key K\n"))
     b, _ = tv.shot(d, "broken.png", "--frames", "4", "--script", script(d, "kj.txt", "1 key K\n2 key J\n"))
     c, _ = tv.shot(d, "mended.png", "--frames", "4", "--script", script(d, "kjj.txt", "1 key K\n2 key J\n3 key J\n"))
-    rows = (65, 76)  # the note under the readouts (the frame rate's line above it varies; the message is at the bottom)
+    rows = (43, 54)  # the compact HUD's note, under its three lines (the message is at the bottom)
     assert diff_count(a, b, rows=rows) > 30 and diff_count(a, c, rows=rows) == 0
 
 
@@ -210,6 +210,7 @@ def test_100_edits_and_100_undos_give_the_original():
     assert open(out).read() != MINE
 
 
+@slow
 def test_100_redos_and_the_ring_bound():
     """100 redos after 100 undos give the edits back; the ring keeps 127 steps, no more."""
     d = tmpdir()

@@ -20,6 +20,7 @@ BAND = (224, 236, 245)
 # 0.3 over the chart's opaque ground, 0.06 0.07 0.1)
 HUD_VERT, HUD_LAT, HUD_LONG = (89, 199, 255), (255, 89, 204), (140, 230, 89)
 HUD_BAND = (38, 72, 94)
+CHART = (10, 40, 200, 110)  # at 960x540 (scale 1) the compact HUD's chart lies in here, under its three lines
 
 
 def near(p, rgb, tol):
@@ -210,10 +211,10 @@ def test_hud_chart_shows_the_three_loads_over_the_band():
     r = run([RENDER, "--size", "960x540", "--out", out])
     assert r.returncode == 0, r.stderr
     img = read_png(out)
-    chart = (10, 60, 300, 150)  # at scale 1 the chart lies in here, under the readouts
+    chart = CHART
     for rgb in (HUD_VERT, HUD_LAT, HUD_LONG):
         assert count(img, rgb, chart, 0) > 20, rgb
-    assert count(img, HUD_BAND, chart, 3) > 3000
+    assert count(img, HUD_BAND, chart, 3) > 2000  # of the compact chart's 120 x 32 box
     bare = os.path.join(d, "bare.png")
     assert run([RENDER, "--size", "960x540", "--out", bare, "--no-hud"]).returncode == 0
     bare = read_png(bare)
@@ -233,7 +234,7 @@ def test_hud_chart_astm():
     r = run([RENDER, "--size", "960x540", "--limits", "astm", "--out", b])
     assert r.returncode == 0, r.stderr
     comfort, astm = read_png(a), read_png(b)
-    chart = (10, 60, 300, 150)
+    chart = CHART
     assert count(astm, HUD_BAND, chart, 3) < 100 and diff_count(comfort, astm) > 3000
     for rgb in (HUD_VERT, HUD_LAT, HUD_LONG):
         assert count(astm, rgb, chart, 0) > 20, rgb

@@ -150,6 +150,19 @@ def test_aa_adds_edge_tones_and_is_off_by_default():
     one_line_error(run([RENDER, "--aa", "17"]), 2, "--aa")
 
 
+def is_tree(p):  # the trees' dark green, lit or shaded (the grass is lighter and yellower)
+    return p[1] > 40 and p[1] > 1.8 * p[0] and p[1] > 1.8 * p[2]
+
+
+def test_trees_stand_around_the_layout_unless_no_scenery():
+    d = tmpdir()
+    args = ["--camera", "free", "--time", "20", "--size", "320x180", "--no-hud"]
+    assert run([RENDER, *args, "--out", os.path.join(d, "t.png")]).returncode == 0
+    assert run([RENDER, *args, "--no-scenery", "--out", os.path.join(d, "n.png")]).returncode == 0
+    t, n = (sum(1 for p in read_png(os.path.join(d, f)).pixels() if is_tree(p)) for f in ("t.png", "n.png"))
+    assert t > 300 and n < t / 10, (t, n)
+
+
 def test_golden_image():
     d = tmpdir()
     img, _ = render(os.path.join(d, "g.png"), "--camera", "follow", "--time", "12")
@@ -173,10 +186,11 @@ def write(d, name, text):
 
 
 def hud_bottom(d, *args):
-    """The HUD panel's lowest row (from the picture with and without it), and the picture."""
+    """The HUD's lowest row in the top left quarter (the picture with and without it: the compact
+    HUD has no panel, its chart's seconds are its last line), and the picture."""
     a = render_plain(os.path.join(d, "hud.png"), *SIZE, *args)
     b = render_plain(os.path.join(d, "bare.png"), *SIZE, *args, "--no-hud")
-    return max(y for y in range(a.h // 2) if a.px(6, y) != b.px(6, y)), a
+    return max(y for y in range(a.h // 2) for x in range(a.w // 2) if a.px(x, y) != b.px(x, y)), a
 
 
 def colour_count(img, rgb, tol=2, box=HUD_BOX):

@@ -192,6 +192,34 @@ def test_c2_tangents_and_curvature_agree_at_every_joint():
         assert max(abs(x - y) for x, y in zip(ka, kb)) < 1e-4, (s, ka, kb)
 
 
+def test_track_flag_names_inputs_as_the_other_programs_do():
+    """--track FILE is a track file as in the other programs: described, smoothed, and never
+    overwritten by an output naming it."""
+    d = tmpdir()
+    src = write(os.path.join(d, "k.txt"), KINKED)
+    assert info("--track", src) == info(src) != info(), "--track was not the track described"
+    for cmd in (["smooth", "--track", src, "-o", src], ["export", "--obj", "--track", src, "-o", src],
+                ["info", "--track", src, "--json", src]):
+        one_line_error(run([TRACK, *cmd]), 2, "k.txt")
+        assert open(src).read() == KINKED, cmd
+    one_line_error(run([TRACK, "random", "3", "--track", src]), 2, "--track is for")
+    one_line_error(run([TRACK, "info", "-o", os.path.join(d, "x.txt")]), 2, "-o is for")
+    one_line_error(run([TRACK, "smooth", "--bank", "none", src, "-o", os.path.join(d, "y.txt")]), 2, "--bank is for")
+    assert not os.path.exists(os.path.join(d, "x.txt")) and not os.path.exists(os.path.join(d, "y.txt"))
+
+
+def test_c1_takes_a_missing_handle_from_the_other():
+    """A joint whose outgoing handle has no length (it sits on the joint) and kinks: the missing
+    handle follows the incoming one, and the kink goes, not grows."""
+    d = tmpdir()
+    src = write(os.path.join(d, "z.txt"), "0 1 0\n20 1 0\n30 1 10\n40 1 10\n40 1 10\n40 1 10\n40 1 -40\n0 1 -40\n"
+                                          "0 1 -40\n-10 1 -40\n-10 1 -5\n0 1 0\n")
+    out = os.path.join(d, "c1.txt")
+    r = run([TRACK, "smooth", src, "-o", out])
+    assert r.returncode == 0, r.stderr
+    assert max(k for k, _ in joints(info(out))) < 0.01, r.stderr
+
+
 def test_usage_errors():
     d = tmpdir()
     one_line_error(run([TRACK]), 2, "no command")

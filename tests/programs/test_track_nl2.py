@@ -171,6 +171,15 @@ def test_crlf_bom_and_a_repeated_first_row_are_accepted():
 
 
 # ---- refusals ------------------------------------------------------------------------------
+def test_a_long_field_is_refused_not_cut():
+    d = tmpdir()
+    lines = csv_text(banked_circle, 100).splitlines()
+    f = lines[3].split("\t")
+    f[1] = f[1] + "0" * 70 + "1"  # still a number, but longer than a field may be
+    one_line_error(import_csv(d, "\n".join(lines[:3] + ["\t".join(f)] + lines[4:]) + "\n")[0], 2, "in.csv:4:", "longer than 63")
+    one_line_error(import_csv(d, "\n".join(lines[:5]) + "\n\0\n")[0], 2, "in.csv:6:", "NUL")
+
+
 def bad_rows(edit):
     """A good circle's CSV with row 3 (line 4) changed by edit(fields) -> fields or a line."""
     lines = csv_text(banked_circle, 64).splitlines()

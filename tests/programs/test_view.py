@@ -383,8 +383,8 @@ def test_no_display_is_a_clear_error():
 @slow
 def test_key_i_shows_the_statistics_and_astm_the_margins():
     """I toggles the statistics and ratings panel (bottom left, above the message line); with
-    --limits astm a line of margins, one per axis, sits under the chart, in green while the ride
-    keeps half its limits to spare."""
+    --limits astm the full HUD (U) has a line of margins, one per axis, under the loads so far, in
+    green while the ride keeps half its limits to spare."""
     d = tmpdir()
     base, _ = shot(d, "base.png", "--frames", "240")
     s = script(d, "i.txt", "1 key I\n")
@@ -394,9 +394,11 @@ def test_key_i_shows_the_statistics_and_astm_the_margins():
     s2 = script(d, "ii.txt", "1 key I\n2 key I\n")
     off, _ = shot(d, "ii.png", "--frames", "240", "--script", s2)
     assert diff_count(base, off, rows=(250, 330)) == 0, "a second I does not hide it"
-    astm, _ = shot(d, "astm.png", "--frames", "240", "--limits", "astm")
-    rows = (146, 160)  # the line under the chart's box: the margins, or nothing with comfort limits
-    assert diff_count(base, astm, rows=rows) > 100, "no margins line"
+    u = script(d, "u.txt", "1 key U\n")  # the full HUD: the margins are its last line
+    full, _ = shot(d, "full.png", "--frames", "240", "--script", u)
+    astm, _ = shot(d, "astm.png", "--frames", "240", "--limits", "astm", "--script", u)
+    rows = (169, 180)  # under the verdict and the loads so far: the margins, or nothing with comfort limits
+    assert diff_count(full, astm, rows=rows) > 100, "no margins line"
     greens = sum(1 for y in range(*rows) for x in range(0, 320)
                  if astm.px(x, y)[1] > 200 and astm.px(x, y)[0] < 180 and astm.px(x, y)[2] < 120)
     assert greens > 20, f"the margins are not green ({greens})"
