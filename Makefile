@@ -373,7 +373,7 @@ golden: programs
 	BUILD=$(BUILD) python3 tests/programs/test_render.py --refresh-golden
 
 # Pictures for the README and docs/: one render per camera, and the designed ride's (the station,
-# seed 5's loop and its inverted top, seed 35's supports, seed 16's train on a drop), anti-aliased.
+# seed 5's loop and its inverted top, seed 35's supports, the train on the first drop), anti-aliased.
 DOCS_RENDER = ./$(BUILD)/coaster-render --size 960x540 --aa 8
 docs-renders: programs
 	@mkdir -p docs
@@ -382,7 +382,7 @@ docs-renders: programs
 	$(DOCS_RENDER) --random 5 --camera free --time 54.7 --out docs/design-loop.png
 	$(DOCS_RENDER) --random 5 --camera ride --time 54.75 --out docs/design-inverted.png
 	$(DOCS_RENDER) --random 35 --camera free --time 10 --out docs/design-supports.png
-	$(DOCS_RENDER) --random 16 --camera follow --time 43.9 --out docs/design-train.png
+	$(DOCS_RENDER) --camera free --time 23.6 --out docs/design-train.png
 
 clean:
 	rm -rf $(BUILD)
