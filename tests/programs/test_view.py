@@ -48,6 +48,27 @@ def test_aa_asks_for_a_multisampled_window():
     one_line_error(view("--aa", "0", "--frames", "1"), 2, "--aa")
 
 
+def is_rail(p):
+    return p[0] > 50 and p[0] > 2 * p[1] and p[0] > 2 * p[2]
+
+
+def test_free_camera_reframes_after_r_and_on_g():
+    """The free camera frames the whole track: after R (seed 1, a track the start view would cut)
+    no rail reaches the picture's edge; after flying away, G frames it again."""
+    d = tmpdir()
+    off = "1 key U\n1 key U\n"  # compact, full, off: the HUD out of the way
+    s = script(d, "r.txt", off + "1 key R\n")
+    img, _ = shot(d, "r.png", "--camera", "free", "--frames", "160", "--script", s)
+    edge = [(x, y) for y in range(img.h) for x in range(img.w)
+            if (x < 2 or y < 2 or x >= img.w - 2 or y >= img.h - 2) and is_rail(img.px(x, y))]
+    assert not edge and sum(1 for p in img.pixels() if is_rail(p)) > 300, edge[:5]
+    s = script(d, "g.txt", off + "1 keydown w\n60 keyup w\n61 key G\n")
+    a, _ = shot(d, "g.png", "--camera", "free", "--frames", "62", "--script", s)
+    s = script(d, "n.txt", off)
+    b, _ = shot(d, "n.png", "--camera", "free", "--frames", "62", "--script", s)
+    assert diff_count(a, b) < 50, diff_count(a, b)  # flown away and back: the start's framing
+
+
 def test_each_camera_renders():
     d = tmpdir()
     imgs = []
