@@ -12,7 +12,7 @@ from harness import main, prog, run, slow, tmpdir
 from pngread import read_png
 
 RENDER = prog("coaster-render")
-SIZE = ["--size", "960x540", "--no-hud"]
+SIZE = ["--size", "960x540", "--no-hud", "--no-scenery"]  # the ground alone: a tree's crown over the horizon is no hole
 
 
 def is_sky(p):  # not the train's deeper blue (its red under a third of its blue)
