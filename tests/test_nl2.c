@@ -181,7 +181,7 @@ static void random_seeds(void **state)
     int seed, bad = 0, refused = 0;
     (void)state;
     for (seed = 1; seed <= SEEDS; seed++) {
-        char what[16];
+        char what[24];
         trip t;
         assert_int_equal(coaster_track_random(&orig, (uint64_t)seed, NULL), COASTER_OK);
         snprintf(what, sizeof what, "seed %d", seed);
