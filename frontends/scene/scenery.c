@@ -109,17 +109,32 @@ static float lift_foot(const coaster_track *tr)
 
 #define PILLAR_CLEAR 1.8f /* metres from a pillar's axis to the track's centreline: the car passes */
 
-/* How near the track's centreline comes to the vertical line through (x, z) between the
- * heights lo and hi (the track sampled every metre, at most 10000 samples). */
-static float nearest_track(const coaster_track *tr, float x, float z, float lo, float hi)
+/* The centreline every metre (at most CENTRE_MAX samples), taken once per build of the
+ * station or the trees: each pillar and tree candidate is then tested against the samples,
+ * not against the track evaluated again. */
+#define CENTRE_MAX 10001
+static struct { coaster_vec3 p[CENTRE_MAX]; int n; } centre;
+
+static void sample_centre(const coaster_track *tr)
 {
-    float len = coaster_track_length(tr), best = 1e30f, step = len > 10000.0f ? len / 10000.0f : 1.0f, d;
-    for (d = 0.0f; d < len; d += step) {
+    float len = coaster_track_length(tr), step = len > 10000.0f ? len / 10000.0f : 1.0f, d;
+    centre.n = 0;
+    for (d = 0.0f; d < len && centre.n < CENTRE_MAX; d += step) {
         coaster_sample s;
-        float dx, dz;
-        if (coaster_track_lean_at_distance(tr, d, &s, NULL) != COASTER_OK || s.pos.y < lo - 2.0f || s.pos.y > hi + 2.0f) continue;
-        dx = s.pos.x - x;
-        dz = s.pos.z - z;
+        if (coaster_track_lean_at_distance(tr, d, &s, NULL) == COASTER_OK) centre.p[centre.n++] = s.pos;
+    }
+}
+
+/* How near the sampled centreline comes to the vertical line through (x, z) between the
+ * heights lo and hi. */
+static float nearest_track(float x, float z, float lo, float hi)
+{
+    float best = 1e30f;
+    int i;
+    for (i = 0; i < centre.n; i++) {
+        coaster_vec3 q = centre.p[i];
+        float dx = q.x - x, dz = q.z - z;
+        if (q.y < lo - 2.0f || q.y > hi + 2.0f) continue;
         if (dx * dx + dz * dz < best) best = dx * dx + dz * dz;
     }
     return sqrtf(best);
@@ -127,10 +142,10 @@ static float nearest_track(const coaster_track *tr, float x, float z, float lo, 
 
 /* A pillar at c, moved out along `out` (0.5 m at a time, 8 m at most) until the track passes
  * clear of it: a station on a curve must not stand a pillar in the car's way. */
-static coaster_vec3 clear_pillar(const coaster_track *tr, coaster_vec3 c, coaster_vec3 out, float top)
+static coaster_vec3 clear_pillar(coaster_vec3 c, coaster_vec3 out, float top)
 {
     int i;
-    for (i = 0; i < 16 && nearest_track(tr, c.x, c.z, 0.0f, top) < PILLAR_CLEAR; i++) c = vec_add(c, vec_scale(out, 0.5f));
+    for (i = 0; i < 16 && nearest_track(c.x, c.z, 0.0f, top) < PILLAR_CLEAR; i++) c = vec_add(c, vec_scale(out, 0.5f));
     return c;
 }
 
@@ -140,6 +155,7 @@ void scenery_station(const coaster_track *tr)
     coaster_point a, b, m;
     coaster_vec3 side, along, up = vec_make(0, 1, 0);
     float half, y;
+    sample_centre(tr);
     coaster_track_at_distance(tr, foot - len, &a, NULL);
     coaster_track_at_distance(tr, foot - 1.0f, &b, NULL);
     coaster_track_at_distance(tr, foot - 0.5f * len, &m, NULL);
@@ -159,7 +175,7 @@ void scenery_station(const coaster_track *tr)
         for (k = 0; k < 4; k++) {
             coaster_vec3 c = vec_add(vec_make(m.pos.x, y + 0.5f * ROOF, m.pos.z),
                                      vec_add(vec_scale(along, k & 1 ? 0.95f : -0.95f), vec_scale(side, k & 2 ? 3.9f : -1.4f)));
-            c = clear_pillar(tr, c, vec_scale(side, k & 2 ? 1.0f : -1.0f), y + ROOF);
+            c = clear_pillar(c, vec_scale(side, k & 2 ? 1.0f : -1.0f), y + ROOF);
             mesh_box(c, vec_make(0.12f, 0, 0), vec_make(0, 0.5f * ROOF, 0), vec_make(0, 0, 0.12f));
         }
     }
@@ -222,13 +238,14 @@ void scenery_trees(const coaster_track *tr)
     uint32_t r = 2463534242u; /* the same trees for the same track, on every run */
     int i, placed = 0;
     coaster_track_bounds(tr, &lo, &hi);
+    sample_centre(tr);
     for (i = 0; i < 4 * TREES_MAX && placed < TREES_MAX; i++) {
         float x, z, h;
         r ^= r << 13; r ^= r >> 17; r ^= r << 5;
         x = lo.x - TREE_RING + (hi.x - lo.x + 2.0f * TREE_RING) * (float)(r & 0xffff) / 65535.0f;
         z = lo.z - TREE_RING + (hi.z - lo.z + 2.0f * TREE_RING) * (float)(r >> 16) / 65535.0f;
         h = 5.0f + 4.0f * (float)((r >> 8) & 255) / 255.0f;
-        if (nearest_track(tr, x, z, 0.0f, h + 2.0f) < TREE_CLEAR) continue;
+        if (nearest_track(x, z, 0.0f, h + 2.0f) < TREE_CLEAR) continue;
         tree(x, z, h);
         placed++;
     }

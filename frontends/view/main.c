@@ -291,14 +291,25 @@ static void move_selected(struct app *a, coaster_vec3 d)
     point_edited(a);
 }
 
+/* An edit of segment s is about to be made: 1 if s is selected (and edit_prepare has run: a
+ * morph stopped, a drag ended), else 0 with the HUD saying how to select one. */
+static int selection_or_say(struct app *a, int s)
+{
+    if (s < 0 || s >= a->track.count) {
+        say(a, "%s", "select a point first (K, then click or [ ])");
+        return 0;
+    }
+    edit_prepare(a);
+    return 1;
+}
+
 /* N / Insert: the selected segment split at its middle, the new joint selected. */
 static void insert_segment(struct app *a)
 {
     coaster_status st;
     char line[96];
     int s = a->sc.sel_seg;
-    if (s < 0 || s >= a->track.count) { say(a, "%s", "select a point first (K, then click or [ ])"); return; }
-    edit_prepare(a);
+    if (!selection_or_say(a, s)) return;
     if (edit_insert(&a->ed, &a->track, s, &st) != 0) { say(a, "%s", st.message); return; }
     a->sc.sel_seg = s + 1;
     a->sc.sel_pt = 0;
@@ -313,8 +324,7 @@ static void delete_segment(struct app *a)
     coaster_status st;
     char line[96];
     int s = a->sc.sel_seg;
-    if (s < 0 || s >= a->track.count) { say(a, "%s", "select a point first (K, then click or [ ])"); return; }
-    edit_prepare(a);
+    if (!selection_or_say(a, s)) return;
     if (edit_delete(&a->ed, &a->track, s, &st) != 0) { say(a, "%s", st.message); return; }
     a->sc.sel_seg = s > 0 ? s - 1 : a->track.count - 1;
     a->sc.sel_pt = 0;
