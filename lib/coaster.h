@@ -244,7 +244,10 @@ typedef struct coaster_track {
     coaster_vec3 bbox_min_, bbox_max_;
 } coaster_track;
 
-/* Zero the track (no segments). COASTER_EMISMATCH (and the track untouched) if this program
+/* Set the track up empty (no segments, auto-bank for the default ride). It writes only the
+ * track's header, whatever the capacities: a segment's fields are written when it is added or
+ * parsed, its tables when it is built, and the fields of segments beyond count are unspecified
+ * (a program that fills cp, lift, ... itself sets every field of each segment). COASTER_EMISMATCH (and the track untouched) if this program
  * was compiled with other capacities than the library. Every other call on a track that was
  * not set up this way (or by coaster_track_random) fails with COASTER_EMISMATCH. */
 COASTER_API coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_t caps);

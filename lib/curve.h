@@ -88,4 +88,7 @@ static inline float coaster_priv_span_t(const float *arc, int i, float local)
     return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
 }
 
+/* The span holding a segment-local arc length, from a sample at or before it (table.c). */
+int coaster_priv_span_from(const float *arc, int i, float local);
+
 #endif

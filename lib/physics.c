@@ -41,7 +41,7 @@ COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
         const float *arc = tr->arc_[seg];
         float local = (ride->distance_ - tr->seg_start_[seg]) + ride->distance_lo_;
         if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
-            while (arc[i + 1] <= local) i++;
+            if (arc[i + 1] <= local && arc[++i + 1] <= local) i = coaster_priv_span_from(arc, i + 1, local);
             ride->cursor_.sample = i;
             ride->segment_ = seg;
             ride->t_ = coaster_priv_span_t(arc, i, local);
@@ -80,7 +80,7 @@ COASTER_HOT_INLINE float sense(coaster_ride *ride, const coaster_track *tr)
 
 /* What the sections do to v2 (coaster_priv_powered_v2): energy set from it where they acted,
  * flagged where they added; a car they carry goes forwards. */
-static inline float sections(coaster_ride *ride, const coaster_track *tr, float y, float v2, float ds)
+static float powered(coaster_ride *ride, const coaster_track *tr, float y, float v2, float ds)
 {
     int added = 0;
     /* a car already at the chain's speed is held there; a slower one is pulled up at COASTER_DRIVE_G */
@@ -95,6 +95,13 @@ static inline float sections(coaster_ride *ride, const coaster_track *tr, float 
         ride->dir_ = 1.0f;
     }
     return w;
+}
+
+/* Most of a ride runs on track with no section, no chain and no floor: nothing to do there. */
+COASTER_HOT_INLINE float sections(coaster_ride *ride, const coaster_track *tr, float y, float v2, float ds)
+{
+    if (coaster_priv_unpowered(tr, ride->segment_, &ride->desc_)) return v2;
+    return powered(ride, tr, y, v2, ds);
 }
 
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr)

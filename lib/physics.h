@@ -20,12 +20,18 @@ static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, float dr
  * or tyres holding a car at their speed keep it there; a slower car is brought up to `drive`
  * (its speed before the step plus COASTER_DRIVE_G g dt), not to their speed in one tick. The
  * physics tick and the auto-bank's energy walk share it, so they agree on every section. */
+/* Track where nothing acts on the car: no section, no chain, no floor speed (most of a ride). */
+static inline int coaster_priv_unpowered(const coaster_track *tr, int seg, const coaster_ride_desc *d)
+{
+    return !(tr->lift[seg] | tr->section[seg][0].kind) && !(d->min_speed > 0.0f);
+}
+
 static inline float coaster_priv_powered_v2(const coaster_track *tr, int seg, float t, const coaster_ride_desc *d,
                                             float v2, float ds, float drive, int *added)
 {
     float sp = 0.0f, fl = d->min_speed, pf = 0.0f; /* the floor (at once), the chain or tyres (driven) */
     int kind;
-    if (!(tr->lift[seg] | tr->section[seg][0].kind) && !(fl > 0.0f)) return v2; /* most of a ride */
+    if (coaster_priv_unpowered(tr, seg, d)) return v2;
     kind = tr->section[seg][0].kind ? coaster_priv_section(tr, seg, t, &sp) : COASTER_SECTION_NONE;
     if (kind == COASTER_SECTION_NONE && tr->lift[seg])
         pf = tr->lift_speed[seg] > 0.0f ? tr->lift_speed[seg] : d->lift_speed;

@@ -107,11 +107,21 @@ coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track
     return init_with(ride, track, desc, coaster_priv_tick_physics, st);
 }
 
+/* A tick's common case, checked inline: a set-up ride on the built track it was placed on (the
+ * count was checked when it was placed there); anything else takes the full check. */
+static int same_track(const coaster_ride *ride, const coaster_track *tr)
+{
+    return ride && tr && ride->ok_ && tr->caps_ == COASTER_CAPS && tr->built_ >= COASTER_BUILT_TABLE &&
+           !track_changed(ride, tr);
+}
+
 coaster_result coaster_ride_tick(coaster_ride *ride, const coaster_track *track, coaster_status *st)
 {
-    coaster_result r = ready(ride, track, st);
-    if (r != COASTER_OK) return r;
-    if (track_changed(ride, track)) follow_track(ride, track);
+    if (!same_track(ride, track)) {
+        coaster_result r = ready(ride, track, st);
+        if (r != COASTER_OK) return r;
+        follow_track(ride, track);
+    }
     ride->prev_u_ = ride->dir_ * ride->speed_; /* the acceleration is made of it when asked for */
     ride->prev_distance_ = ride->distance_ + ride->distance_lo_;
     ride->lift_ = 0;

@@ -159,6 +159,33 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
     return COASTER_OK;
 }
 
+/* The span i with arc[i] <= local < arc[i + 1], given arc[from] <= local < arc[LAST]. A car moves
+ * a sample or two a tick at the default steps, but hundreds on a fine table: beyond a step the
+ * next index is guessed from the spacing there, then bracketed by doubling steps and halved, so
+ * the cost follows how wrong the guess was, not how many samples were crossed. */
+int coaster_priv_span_from(const float *arc, int from, float local)
+{
+    int lo = from, hi = LAST, j, step; /* arc[lo] <= local < arc[hi] */
+    float span, f;
+    if (arc[lo + 1] > local) return lo;
+    lo++;
+    span = arc[lo + 1] - arc[lo];
+    f = span > 0.0f ? (local - arc[lo]) / span : 0.0f;
+    j = f < (float)(LAST - 1 - lo) ? lo + (int)f : LAST - 1;
+    for (step = 1; j > lo && arc[j] > local; step *= 2) { /* the guess is past it */
+        hi = j;
+        j = j - step > lo ? j - step : lo;
+    }
+    lo = j;
+    for (step = 1; lo + step < hi && arc[lo + step] <= local; step *= 2) lo += step; /* short of it */
+    if (lo + step < hi) hi = lo + step;
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (arc[mid] <= local) lo = mid; else hi = mid;
+    }
+    return lo;
+}
+
 /* t for a segment-local arc length; *hint is a sample index to walk from
  * (-1: binary search). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
@@ -167,10 +194,10 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
     int i;
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
     if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
-    if (hint && *hint >= 0 && *hint < LAST) {
-        i = *hint;
-        while (i < LAST - 1 && arc[i + 1] <= local) i++;
-        while (i > 0 && arc[i] > local) i--;
+    if (hint && *hint >= 0 && *hint < LAST && arc[*hint] <= local) {
+        i = coaster_priv_span_from(arc, *hint, local);
+    } else if (hint && *hint >= 0 && *hint < LAST && (*hint == 0 || arc[*hint - 1] <= local)) {
+        i = *hint - 1; /* a step back */
     } else {
         int lo = 0, hi = LAST; /* arc[lo] <= local < arc[hi] */
         while (hi - lo > 1) {

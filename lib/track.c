@@ -8,8 +8,16 @@ coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_
 {
     if (!track) return COASTER_EINVAL;
     if (size != sizeof *track || caps != COASTER_CAPS) return COASTER_EMISMATCH; /* never write past it */
-    memset(track, 0, sizeof *track);
+    /* only what is not per segment: a segment's fields are all written when it is added and its
+     * tables when it is built, so the cost does not grow with the capacities (a whole default
+     * track is 904 KiB) */
     track->caps_ = COASTER_CAPS;
+    track->count = 0;
+    track->bank_mode_ = COASTER_BANK_AUTO;
+    memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
+    track->built_ = 0;
+    track->seg_start_[0] = track->length_ = track->twist_ = 0.0f;
+    track->bbox_min_ = track->bbox_max_ = v3(0, 0, 0);
     return COASTER_OK;
 }
 

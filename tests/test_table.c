@@ -227,6 +227,43 @@ static void far_distances_wrap_exactly(void **state)
     }
 }
 
+/* coaster_track_init writes the header only (its cost does not grow with the capacities): a
+ * track full of garbage before it parses, builds, rides and formats bit for bit as a zeroed one,
+ * and what lies beyond the last segment is left as it was. */
+static void init_writes_only_the_header(void **state)
+{
+    static coaster_track clean, dirty;
+    static char text_a[8192], text_b[8192];
+    coaster_ride ra, rb;
+    coaster_ride_state sa, sb;
+    int s, i;
+    (void)state;
+    memset(&clean, 0, sizeof clean);
+    memset(&dirty, 0xff, sizeof dirty); /* every float a NaN, every count -1 */
+    load_default(&clean);
+    load_default(&dirty);
+    assert_int_equal(((const unsigned char *)dirty.pos_[COASTER_MAX_SEGMENTS - 1][2])[4 * COASTER_STEPS - 1], 0xff);
+    assert_true(clean.length_ == dirty.length_);
+    for (s = 0; s < clean.count; s++) {
+        assert_memory_equal(clean.pos_[s], dirty.pos_[s], sizeof clean.pos_[s]);
+        assert_memory_equal(clean.arc_[s], dirty.arc_[s], sizeof clean.arc_[s]);
+        assert_memory_equal(clean.up_key_[s], dirty.up_key_[s], sizeof clean.up_key_[s]);
+    }
+    assert_int_equal(coaster_ride_init(&ra, &clean, NULL, NULL), COASTER_OK);
+    assert_int_equal(coaster_ride_init(&rb, &dirty, NULL, NULL), COASTER_OK);
+    for (i = 0; i < 120 * 60; i++) {
+        coaster_ride_tick(&ra, &clean, NULL);
+        coaster_ride_tick(&rb, &dirty, NULL);
+    }
+    coaster_ride_query(&ra, &clean, 0.0f, &sa, NULL);
+    coaster_ride_query(&rb, &dirty, 0.0f, &sb, NULL);
+    assert_memory_equal(&sa, &sb, sizeof sa);
+    assert_true(sa.lap >= 1);
+    assert_int_equal(coaster_track_format(&clean, text_a, sizeof text_a, NULL, NULL), COASTER_OK);
+    assert_int_equal(coaster_track_format(&dirty, text_b, sizeof text_b, NULL, NULL), COASTER_OK);
+    assert_string_equal(text_a, text_b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -241,6 +278,7 @@ int main(void)
         cmocka_unit_test(c1_mirrors_handles),
         cmocka_unit_test(move_point_moves_joint_and_rebuilds),
         cmocka_unit_test(far_distances_wrap_exactly),
+        cmocka_unit_test(init_writes_only_the_header),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
