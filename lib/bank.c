@@ -45,17 +45,19 @@ static float key_t(int j) { return (float)j / (float)(KEYS - 1); }
 
 static float key_distance(const coaster_track *tr, int k)
 {
-    float d = 0.0f;
-    coaster_track_distance_of(tr, k / KEYS, key_t(k % KEYS), &d, NULL);
-    return d;
+    return coaster_priv_distance_of(tr, k / KEYS, key_t(k % KEYS));
 }
 
-/* Metres from key k to the next key round the loop. */
-static float key_step(const coaster_track *tr, int k, int n)
+/* Metres from each key to the next round the loop. */
+static void key_steps(const coaster_track *tr, int n, float *step)
 {
-    float a = key_distance(tr, k), b = key_distance(tr, (k + 1) % n);
-    if (k == n - 1) b += tr->length_; /* across the seam */
-    return b > a ? b - a : 0.0f;     /* a joint's two keys may round a hair apart */
+    float first = key_distance(tr, 0), a = first;
+    int k;
+    for (k = 0; k < n; k++) {
+        float b = k == n - 1 ? first + tr->length_ : key_distance(tr, k + 1); /* across the seam */
+        step[k] = b > a ? b - a : 0.0f; /* a joint's two keys may round a hair apart */
+        a = b;
+    }
 }
 
 /* What the roll is computed from at a key, evaluated once per build. */
@@ -76,8 +78,8 @@ static void key_sense(const coaster_track *tr, int k, key_geo *g)
 static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int n, float *v, const float *step,
                        const key_geo *geo)
 {
-    int k0 = 0, i;
-    double e = 0.0;
+    int k0 = 0, i, k;
+    float e = 0.0f, g = d->gravity, drag_per_kg = d->drag / d->mass;
     if (d->mode == COASTER_MODE_CONSTANT || (d->mode == COASTER_MODE_CLASSIC && coaster_priv_classic_constant(tr, d))) {
         for (i = 0; i < n; i++) v[i] = d->speed;
         return;
@@ -86,18 +88,13 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
         float start = coaster_priv_wrap_float(d->start_distance, tr->length_); /* as the ride places the car */
         while (k0 < n - 1 && key_distance(tr, k0) < start) k0++;
     }
-    for (i = 0; i <= 2 * n; i++) {
-        int k = (k0 + i) % n;
-        vec3 tan = geo[k].tan, curv = geo[k].curv;
-        float y = geo[k].y, sp;
+    for (i = 0, k = k0; i <= 2 * n; i++, k = k == n - 1 ? 0 : k + 1) {
+        float y = geo[k].y, v2 = i == 0 ? d->start_speed * d->start_speed : 2.0f * (e - g * y);
         int added = 0;
-        double v2 = i == 0 ? (double)d->start_speed * d->start_speed : 2.0 * (e - (double)d->gravity * y);
-        v2 = coaster_priv_powered_v2(tr, k / KEYS, key_t(k % KEYS), d, (float)v2, step[(k + n - 1) % n], 1e30f, &added);
-        if (!(v2 >= 0.0)) v2 = 0.0; /* a car that would not get here: bank it as standing */
-        e = 0.5 * v2 + (double)d->gravity * y;
-        sp = (float)sqrt(v2);
-        v[k] = sp;
-        e -= (double)coaster_priv_loss_per_m(d, d->drag / d->mass, tan, curv, sp) * step[k];
+        v2 = coaster_priv_powered_v2(tr, k / KEYS, key_t(k % KEYS), d, v2, step[k ? k - 1 : n - 1], 1e30f, &added);
+        if (!(v2 >= 0.0f)) v2 = 0.0f; /* a car that would not get here: bank it as standing */
+        v[k] = COASTER_SQRTF(v2);
+        e = 0.5f * v2 + g * y - coaster_priv_loss_per_m(d, drag_per_kg, geo[k].tan, geo[k].curv, v[k]) * step[k];
     }
 }
 
@@ -125,7 +122,7 @@ static void base_roll(const coaster_track *tr, int n, float *delta, const key_ge
 {
     int k;
     for (k = 0; k < n; k++) {
-        int p = (k + n - 1) % n;
+        int p = k ? k - 1 : n - 1;
         delta[k] = coaster_priv_roll_between(tr->up_key_[p / KEYS][p % KEYS], geo[p].tan,
                                              tr->up_key_[k / KEYS][k % KEYS], geo[k].tan);
     }
@@ -134,10 +131,10 @@ static void base_roll(const coaster_track *tr, int n, float *delta, const key_ge
 /* Step i of a walk twice round the loop, forwards (dir 0) or backwards: key k, the key
  * nb before it in the walk, the metres between them, and the shift that re-expresses
  * a roll at nb against k's base frame. */
-static int walk_step(const float *step, int n, const float *delta, int dir, int i, int *nb, float *shift, float *ds)
+COASTER_HOT_INLINE int walk_step(const float *step, int n, const float *delta, int dir, int i, int *nb, float *shift, float *ds)
 {
-    int k = dir ? (2 * n - 1 - i) % n : i % n;
-    *nb = dir ? (k + 1) % n : (k + n - 1) % n;
+    int j = dir ? 2 * n - 1 - i : i, k = j >= n ? j - n : j;
+    *nb = dir ? (k == n - 1 ? 0 : k + 1) : (k ? k - 1 : n - 1);
     *shift = dir ? delta[*nb] : -delta[k];
     *ds = step[dir ? k : *nb];
     return k;
@@ -299,10 +296,8 @@ void coaster_priv_apply_bank(coaster_track *tr)
     if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
-    for (k = 0; k < n; k++) { /* metres to the next key, and the geometry, once */
-        step[k] = key_step(tr, k, n);
-        key_sense(tr, k, &geo[k]);
-    }
+    key_steps(tr, n, step); /* metres to the next key, and the geometry, once */
+    for (k = 0; k < n; k++) key_sense(tr, k, &geo[k]);
     base_roll(tr, n, delta, geo);
     if (tr->bank_mode_ == COASTER_BANK_AUTO) {
         key_speeds(tr, &d, n, v, step, geo);
@@ -315,7 +310,7 @@ void coaster_priv_apply_bank(coaster_track *tr)
     }
     if (any_fixed) own_roll(n, delta, geo, lo); /* lo is free again: the base frame's own roll */
     for (k = 0; k < n; k++) {
-        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = geo[k].tan;
         float a = any_fixed ? with_fixed(tr, k, phi[k], lo) : phi[k], sn, cs;
         if (a == 0.0f) continue;
         coaster_priv_sincos(a, &sn, &cs);

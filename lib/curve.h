@@ -88,6 +88,17 @@ static inline float coaster_priv_span_t(const float *arc, int i, float local)
     return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
 }
 
+/* Loop distance of (seg, t), linear between the table's samples. */
+static inline float coaster_priv_distance_of(const coaster_track *tr, int seg, float t)
+{
+    const float *arc = tr->arc_[seg];
+    float f = t * (float)(COASTER_STEPS - 1), fr;
+    int i = (int)f;
+    if (i >= COASTER_STEPS - 1) i = COASTER_STEPS - 2;
+    fr = f - (float)i;
+    return tr->seg_start_[seg] + arc[i] + (arc[i + 1] - arc[i]) * fr;
+}
+
 /* The span holding a segment-local arc length, from a sample at or before it (table.c). */
 int coaster_priv_span_from(const float *arc, int i, float local);
 

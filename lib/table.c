@@ -19,16 +19,7 @@ static coaster_result check(const coaster_track *tr, int seg, int need, int ok, 
 #define BAD_I COASTER_TEXT("NULL output or sample index outside 0..COASTER_STEPS-1")
 #define BAD_D COASTER_TEXT("NULL output or a distance that is not finite")
 
-/* Loop distance of (seg, t), linear between the table's samples. */
-static float distance_of(const coaster_track *tr, int seg, float t)
-{
-    const float *arc = tr->arc_[seg];
-    float f = t * (float)LAST, fr;
-    int i = (int)f;
-    if (i >= LAST) i = LAST - 1;
-    fr = f - (float)i;
-    return tr->seg_start_[seg] + arc[i] + (arc[i + 1] - arc[i]) * fr;
-}
+#define distance_of coaster_priv_distance_of
 
 /* The cascade's tangent, or where the derivative vanishes the limit's direction; a segment
  * that is a single point borrows the one before it. */
