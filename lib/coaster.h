@@ -232,8 +232,8 @@ typedef struct coaster_track {
     coaster_ride_desc bank_ride_;                /* private: the ride auto-bank is for (zero: default) */
     /* private, derived by coaster_track_build() (read them through the calls below): */
     int built_;
-    float coef_[COASTER_MAX_SEGMENTS][3][4];      /* x,y,z: c0 + c1 t + c2 t^2 + c3 t^3 */
-    float dcoef_[COASTER_MAX_SEGMENTS][3][4];     /* x,y,z: c1, 2 c2, 3 c3, 6 c3 (the derivatives' own) */
+    float coef_[COASTER_MAX_SEGMENTS][4][4];      /* c0..c3 of c0 + c1 t + c2 t^2 + c3 t^3, each x,y,z,0 */
+    float dcoef_[COASTER_MAX_SEGMENTS][4][4];     /* c1, 2 c2, 3 c3, 6 c3 (the derivatives' own), each x,y,z,0 */
     float pos_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* x, y, z: the report's de Casteljau point at sample i */
     float tan_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* unit tangent at sample i */
     float arc_[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
@@ -389,6 +389,29 @@ COASTER_API coaster_result coaster_track_eval_lean(const coaster_track *track, i
 /* At a loop distance (wrapped into [0, length)). */
 COASTER_API coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance,
                                                           coaster_sample *out, coaster_status *st);
+
+/* The same outputs by the power basis (Horner on coefficients kept at build), which is faster
+ * than the cascade: within 3e-5 m of it on a 100 m track (float coefficients lose a little), so
+ * not the table's values bit for bit at a sample's t. For queries at any t in inner loops. */
+COASTER_API coaster_result coaster_track_eval_fast(const coaster_track *track, int segment, float t,
+                                                   coaster_sample *out, coaster_status *st);
+COASTER_API coaster_result coaster_track_fast_at_distance(const coaster_track *track, float distance,
+                                                          coaster_sample *out, coaster_status *st);
+/* Sample i of a segment's table, inline and unchecked: for a built track (either build), a
+ * segment 0..count-1 and i 0..COASTER_STEPS-1, what coaster_track_read gives, at the cost of a
+ * plain array read (the checked calls cost more than the read itself). */
+static inline coaster_sample coaster_track_peek(const coaster_track *track, int segment, int i)
+{
+    coaster_sample s;
+    s.pos.x = track->pos_[segment][0][i];
+    s.pos.y = track->pos_[segment][1][i];
+    s.pos.z = track->pos_[segment][2][i];
+    s.tangent.x = track->tan_[segment][0][i];
+    s.tangent.y = track->tan_[segment][1][i];
+    s.tangent.z = track->tan_[segment][2][i];
+    s.distance = track->seg_start_[segment] + track->arc_[segment][i];
+    return s;
+}
 
 /* A segment's whole table, for reading in place (valid until the track changes):
  * sample i is (x[i], y[i], z[i]), tangent (tx[i], ty[i], tz[i]), loop distance

@@ -29,18 +29,22 @@ static inline void coaster_priv_point(const coaster_track *tr, int seg, float t,
     *tan = l2 > 1e-30f ? v_scale(d, 1.0f / COASTER_SQRTF(l2)) : v3(0, 0, 0);
 }
 
-/* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing. */
+/* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing.
+ * Written per lane over the power-major rows, which a vectorising compiler makes one step for
+ * the three coordinates (the fourth lane is 0); each lane's arithmetic is the scalar one. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
     const float(*c)[4] = tr->coef_[seg], (*e)[4] = tr->dcoef_[seg];
-    if (p)
-        *p = v3(c[0][0] + t * (c[0][1] + t * (c[0][2] + t * c[0][3])),
-                c[1][0] + t * (c[1][1] + t * (c[1][2] + t * c[1][3])),
-                c[2][0] + t * (c[2][1] + t * (c[2][2] + t * c[2][3])));
-    if (d1)
-        *d1 = v3(e[0][0] + t * (e[0][1] + t * e[0][2]), e[1][0] + t * (e[1][1] + t * e[1][2]),
-                 e[2][0] + t * (e[2][1] + t * e[2][2]));
-    if (d2) *d2 = v3(e[0][1] + t * e[0][3], e[1][1] + t * e[1][3], e[2][1] + t * e[2][3]);
+    float a[4], b[4], q[4];
+    int k;
+    for (k = 0; k < 4; k++) {
+        a[k] = c[0][k] + t * (c[1][k] + t * (c[2][k] + t * c[3][k]));
+        b[k] = e[0][k] + t * (e[1][k] + t * e[2][k]);
+        q[k] = e[1][k] + t * e[3][k];
+    }
+    if (p) *p = v3(a[0], a[1], a[2]);
+    if (d1) *d1 = v3(b[0], b[1], b[2]);
+    if (d2) *d2 = v3(q[0], q[1], q[2]);
 }
 /* Smallest rotation taking unit a to unit b, applied to v. */
 static inline vec3 coaster_priv_rotate_between(vec3 v, vec3 a, vec3 b)

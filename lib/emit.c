@@ -185,8 +185,8 @@ static void put_body(emitter *e, const coaster_track *t)
     field(e, "bank_mode_"); put(e, "(coaster_bank)"); put_i(e, (long)t->bank_mode_);
     put_desc(e, &t->bank_ride_);
     field(e, "built_"); put_i(e, t->built_);
-    put_rows(e, "coef_", &t->coef_[0][0][0], n, 3, 4);
-    put_rows(e, "dcoef_", &t->dcoef_[0][0][0], n, 3, 4);
+    put_rows(e, "coef_", &t->coef_[0][0][0], n, 4, 4);
+    put_rows(e, "dcoef_", &t->dcoef_[0][0][0], n, 4, 4);
     put_rows(e, "pos_", &t->pos_[0][0][0], n, 3, COASTER_STEPS);
     put_rows(e, "tan_", &t->tan_[0][0][0], n, 3, COASTER_STEPS);
     put_rows(e, "arc_", &t->arc_[0][0], n, 0, COASTER_STEPS);

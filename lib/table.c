@@ -4,14 +4,24 @@
 
 #define LAST (COASTER_STEPS - 1)
 
-/* The entry check of a query: the track (built as far as `need`), the segment, then the call's
- * own arguments (`ok`, else `bad` says what was wrong). */
-static coaster_result check(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
+/* What was wrong with a query's arguments, once the inline check below found something. */
+static coaster_result check_fail(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
 {
     coaster_result r = coaster_priv_check_track(tr, need, st);
     if (r != COASTER_OK) return r;
     if (seg < 0 || seg >= tr->count) return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, seg), "no such segment");
     return ok ? COASTER_OK : coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, seg), bad);
+}
+
+/* The entry check of a query: the track (built as far as `need`), the segment, then the call's
+ * own arguments (`ok`, else `bad` says what was wrong). Inline, and a handful of compares when
+ * all is well: a query is often a table read, which costs less than a call. */
+COASTER_HOT_INLINE coaster_result check(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
+{
+    if (tr && tr->caps_ == COASTER_CAPS && tr->built_ >= need && tr->count <= COASTER_MAX_SEGMENTS && seg >= 0 &&
+        seg < tr->count && ok)
+        return COASTER_OK;
+    return check_fail(tr, seg, need, ok, bad, st);
 }
 #define FRAMES COASTER_BUILT_FRAMES
 #define TABLE COASTER_BUILT_TABLE
@@ -142,6 +152,26 @@ coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, 
     return COASTER_OK;
 }
 
+/* Position and tangent by the power basis (Horner), the tangent as point_at's where it vanishes. */
+COASTER_HOT_INLINE void horner(const coaster_track *tr, int seg, float t, coaster_sample *out)
+{
+    vec3 d1;
+    float l2;
+    coaster_priv_eval_raw(tr, seg, t, &out->pos, &d1, NULL);
+    l2 = v_dot(d1, d1);
+    if (l2 > 1e-30f) out->tangent = v_scale(d1, 1.0f / COASTER_SQRTF(l2));
+    else { vec3 p; out->tangent = point_at(tr, seg, t, &p); }
+}
+
+coaster_result coaster_track_eval_fast(const coaster_track *track, int segment, float t, coaster_sample *out, coaster_status *st)
+{
+    coaster_result r = check(track, segment, TABLE, out && t >= 0.0f && t <= 1.0f, BAD_T, st);
+    if (r != COASTER_OK) return r;
+    horner(track, segment, t, out);
+    out->distance = distance_of(track, segment, t);
+    return COASTER_OK;
+}
+
 coaster_result coaster_track_distance_of(const coaster_track *track, int segment, float t, float *distance, coaster_status *st)
 {
     coaster_result r = check(track, segment, TABLE, distance && t >= 0.0f && t <= 1.0f, BAD_T, st);
@@ -150,22 +180,15 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
     return COASTER_OK;
 }
 
-/* The span i with arc[i] <= local < arc[i + 1], given arc[from] <= local < arc[LAST]. A car moves
- * a sample or two a tick at the default steps, but hundreds on a fine table: beyond a step the
- * next index is guessed from the spacing there, then bracketed by doubling steps and halved, so
- * the cost follows how wrong the guess was, not how many samples were crossed. */
-int coaster_priv_span_from(const float *arc, int from, float local)
+/* The span i with arc[i] <= local < arc[i + 1], given 0 <= local < arc[LAST], from a guess j: the
+ * guess bracketed by doubling steps from it, then halved, so the cost follows how wrong the guess
+ * was, not how many samples lie between (a car crosses hundreds a tick on a fine table). */
+static int span_near(const float *arc, int j, float local)
 {
-    int lo = from, hi = LAST, j, step; /* arc[lo] <= local < arc[hi] */
-    float span, f;
-    if (arc[lo + 1] > local) return lo;
-    lo++;
-    span = arc[lo + 1] - arc[lo];
-    f = span > 0.0f ? (local - arc[lo]) / span : 0.0f;
-    j = f < (float)(LAST - 1 - lo) ? lo + (int)f : LAST - 1;
-    for (step = 1; j > lo && arc[j] > local; step *= 2) { /* the guess is past it */
+    int lo = 0, hi = LAST, step; /* arc[lo] <= local < arc[hi] */
+    for (step = 1; j > 0 && arc[j] > local; step *= 2) { /* the guess is past it */
         hi = j;
-        j = j - step > lo ? j - step : lo;
+        j = j > step ? j - step : 0;
     }
     lo = j;
     for (step = 1; lo + step < hi && arc[lo + step] <= local; step *= 2) lo += step; /* short of it */
@@ -177,6 +200,21 @@ int coaster_priv_span_from(const float *arc, int from, float local)
     return lo;
 }
 
+/* The guess: where local would be if the arc length grew at the rate it does over span i. */
+static int guess(const float *arc, int i, float local)
+{
+    float span = arc[i + 1] - arc[i], f = span > 0.0f ? (local - arc[i]) / span : 0.0f;
+    if (!(f > (float)-i)) return 0; /* also where span is 0 and local below it: NaN-free */
+    return f < (float)(LAST - 1 - i) ? i + (int)f : LAST - 1;
+}
+
+/* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has. */
+int coaster_priv_span_from(const float *arc, int from, float local)
+{
+    if (arc[from + 1] > local) return from;
+    return span_near(arc, guess(arc, from + 1, local), local);
+}
+
 /* t for a segment-local arc length; *hint is a sample index to walk from
  * (-1: binary search). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
@@ -185,17 +223,12 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
     int i;
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
     if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
-    if (hint && *hint >= 0 && *hint < LAST && arc[*hint] <= local) {
-        i = coaster_priv_span_from(arc, *hint, local);
-    } else if (hint && *hint >= 0 && *hint < LAST && (*hint == 0 || arc[*hint - 1] <= local)) {
-        i = *hint - 1; /* a step back */
-    } else {
-        int lo = 0, hi = LAST; /* arc[lo] <= local < arc[hi] */
-        while (hi - lo > 1) {
-            int mid = (lo + hi) / 2;
-            if (arc[mid] <= local) lo = mid; else hi = mid;
-        }
-        i = lo;
+    if (hint && *hint >= 0 && *hint < LAST && arc[*hint] <= local) i = coaster_priv_span_from(arc, *hint, local);
+    else if (hint && *hint > 0 && *hint < LAST && arc[*hint - 1] <= local) i = *hint - 1; /* a step back */
+    else { /* guessed as if the arc length grew evenly along the segment, then two secant steps */
+        float f = local * ((float)LAST / arc[LAST]);
+        i = f < (float)(LAST - 1) ? (int)f : LAST - 1;
+        i = span_near(arc, guess(arc, guess(arc, i, local), local), local);
     }
     if (hint) *hint = i;
     return coaster_priv_span_t(arc, i, local);
@@ -219,7 +252,7 @@ float coaster_priv_wrap_float(float d, float len)
 
 static float wrap(const coaster_track *tr, float d)
 {
-    return coaster_priv_wrap_float(d, tr->length_);
+    return d >= 0.0f && d < tr->length_ ? d : coaster_priv_wrap_float(d, tr->length_);
 }
 
 static int find_segment(const coaster_track *tr, float d)
@@ -264,7 +297,19 @@ coaster_result coaster_track_lean_at_distance(const coaster_track *track, float 
     coaster_result r = check(track, 0, TABLE, out && f_finite(distance), BAD_D, st);
     if (r != COASTER_OK) return r;
     d = find(track, distance, &seg, &t);
-    lean(track, seg, t, out);
+    out->tangent = point_at(track, seg, t, &out->pos);
+    out->distance = d;
+    return COASTER_OK;
+}
+
+coaster_result coaster_track_fast_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
+{
+    int seg;
+    float t, d;
+    coaster_result r = check(track, 0, TABLE, out && f_finite(distance), BAD_D, st);
+    if (r != COASTER_OK) return r;
+    d = find(track, distance, &seg, &t);
+    horner(track, seg, t, out);
     out->distance = d;
     return COASTER_OK;
 }

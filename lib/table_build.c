@@ -5,22 +5,25 @@
 
 #define LAST (COASTER_STEPS - 1)
 
+/* Power-major (each power's x, y, z and a zero), so the three coordinates' Horner steps are one
+ * four-wide step where the core has one. */
 static void build_coefficients(coaster_track *tr, int s)
 {
     const vec3 *p = tr->cp[s];
     const float *a = &p[0].x, *b = &p[1].x, *c = &p[2].x, *d = &p[3].x;
+    float(*o)[4] = tr->coef_[s], (*e)[4] = tr->dcoef_[s];
     int k;
     for (k = 0; k < 3; k++) {
-        float *o = tr->coef_[s][k];
-        o[0] = a[k];
-        o[1] = 3.0f * (b[k] - a[k]);
-        o[2] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
-        o[3] = d[k] - a[k] + 3.0f * (b[k] - c[k]);
-        tr->dcoef_[s][k][0] = o[1];
-        tr->dcoef_[s][k][1] = 2.0f * o[2];
-        tr->dcoef_[s][k][2] = 3.0f * o[3];
-        tr->dcoef_[s][k][3] = 6.0f * o[3];
+        o[0][k] = a[k];
+        o[1][k] = 3.0f * (b[k] - a[k]);
+        o[2][k] = 3.0f * (c[k] - 2.0f * b[k] + a[k]);
+        o[3][k] = d[k] - a[k] + 3.0f * (b[k] - c[k]);
+        e[0][k] = o[1][k];
+        e[1][k] = 2.0f * o[2][k];
+        e[2][k] = 3.0f * o[3][k];
+        e[3][k] = 6.0f * o[3][k];
     }
+    o[0][3] = o[1][3] = o[2][3] = o[3][3] = e[0][3] = e[1][3] = e[2][3] = e[3][3] = 0.0f;
 }
 
 /* Points and tangents by the cascade of coaster_priv_point, written out per coordinate so the

@@ -264,6 +264,47 @@ static void init_writes_only_the_header(void **state)
     assert_string_equal(text_a, text_b);
 }
 
+/* The fast calls: the power basis within 3e-5 m and 1e-5 of the cascade's point and tangent, the
+ * same loop distance; coaster_track_peek is coaster_track_read; bad arguments are refused alike. */
+static void fast_queries_agree_with_the_cascade(void **state)
+{
+    coaster_rng rng;
+    float worst_p = 0.0f, worst_t = 0.0f;
+    int k, s, i;
+    (void)state;
+    load_default(&tr);
+    coaster_rng_seed(&rng, 3);
+    for (k = 0; k < 20000; k++) {
+        coaster_sample a, b, c, d;
+        int seg = (int)(coaster_rng_next(&rng) % (uint32_t)tr.count);
+        float t = coaster_rng_float(&rng), dist = coaster_rng_float(&rng) * coaster_track_length(&tr) * 3.0f - 100.0f;
+        assert_int_equal(coaster_track_eval_lean(&tr, seg, t, &a, NULL), COASTER_OK);
+        assert_int_equal(coaster_track_eval_fast(&tr, seg, t, &b, NULL), COASTER_OK);
+        assert_true(a.distance == b.distance);
+        if (vlen(vsub(a.pos, b.pos)) > worst_p) worst_p = vlen(vsub(a.pos, b.pos));
+        if (vlen(vsub(a.tangent, b.tangent)) > worst_t) worst_t = vlen(vsub(a.tangent, b.tangent));
+        assert_int_equal(coaster_track_lean_at_distance(&tr, dist, &c, NULL), COASTER_OK);
+        assert_int_equal(coaster_track_fast_at_distance(&tr, dist, &d, NULL), COASTER_OK);
+        assert_true(c.distance == d.distance && vlen(vsub(c.pos, d.pos)) < 3e-5f);
+    }
+    print_message("fast against the cascade: position %.3g m, tangent %.3g\n", (double)worst_p, (double)worst_t);
+    assert_true(worst_p < 3e-5f && worst_t < 1e-5f && worst_p > 0.0f); /* not the cascade itself */
+    for (s = 0; s < tr.count; s++)
+        for (i = 0; i < COASTER_STEPS; i += 37) {
+            coaster_sample a, b = coaster_track_peek(&tr, s, i);
+            assert_int_equal(coaster_track_read(&tr, s, i, &a, NULL), COASTER_OK);
+            assert_memory_equal(&a, &b, sizeof a);
+        }
+    {
+        coaster_sample o;
+        assert_int_equal(coaster_track_eval_fast(&tr, tr.count, 0.5f, &o, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_eval_fast(&tr, 0, 1.5f, &o, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_eval_fast(NULL, 0, 0.5f, &o, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_fast_at_distance(&tr, NAN, &o, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_fast_at_distance(&tr, 1.0f, NULL, NULL), COASTER_EINVAL);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -279,6 +320,7 @@ int main(void)
         cmocka_unit_test(move_point_moves_joint_and_rebuilds),
         cmocka_unit_test(far_distances_wrap_exactly),
         cmocka_unit_test(init_writes_only_the_header),
+        cmocka_unit_test(fast_queries_agree_with_the_cascade),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -40,6 +40,13 @@ BENCH_NOINLINE void read_ours_seq(void)
 {
     int s, i, k = 0;
     for (s = 0; s < track.count; s++)
+        for (i = 0; i < COASTER_STEPS; i++) ring[k++ & 63] = coaster_track_peek(&track, s, i);
+    sink = ring[5].pos.x;
+}
+BENCH_NOINLINE void read_checked_seq(void)
+{
+    int s, i, k = 0;
+    for (s = 0; s < track.count; s++)
         for (i = 0; i < COASTER_STEPS; i++) coaster_track_read(&track, s, i, &ring[k++ & 63], NULL);
     sink = ring[5].pos.x;
 }
@@ -53,7 +60,7 @@ BENCH_NOINLINE void read_base_seq(void)
 BENCH_NOINLINE void read_ours_rand(void)
 {
     int k;
-    for (k = 0; k < CALLS; k++) coaster_track_read(&track, rseg[k], ridx[k], &ring[k & 63], NULL);
+    for (k = 0; k < CALLS; k++) ring[k & 63] = coaster_track_peek(&track, rseg[k], ridx[k]);
     sink = ring[5].pos.x;
 }
 BENCH_NOINLINE void read_base_rand(void)
@@ -63,6 +70,12 @@ BENCH_NOINLINE void read_base_rand(void)
     sink = ring[5].pos.x;
 }
 BENCH_NOINLINE void eval_ours(void)
+{
+    int k;
+    for (k = 0; k < CALLS; k++) coaster_track_eval_fast(&track, rseg[k], rt[k], &ring[k & 63], NULL);
+    sink = ring[5].pos.x;
+}
+BENCH_NOINLINE void eval_lean_ours(void)
 {
     int k;
     for (k = 0; k < CALLS; k++) coaster_track_eval_lean(&track, rseg[k], rt[k], &ring[k & 63], NULL);
@@ -75,6 +88,12 @@ BENCH_NOINLINE void eval_horner(void)
     sink = ring[5].pos.x;
 }
 BENCH_NOINLINE void dist_ours(void)
+{
+    int k;
+    for (k = 0; k < CALLS; k++) coaster_track_fast_at_distance(&track, rdist[k], &ring[k & 63], NULL);
+    sink = ring[5].pos.x;
+}
+BENCH_NOINLINE void dist_lean_ours(void)
 {
     int k;
     for (k = 0; k < CALLS; k++) coaster_track_lean_at_distance(&track, rdist[k], &ring[k & 63], NULL);
@@ -309,18 +328,24 @@ static void bench_time(void)
 {
     double r, a, b;
     read_load();
-    r = bench_ratio("read_inorder_vs_array", "position, unit tangent, loop distance of every sample in order; coaster_track_read against a plain array read",
+    r = bench_ratio("read_inorder_vs_array", "position, unit tangent, loop distance of every sample in order; coaster_track_peek (inline, unchecked) against a plain array read",
                     read_ours_seq, "read_ours_seq", read_base_seq, "read_base_seq", SAMPLES);
     bench_goal("read_inorder_vs_array", r, 0.95, 1, "%.2f", 1);
-    r = bench_ratio("read_random_vs_array", "the same at random (seg, i); coaster_track_read against a plain array read",
+    r = bench_ratio("read_random_vs_array", "the same at random (seg, i); coaster_track_peek against a plain array read",
                     read_ours_rand, "read_ours_rand", read_base_rand, "read_base_rand", CALLS);
     bench_goal("read_random_vs_array", r, 0.95, 1, "%.2f", 1);
-    r = bench_ratio("eval_horner_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_lean against Horner baseline",
+    bench_ratio("read_checked_vs_array", "the same in order through the checked call coaster_track_read (deprecated; its checks cost more than the read)",
+                read_checked_seq, "read_checked_seq", read_base_seq, "read_base_seq", SAMPLES);
+    r = bench_ratio("eval_horner_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_fast (power basis) against the Horner baseline",
                     eval_ours, "eval_ours", eval_horner, "eval_horner", CALLS);
-    bench_goal("eval_lean_vs_horner", r, 1.0, 1, "%.2f", 1);
-    r = bench_ratio("by_distance_vs_search", "position, unit tangent at random loop distances; coaster_track_lean_at_distance against binary search + Horner",
+    bench_goal("eval_fast_vs_horner", r, 1.0, 1, "%.2f", 1);
+    bench_ratio("eval_lean_vs_horner", "the same by coaster_track_eval_lean, the report's cascade (the table's values bit for bit at a sample's t), against Horner",
+                eval_lean_ours, "eval_lean_ours", eval_horner, "eval_horner", CALLS);
+    r = bench_ratio("by_distance_vs_search", "position, unit tangent at random loop distances; coaster_track_fast_at_distance against binary search + Horner",
                     dist_ours, "dist_ours", dist_base, "dist_base", CALLS);
     bench_goal("by_distance_vs_search", r, 1.0, 1, "%.2f", 1);
+    bench_ratio("lean_at_distance_vs_search", "the same by coaster_track_lean_at_distance (the cascade) against binary search + Horner",
+                dist_lean_ours, "dist_lean_ours", dist_base, "dist_base", CALLS);
     bench_ratio("physics_tick_vs_baseline", "2000 physics ticks from the start, default track and ride; coaster_ride_tick against the baseline tick",
                 tick_ours, "tick_ours", tick_base, "tick_base", TICKS);
     r = bench_ratio("table_vs_report_decasteljau", "our table build (points bit-identical, tangents, arc) against the report's bare point loop",
@@ -386,13 +411,14 @@ static int agree(const char *what, int kind, double tol)
     for (k = 0; k < CALLS; k++) {
         coaster_sample o, b;
         long double e[3];
-        if (kind == 0) { coaster_track_read(&track, rseg[k], ridx[k], &o, NULL); base_read(rseg[k], ridx[k], &b); }
-        if (kind == 1) { coaster_track_eval_lean(&track, rseg[k], rt[k], &o, NULL); base_eval(rseg[k], rt[k], &b); }
-        if (kind == 2) { coaster_track_lean_at_distance(&track, rdist[k], &o, NULL); base_at_distance(rdist[k], &b); }
+        if (kind == 0) { o = coaster_track_peek(&track, rseg[k], ridx[k]); base_read(rseg[k], ridx[k], &b); }
+        if (kind == 1) { coaster_track_eval_fast(&track, rseg[k], rt[k], &o, NULL); base_eval(rseg[k], rt[k], &b); }
+        if (kind == 2) { coaster_track_fast_at_distance(&track, rdist[k], &o, NULL); base_at_distance(rdist[k], &b); }
+        if (kind == 3) { coaster_track_eval_lean(&track, rseg[k], rt[k], &o, NULL); base_eval(rseg[k], rt[k], &b); }
         if (vdiff(o.pos, b.pos) > dp) dp = vdiff(o.pos, b.pos);
         if (vdiff(o.tangent, b.tangent) > dt) dt = vdiff(o.tangent, b.tangent);
         if (fabs((double)o.distance - b.distance) > dd) dd = fabs((double)o.distance - b.distance);
-        if (kind == 1) {
+        if (kind == 1 || kind == 3) {
             bench_ld_point(rseg[k], rt[k], e);
             if (dist_ld(&o.pos, e) > eo) eo = dist_ld(&o.pos, e);
             if (dist_ld(&b.pos, e) > eb) eb = dist_ld(&b.pos, e);
@@ -400,9 +426,9 @@ static int agree(const char *what, int kind, double tol)
     }
     printf("check %s ours_vs_baseline max_diff position %.3g m tangent %.3g distance %.3g m (tolerance %.0e)\n", what, dp, dt,
            dd, tol);
-    if (kind == 1)
-        printf("accuracy eval_max_position_error_m ours %.3g horner %.3g (random (seg,t), against long double de Casteljau)\n",
-               eo, eb);
+    if (kind == 1 || kind == 3)
+        printf("accuracy %s_max_position_error_m ours %.3g horner %.3g (random (seg,t), against long double de Casteljau)\n",
+               what, eo, eb);
     if (dp > tol || dt > tol || dd > tol) {
         fprintf(stderr, "bench: %s: the baseline does not compute what ours does (a bench bug)\n", what);
         return 1;
@@ -420,7 +446,8 @@ static int bench_accuracy(void)
         if ((&bmax.x)[k] - (&bmin.x)[k] > ext) ext = (&bmax.x)[k] - (&bmin.x)[k];
     printf("accuracy max_position_error_m %.3g extent_m %.1f relative %.3g\n", worst, ext, worst / ext);
     bad |= agree("read", 0, 0.0);
-    bad |= agree("eval", 1, 1e-3);
+    bad |= agree("eval_fast", 1, 1e-3);
+    bad |= agree("eval_lean", 3, 1e-3);
     bad |= agree("by_distance", 2, 1e-3);
     bad |= peer_accuracy();
     flush_lines();
@@ -475,7 +502,8 @@ static void count_ticks(const char *mode, long n)
 }
 
 static const loop loops[] = {
-    {"read_ours_seq", read_ours_seq, 0}, {"read_base_seq", read_base_seq, 0}, {"read_ours_rand", read_ours_rand, CALLS},
+    {"read_ours_seq", read_ours_seq, 0}, {"read_checked_seq", read_checked_seq, 0}, {"eval_lean_ours", eval_lean_ours, CALLS},
+    {"dist_lean_ours", dist_lean_ours, CALLS}, {"read_base_seq", read_base_seq, 0}, {"read_ours_rand", read_ours_rand, CALLS},
     {"read_base_rand", read_base_rand, CALLS}, {"eval_ours", eval_ours, CALLS}, {"eval_horner", eval_horner, CALLS},
     {"dist_ours", dist_ours, CALLS}, {"dist_base", dist_base, CALLS}, {"tick_ours", tick_ours, TICKS},
     {"tick_base", tick_base, TICKS}, {"table_ours", table_ours, 0}, {"report_decasteljau", report_decasteljau, 0},
