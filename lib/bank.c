@@ -5,7 +5,6 @@
 #include "physics.h"
 
 #define KEYS COASTER_FRAME_KEYS
-#define NKEYS (COASTER_MAX_SEGMENTS * KEYS)
 #define DEG (3.14159265358979f / 180.0f)
 
 const char *coaster_bank_name(coaster_bank mode)
@@ -60,17 +59,17 @@ static void key_steps(const coaster_track *tr, int n, float *step)
     }
 }
 
-/* What the roll is computed from at a key, evaluated once per build. */
-typedef struct key_geo { vec3 tan, curv; float y; } key_geo;
+/* What the roll is computed from at every key, evaluated once per build (rows of the track's work_). */
+typedef struct key_geo { vec3 *tan, *curv; float *y; } key_geo;
 
 /* Height (above the track's start), unit tangent and curvature vector at key k. */
-static void key_sense(const coaster_track *tr, int k, key_geo *g)
+static void key_sense(const coaster_track *tr, int k, const key_geo *g)
 {
     vec3 d1, d2;
     coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), NULL, &d1, &d2);
-    g->tan = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
-    g->curv = coaster_priv_curvature(d1, d2, g->tan);
-    g->y = coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
+    g->tan[k] = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+    g->curv[k] = coaster_priv_curvature(d1, d2, g->tan[k]);
+    g->y[k] = coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
 }
 
 /* The ride's speed at every key: constant mode's speed, or the physics ride's energy
@@ -89,12 +88,12 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
         while (k0 < n - 1 && key_distance(tr, k0) < start) k0++;
     }
     for (i = 0, k = k0; i <= 2 * n; i++, k = k == n - 1 ? 0 : k + 1) {
-        float y = geo[k].y, v2 = i == 0 ? d->start_speed * d->start_speed : 2.0f * (e - g * y);
+        float y = geo->y[k], v2 = i == 0 ? d->start_speed * d->start_speed : 2.0f * (e - g * y);
         int added = 0;
         v2 = coaster_priv_powered_v2(tr, k / KEYS, key_t(k % KEYS), d, v2, step[k ? k - 1 : n - 1], 1e30f, &added);
         if (!(v2 >= 0.0f)) v2 = 0.0f; /* a car that would not get here: bank it as standing */
         v[k] = COASTER_SQRTF(v2);
-        e = 0.5f * v2 + g * y - coaster_priv_loss_per_m(d, drag_per_kg, geo[k].tan, geo[k].curv, v[k]) * step[k];
+        e = 0.5f * v2 + g * y - coaster_priv_loss_per_m(d, drag_per_kg, geo->tan[k], geo->curv[k], v[k]) * step[k];
     }
 }
 
@@ -105,9 +104,9 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
  * the angle from flipping over when the vertical load changes sign. */
 static float heartline(const coaster_track *tr, int k, float v, float g, const key_geo *geo)
 {
-    vec3 tan = geo[k].tan, up = tr->up_key_[k / KEYS][k % KEYS], a;
+    vec3 tan = geo->tan[k], up = tr->up_key_[k / KEYS][k % KEYS], a;
     float aup, alat, floor_up, lim = COASTER_BANK_MAX * DEG, phi;
-    a = v_add(v_scale(geo[k].curv, v * v), v3(0.0f, g, 0.0f));
+    a = v_add(v_scale(geo->curv[k], v * v), v3(0.0f, g, 0.0f));
     aup = v_dot(a, up);
     alat = v_dot(a, v_cross(tan, up));
     floor_up = 0.5f * g - 2.0f * (alat < 0.0f ? -alat : alat);
@@ -123,34 +122,35 @@ static void base_roll(const coaster_track *tr, int n, float *delta, const key_ge
     int k;
     for (k = 0; k < n; k++) {
         int p = k ? k - 1 : n - 1;
-        delta[k] = coaster_priv_roll_between(tr->up_key_[p / KEYS][p % KEYS], geo[p].tan,
-                                             tr->up_key_[k / KEYS][k % KEYS], geo[k].tan);
+        delta[k] = coaster_priv_roll_between(tr->up_key_[p / KEYS][p % KEYS], geo->tan[p],
+                                             tr->up_key_[k / KEYS][k % KEYS], geo->tan[k]);
     }
 }
 
 /* Step i of a walk twice round the loop, forwards (dir 0) or backwards: key k, the key
- * nb before it in the walk, the metres between them, and the shift that re-expresses
- * a roll at nb against k's base frame. */
-COASTER_HOT_INLINE int walk_step(const float *step, int n, const float *delta, int dir, int i, int *nb, float *shift, float *ds)
+ * nb before it in the walk, the edge between them (edge j joins key j to the next), and the
+ * shift that re-expresses a roll at nb against k's base frame. */
+COASTER_HOT_INLINE int walk_step(int n, const float *delta, int dir, int i, int *nb, int *edge, float *shift)
 {
     int j = dir ? 2 * n - 1 - i : i, k = j >= n ? j - n : j;
     *nb = dir ? (k == n - 1 ? 0 : k + 1) : (k ? k - 1 : n - 1);
     *shift = dir ? delta[*nb] : -delta[k];
-    *ds = step[dir ? k : *nb];
+    *edge = dir ? k : *nb;
     return k;
 }
 
-/* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop). */
-static void smooth(const float *step, int n, float *phi, const float *delta)
+/* Zero-phase smoothing (exponential, forwards then backwards, twice round the loop); alpha[j]
+ * is edge j's weight, its metres over COASTER_BANK_SMOOTH_M plus them. */
+static void smooth(int n, float *phi, const float *delta, const float *alpha)
 {
-    int dir, i, k, nb;
-    float shift, ds;
+    int dir, i, k, nb, edge;
+    float shift;
     for (dir = 0; dir < 2; dir++) {
         float y = phi[dir ? 0 : n - 1];
         for (i = 0; i < 2 * n; i++) {
-            k = walk_step(step, n, delta, dir, i, &nb, &shift, &ds);
+            k = walk_step(n, delta, dir, i, &nb, &edge, &shift);
             y += shift;
-            y += (phi[k] - y) * (ds / (COASTER_BANK_SMOOTH_M + ds));
+            y += (phi[k] - y) * alpha[edge];
             if (i >= n) phi[k] = y;
         }
     }
@@ -165,45 +165,48 @@ static float toward_level(float smoothed, float raw)
     return 0.0f;
 }
 
-/* The rate limit at the ride's speed between keys k and nb: per metre, and per second. */
-static float rate_lim(const float *v, int k, int nb, float ds)
+/* Each edge's walk constants, once (the walks cross every edge eight times), in place: step[j]
+ * becomes the smoothing's weight, v[j] the most roll the edge allows at the ride's speed there
+ * (the faster end's): per metre, and per second. Neither is needed as it was after this. */
+static void edge_constants(int n, float *step, float *v)
 {
-    float vmax = v[k] > v[nb] ? v[k] : v[nb], rate = COASTER_ROLL_RATE_M * DEG;
-    if (vmax > 0.0f && COASTER_ROLL_RATE_S * DEG / vmax < rate) rate = COASTER_ROLL_RATE_S * DEG / vmax;
-    return rate * ds;
+    float v0 = v[0];
+    int j;
+    for (j = 0; j < n; j++) {
+        float ds = step[j], vn = j == n - 1 ? v0 : v[j + 1], vmax = v[j] > vn ? v[j] : vn, rate = COASTER_ROLL_RATE_M * DEG;
+        if (vmax > 0.0f && COASTER_ROLL_RATE_S * DEG / vmax < rate) rate = COASTER_ROLL_RATE_S * DEG / vmax;
+        v[j] = rate * ds;
+        step[j] = ds / (COASTER_BANK_SMOOTH_M + ds);
+    }
 }
 
-/* Hold the rider's roll rate to the per-metre and per-second limits at the ride's speed, with
- * every transition inside the turn that asks for it: the largest profile below the heartline
- * angle (and the smallest above it) whose rate stays within the limits (an erosion, by two
- * walks each way), then whichever of the two is nearer level. Where the track runs straight
- * the angle is 0 and so is the roll: a bank finishes unrolling where its turn ends, never on
- * the straight after it. */
-static void limit_rate(const float *step, int n, float *phi, const float *v, const float *delta, float *lo)
+/* Hold the rider's roll rate to the per-metre and per-second limits at the ride's speed (lim[j]
+ * for edge j), with every transition inside the turn that asks for it: the largest profile below
+ * the heartline angle (and the smallest above it) whose rate stays within the limits (an erosion,
+ * by two walks each way), then whichever of the two is nearer level. Where the track runs
+ * straight the angle is 0 and so is the roll: a bank finishes unrolling where its turn ends,
+ * never on the straight after it. */
+static void limit_rate(int n, float *phi, const float *lim, const float *delta, float *lo)
 {
-    float *hi = phi;
-    int dir, i, k, nb;
-    float shift, ds;
+    float *hi = phi, shift;
+    int dir, i, k, nb, edge;
     memcpy(lo, phi, sizeof(float) * (size_t)n);
     for (dir = 0; dir < 2; dir++)
         for (i = 0; i < 2 * n; i++) {
-            float lim;
-            k = walk_step(step, n, delta, dir, i, &nb, &shift, &ds);
-            lim = rate_lim(v, k, nb, ds);
-            if (hi[k] > hi[nb] + shift + lim) hi[k] = hi[nb] + shift + lim;
-            if (lo[k] < lo[nb] + shift - lim) lo[k] = lo[nb] + shift - lim;
+            k = walk_step(n, delta, dir, i, &nb, &edge, &shift);
+            if (hi[k] > hi[nb] + shift + lim[edge]) hi[k] = hi[nb] + shift + lim[edge];
+            if (lo[k] < lo[nb] + shift - lim[edge]) lo[k] = lo[nb] + shift - lim[edge];
         }
     for (k = 0; k < n; k++) phi[k] = hi[k] > 0.0f ? hi[k] : lo[k] < 0.0f ? lo[k] : 0.0f;
     /* where the base frame rolls on its own (near vertical) level is not a fixed angle: hold the
      * whole roll to the limits there too, as it comes */
     for (dir = 0; dir < 2; dir++)
         for (i = 0; i < 2 * n; i++) {
-            float lim, from;
-            k = walk_step(step, n, delta, dir, i, &nb, &shift, &ds);
-            lim = rate_lim(v, k, nb, ds);
+            float from;
+            k = walk_step(n, delta, dir, i, &nb, &edge, &shift);
             from = phi[nb] + shift;
-            if (phi[k] > from + lim) phi[k] = from + lim;
-            if (phi[k] < from - lim) phi[k] = from - lim;
+            if (phi[k] > from + lim[edge]) phi[k] = from + lim[edge];
+            if (phi[k] < from - lim[edge]) phi[k] = from - lim[edge];
         }
 }
 
@@ -284,33 +287,35 @@ static void own_roll(int n, const float *delta, const key_geo *geo, float *d)
 {
     int k;
     for (k = 0; k < n; k++)
-        d[k] = k % KEYS == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo[k].tan.y) + own_weight(geo[k - 1].tan.y));
+        d[k] = k % KEYS == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo->tan[k].y) + own_weight(geo->tan[k - 1].y));
 }
 
 void coaster_priv_apply_bank(coaster_track *tr)
 {
-    float phi[NKEYS], v[NKEYS], delta[NKEYS], step[NKEYS], lo[NKEYS];
-    key_geo geo[NKEYS];
+    float *phi = tr->work_[0], *v = tr->work_[1], *delta = tr->work_[2], *step = tr->work_[3], *lo = tr->work_[4];
+    key_geo geo_rows, *geo = &geo_rows;
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
     int n = tr->count * KEYS, k, any_fixed = 0;
     if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
+    geo->tan = tr->work_geo_[0], geo->curv = tr->work_geo_[1], geo->y = tr->work_[5];
     key_steps(tr, n, step); /* metres to the next key, and the geometry, once */
-    for (k = 0; k < n; k++) key_sense(tr, k, &geo[k]);
+    for (k = 0; k < n; k++) key_sense(tr, k, geo);
     base_roll(tr, n, delta, geo);
     if (tr->bank_mode_ == COASTER_BANK_AUTO) {
         key_speeds(tr, &d, n, v, step, geo);
         for (k = 0; k < n; k++) lo[k] = phi[k] = heartline(tr, k, v[k], d.gravity, geo);
-        smooth(step, n, phi, delta);
+        edge_constants(n, step, v);
+        smooth(n, phi, delta, step);
         for (k = 0; k < n; k++) phi[k] = toward_level(phi[k], lo[k]);
-        limit_rate(step, n, phi, v, delta, lo);
+        limit_rate(n, phi, v, delta, lo);
     } else {
         memset(phi, 0, sizeof(float) * (size_t)n);
     }
     if (any_fixed) own_roll(n, delta, geo, lo); /* lo is free again: the base frame's own roll */
     for (k = 0; k < n; k++) {
-        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = geo[k].tan;
+        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = geo->tan[k];
         float a = any_fixed ? with_fixed(tr, k, phi[k], lo) : phi[k], sn, cs;
         if (a == 0.0f) continue;
         coaster_priv_sincos(a, &sn, &cs);

@@ -17,11 +17,11 @@ static int open_joint(const coaster_track *tr)
 
 coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
-    float tt[COASTER_STEPS];
+    float *tt, total = 0.0f;
     int s, i, same = 1;
-    float total = 0.0f;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
+    tt = track->work_steps_[0]; /* each sample's t, divided once per build (the track's scratch) */
     if (track->count < 1) return coaster_priv_error(st, COASTER_EEMPTY, "track has no segments");
     for (s = 0; s < track->count; s++)
         for (i = 0; i < 4; i++) {

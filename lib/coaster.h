@@ -2,7 +2,7 @@
  * coaster.h - libcoaster 0.2: a car riding a closed track of cubic Bezier curves.
  *
  * C99, no heap allocation, no I/O, no hidden global state. The caller owns every struct
- * (keep a coaster_track in static storage: ~904 KiB with the default capacities); the
+ * (keep a coaster_track in static storage: ~1 MiB with the default capacities); the
  * capacities are compile-time macros, below (build your program with the flags
  * `pkg-config --cflags coaster` gives, which carry the library's).
  *
@@ -215,7 +215,7 @@ COASTER_API const char *coaster_section_name(coaster_section_kind kind);
  * - 1)) the track holds, in float and structure-of-arrays order, the point the report's
  * ComputeBezier cascade gives (bit for bit), its unit tangent and the segment-local arc
  * length: 28 bytes a sample. Reading a sample is a table read. Frames are kept at
- * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 925,856 bytes
+ * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 1,034,212 bytes
  * on x86-64 (docs/reference.md, "Tables", lists the parts); keep it in static storage.
  */
 typedef struct coaster_track {
@@ -242,6 +242,12 @@ typedef struct coaster_track {
     coaster_vec3 up_key_[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
     float twist_;                                 /* seam twist spread over near-vertical parts, radians */
     coaster_vec3 bbox_min_, bbox_max_;
+    /* private: a build's scratch, kept here and not on the stack, so that a build needs a small
+     * stack whatever the capacities (docs/reference.md, "Tables"): the bank's values at every
+     * frame key (roll, speed, base roll, step, bound, height) and its geometry (tangent, curvature) */
+    float work_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+    coaster_vec3 work_geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+    float work_steps_[2][COASTER_STEPS];          /* the table's: each sample's t, its speed's rate */
 } coaster_track;
 
 /* Set the track up empty (no segments, auto-bank for the default ride). It writes only the

@@ -81,7 +81,6 @@ static vec3 transport(vec3 xp, vec3 tp, vec3 rp, vec3 x, vec3 t)
 }
 
 /* Keys in loop order from the starting key k0: the m-th is (k0 + m) mod n. */
-#define NKEYS (COASTER_MAX_SEGMENTS * KEYS)
 static vec3 *key_up(coaster_track *tr, int k) { return &tr->up_key_[k / KEYS][k % KEYS]; }
 
 /* The lowest key where the frame is fully upright (else 0). The rider is the right way up
@@ -108,7 +107,7 @@ static void spread_twist(coaster_track *tr, int k0, int n, float twist)
     int m, best_a = -1, best_b = -1, a = -1;
     float best = 0.0f, run = 0.0f, total = 0.0f, done = 0.0f;
     vec3 xp, tp = v3(1, 0, 0), x, t;
-    float w[NKEYS], ds[NKEYS];
+    float *w = tr->work_[0], *ds = tr->work_[1]; /* the build's scratch: the bank is made after this */
     key_eval(tr, k0 / KEYS, k0 % KEYS, tp, &xp);
     for (m = 0; m < n; m++) { /* weights and steps in loop order */
         int k = (k0 + m) % n;
