@@ -15,9 +15,44 @@ static int open_joint(const coaster_track *tr)
     return -1;
 }
 
+/* A float's bits as an integer in the float's order (finite values; -0 below +0): integer
+ * minima and maxima vectorise where a float compare-and-select does not. */
+static inline int32_t order_key(float f)
+{
+    int32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u ^ (int32_t)((uint32_t)(u >> 31) >> 1);
+}
+
+static inline float key_float(int32_t k)
+{
+    int32_t u = k ^ (int32_t)((uint32_t)(k >> 31) >> 1);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* The centreline's box widened to hold segment s's samples: all three coordinates in one pass,
+ * six running bounds side by side (one sample at a time, branching, it was a third of the table
+ * build). */
+static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
+{
+    const float *x = tr->pos_[s][0], *y = tr->pos_[s][1], *z = tr->pos_[s][2];
+    int32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
+    int i;
+    for (i = 0; i < COASTER_STEPS; i++) {
+        int32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
+        a0 = p < a0 ? p : a0, b0 = p > b0 ? p : b0;
+        a1 = q < a1 ? q : a1, b1 = q > b1 ? q : b1;
+        a2 = r < a2 ? r : a2, b2 = r > b2 ? r : b2;
+    }
+    lo[0] = a0, lo[1] = a1, lo[2] = a2, hi[0] = b0, hi[1] = b1, hi[2] = b2;
+}
+
 coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
     float *tt, total = 0.0f;
+    int32_t lo[3], hi[3]; /* the box, as order_key */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
@@ -37,22 +72,16 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
         return coaster_priv_failn(st, COASTER_EOPEN, coaster_priv_at(track->src_line[s], s),
                                   "track is not closed: a segment does not begin where the one before ends at segment ",
                                   s, " (coaster_track_close joins them, as the report's SetupCurves)");
-    track->bbox_min_ = track->bbox_max_ = track->cp[0][0];
+    for (i = 0; i < 3; i++) lo[i] = hi[i] = order_key((&track->cp[0][0].x)[i]);
     coaster_priv_sample_ts(tt);
     for (s = 0; s < track->count; s++) {
         coaster_priv_build_segment(track, s, tt);
         track->seg_start_[s] = total;
         total += track->arc_[s][COASTER_STEPS - 1];
-        for (i = 0; i < COASTER_STEPS; i++) { /* the centreline's bounds, at the table's samples */
-            float x = track->pos_[s][0][i], y = track->pos_[s][1][i], z = track->pos_[s][2][i];
-            if (x < track->bbox_min_.x) track->bbox_min_.x = x;
-            if (y < track->bbox_min_.y) track->bbox_min_.y = y;
-            if (z < track->bbox_min_.z) track->bbox_min_.z = z;
-            if (x > track->bbox_max_.x) track->bbox_max_.x = x;
-            if (y > track->bbox_max_.y) track->bbox_max_.y = y;
-            if (z > track->bbox_max_.z) track->bbox_max_.z = z;
-        }
+        widen(track, s, lo, hi); /* the centreline's bounds, at the table's samples */
     }
+    track->bbox_min_ = v3(key_float(lo[0]), key_float(lo[1]), key_float(lo[2]));
+    track->bbox_max_ = v3(key_float(hi[0]), key_float(hi[1]), key_float(hi[2]));
     track->seg_start_[track->count] = total;
     if (!(total > 1e-6f) || !f_finite(total)) {
         track->built_ = 0;
