@@ -21,8 +21,9 @@ coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, c
     track->bank_mode_ = mode;
     if (ride) track->bank_ride_ = *ride; else memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
     if (track->built_ == COASTER_BUILT_FRAMES) {
-        coaster_priv_build_frames(track);
-        coaster_priv_apply_bank(track);
+        coaster_build_work work; /* the stack coaster_track_build takes */
+        coaster_priv_build_frames(track, &work);
+        coaster_priv_apply_bank(track, &work);
     }
     return COASTER_OK;
 }
@@ -59,7 +60,7 @@ static void key_steps(const coaster_track *tr, int n, float *step)
     }
 }
 
-/* What the roll is computed from at every key, evaluated once per build (rows of the track's work_). */
+/* What the roll is computed from at every key, evaluated once per build (rows of the build's scratch). */
 typedef struct key_geo { vec3 *tan, *curv; float *y; } key_geo;
 
 /* Height (above the track's start), unit tangent and curvature vector at key k. */
@@ -290,16 +291,16 @@ static void own_roll(int n, const float *delta, const key_geo *geo, float *d)
         d[k] = k % KEYS == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo->tan[k].y) + own_weight(geo->tan[k - 1].y));
 }
 
-void coaster_priv_apply_bank(coaster_track *tr)
+void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work)
 {
-    float *phi = tr->work_[0], *v = tr->work_[1], *delta = tr->work_[2], *step = tr->work_[3], *lo = tr->work_[4];
+    float *phi = work->key_[0], *v = work->key_[1], *delta = work->key_[2], *step = work->key_[3], *lo = work->key_[4];
     key_geo geo_rows, *geo = &geo_rows;
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
     int n = tr->count * KEYS, k, any_fixed = 0;
     if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
-    geo->tan = tr->work_geo_[0], geo->curv = tr->work_geo_[1], geo->y = tr->work_[5];
+    geo->tan = work->geo_[0], geo->curv = work->geo_[1], geo->y = work->key_[5];
     key_steps(tr, n, step); /* metres to the next key, and the geometry, once */
     for (k = 0; k < n; k++) key_sense(tr, k, geo);
     base_roll(tr, n, delta, geo);

@@ -49,14 +49,14 @@ static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
     lo[0] = a0, lo[1] = a1, lo[2] = a2, hi[0] = b0, hi[1] = b1, hi[2] = b2;
 }
 
-coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
+/* The tables, with room for each sample's t (divided once per build) and its speed's rate. */
+static coaster_result build_table(coaster_track *track, float *tt, float *g, coaster_status *st)
 {
-    float *tt, total = 0.0f;
+    float total = 0.0f;
     int32_t lo[3], hi[3]; /* the box, as order_key */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
-    tt = track->work_steps_[0]; /* each sample's t, divided once per build (the track's scratch) */
     if (track->count < 1) return coaster_priv_error(st, COASTER_EEMPTY, "track has no segments");
     for (s = 0; s < track->count; s++)
         for (i = 0; i < 4; i++) {
@@ -75,7 +75,7 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
     for (i = 0; i < 3; i++) lo[i] = hi[i] = order_key((&track->cp[0][0].x)[i]);
     coaster_priv_sample_ts(tt);
     for (s = 0; s < track->count; s++) {
-        coaster_priv_build_segment(track, s, tt);
+        coaster_priv_build_segment(track, s, tt, g);
         track->seg_start_[s] = total;
         total += track->arc_[s][COASTER_STEPS - 1];
         widen(track, s, lo, hi); /* the centreline's bounds, at the table's samples */
@@ -92,14 +92,27 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
     return COASTER_OK;
 }
 
-coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
-    coaster_result r = coaster_track_build_table(track, st);
+    float tt[COASTER_STEPS], g[COASTER_STEPS];
+    return build_table(track, tt, g, st);
+}
+
+coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st)
+{
+    coaster_result r = work ? build_table(track, work->step_[0], work->step_[1], st)
+                            : coaster_priv_error(st, COASTER_EINVAL, "NULL build scratch");
     if (r != COASTER_OK) return r;
-    coaster_priv_build_frames(track);
-    coaster_priv_apply_bank(track);
+    coaster_priv_build_frames(track, work);
+    coaster_priv_apply_bank(track, work);
     track->built_ = COASTER_BUILT_FRAMES;
     return COASTER_OK;
+}
+
+coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+{
+    coaster_build_work work; /* on the stack: coaster_track_build_with takes the caller's */
+    return coaster_track_build_with(track, &work, st);
 }
 
 /* Build again as far as it was built. */

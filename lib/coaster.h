@@ -2,7 +2,7 @@
  * coaster.h - libcoaster 0.2: a car riding a closed track of cubic Bezier curves.
  *
  * C99, no heap allocation, no I/O, no hidden global state. The caller owns every struct
- * (keep a coaster_track in static storage: ~1 MiB with the default capacities); the
+ * (keep a coaster_track in static storage: ~906 KiB with the default capacities); the
  * capacities are compile-time macros, below (build your program with the flags
  * `pkg-config --cflags coaster` gives, which carry the library's).
  *
@@ -215,7 +215,7 @@ COASTER_API const char *coaster_section_name(coaster_section_kind kind);
  * - 1)) the track holds, in float and structure-of-arrays order, the point the report's
  * ComputeBezier cascade gives (bit for bit), its unit tangent and the segment-local arc
  * length: 28 bytes a sample. Reading a sample is a table read. Frames are kept at
- * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 1,034,212 bytes
+ * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 927,908 bytes
  * on x86-64 (docs/reference.md, "Tables", lists the parts); keep it in static storage.
  */
 typedef struct coaster_track {
@@ -242,13 +242,19 @@ typedef struct coaster_track {
     coaster_vec3 up_key_[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
     float twist_;                                 /* seam twist spread over near-vertical parts, radians */
     coaster_vec3 bbox_min_, bbox_max_;
-    /* private: a build's scratch, kept here and not on the stack, so that a build needs a small
-     * stack whatever the capacities (docs/reference.md, "Tables"): the bank's values at every
-     * frame key (roll, speed, base roll, step, bound, height) and its geometry (tangent, curvature) */
-    float work_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-    coaster_vec3 work_geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-    float work_steps_[2][COASTER_STEPS];          /* the table's: each sample's t, its speed's rate */
 } coaster_track;
+
+/* A build's scratch (all private): the bank's values at every frame key (roll, speed, base roll,
+ * step, bound, height) and its geometry (tangent, curvature), and the table's per sample (t, the
+ * speed's rate). coaster_track_build keeps one on its stack: 106,304 bytes with the default
+ * capacities, 1,536 with the small ones (docs/reference.md, "Tables"). Where the stack is short,
+ * keep one in static storage and build with coaster_track_build_with: then a build needs about
+ * 600 bytes of stack whatever the capacities. */
+typedef struct coaster_build_work {
+    float key_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+    coaster_vec3 geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+    float step_[2][COASTER_STEPS];
+} coaster_build_work;
 
 /* Set the track up empty (no segments, auto-bank for the default ride). It writes only the
  * track's header, whatever the capacities: a segment's fields are written when it is added or
@@ -278,6 +284,8 @@ COASTER_API coaster_result coaster_track_make_c2(coaster_track *track, coaster_s
 /* Build the tables, then the frames and their bank. Fails on an empty, open or zero-length
  * track (the track is then not built). */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
+/* The same with the caller's scratch (not NULL; its contents do not matter before or after). */
+COASTER_API coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st);
 /* Build only the fixed-step tables (points, tangents, arc length) and what evaluation needs,
  * not the frames: for programs that use the track as a curve, or ride it for its speed (a
  * small firmware then links no frame or bank code). The calls that need a frame

@@ -102,12 +102,12 @@ static int start_key(const coaster_track *tr, int n)
  * minimizing length), and the whole of it on every key after that stretch, up to the start.
  * A half turn keeps level keys level (it turns the rider over), so straights stay level;
  * with no near-vertical stretch at all, the twist is spread by distance. */
-static void spread_twist(coaster_track *tr, int k0, int n, float twist)
+static void spread_twist(coaster_track *tr, coaster_build_work *work, int k0, int n, float twist)
 {
     int m, best_a = -1, best_b = -1, a = -1;
     float best = 0.0f, run = 0.0f, total = 0.0f, done = 0.0f;
     vec3 xp, tp = v3(1, 0, 0), x, t;
-    float *w = tr->work_[0], *ds = tr->work_[1]; /* the build's scratch: the bank is made after this */
+    float *w = work->key_[0], *ds = work->key_[1]; /* the build's scratch: the bank is made after this */
     key_eval(tr, k0 / KEYS, k0 % KEYS, tp, &xp);
     for (m = 0; m < n; m++) { /* weights and steps in loop order */
         int k = (k0 + m) % n;
@@ -137,7 +137,7 @@ static void spread_twist(coaster_track *tr, int k0, int n, float twist)
     }
 }
 
-coaster_result coaster_priv_build_frames(coaster_track *tr)
+coaster_result coaster_priv_build_frames(coaster_track *tr, coaster_build_work *work)
 {
     int n = tr->count * KEYS, k0 = start_key(tr, n), m;
     vec3 x0, t0, r0, xp, tp, rp, r_end;
@@ -157,7 +157,7 @@ coaster_result coaster_priv_build_frames(coaster_track *tr)
     r_end = pull_upright(transport(xp, tp, rp, x0, t0), t0, upright_weight(t0));
     phi = coaster_priv_atan2(v_dot(v_cross(r0, r_end), t0), v_dot(r0, r_end));
     tr->twist_ = phi;
-    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, k0, n, phi);
+    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, work, k0, n, phi);
     return COASTER_OK;
 }
 

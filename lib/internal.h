@@ -143,11 +143,11 @@ size_t coaster_priv_digits(char *out, unsigned long v, int width);
 
 /* t = i / (COASTER_STEPS - 1) for every sample (divided once per build, not per segment). */
 void coaster_priv_sample_ts(float tt[COASTER_STEPS]);
-void coaster_priv_build_segment(coaster_track *tr, int s, const float tt[COASTER_STEPS]);
+void coaster_priv_build_segment(coaster_track *tr, int s, const float *tt, float *g);
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
-coaster_result coaster_priv_build_frames(coaster_track *tr);
-void coaster_priv_apply_bank(coaster_track *tr);
+coaster_result coaster_priv_build_frames(coaster_track *tr, coaster_build_work *work);
+void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out);
 void coaster_priv_point_at_distance(const coaster_track *tr, float d, unsigned parts, coaster_point *out);
 

@@ -113,9 +113,9 @@ void coaster_priv_sample_ts(float tt[COASTER_STEPS])
     for (i = 0; i < COASTER_STEPS; i++) tt[i] = (float)i / (float)LAST; /* the report's t, exactly */
 }
 
-void coaster_priv_build_segment(coaster_track *tr, int s, const float tt[COASTER_STEPS])
+/* g: room for d|p'|/dt at each sample, for the arc length's end correction. */
+void coaster_priv_build_segment(coaster_track *tr, int s, const float *tt, float *g)
 {
-    float *g = tr->work_steps_[1]; /* d|p'|/dt at each sample, for the arc length's end correction */
     build_coefficients(tr, s);
     if (points(tr->cp[s], tt, tr->pos_[s][0], tr->pos_[s][1], tr->pos_[s][2], tr->tan_[s][0], tr->tan_[s][1],
                tr->tan_[s][2], tr->arc_[s], g))

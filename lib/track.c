@@ -10,7 +10,7 @@ coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_
     if (size != sizeof *track || caps != COASTER_CAPS) return COASTER_EMISMATCH; /* never write past it */
     /* only what is not per segment: a segment's fields are all written when it is added and its
      * tables when it is built, so the cost does not grow with the capacities (a whole default
-     * track is 1 MiB) */
+     * track is 906 KiB) */
     track->caps_ = COASTER_CAPS;
     track->count = 0;
     track->bank_mode_ = COASTER_BANK_AUTO;

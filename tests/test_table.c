@@ -305,6 +305,20 @@ static void fast_queries_agree_with_the_cascade(void **state)
     }
 }
 
+/* A build with the caller's scratch is the build with its own, whatever the scratch held. */
+static void build_with_callers_scratch(void **state)
+{
+    static coaster_track a, b;
+    static coaster_build_work work;
+    (void)state;
+    load_default(&a);
+    load_default(&b);
+    memset(&work, 0xff, sizeof work);
+    assert_int_equal(coaster_track_build_with(&b, &work, NULL), COASTER_OK);
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_int_equal(coaster_track_build_with(&b, NULL, NULL), COASTER_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -321,6 +335,7 @@ int main(void)
         cmocka_unit_test(far_distances_wrap_exactly),
         cmocka_unit_test(init_writes_only_the_header),
         cmocka_unit_test(fast_queries_agree_with_the_cascade),
+        cmocka_unit_test(build_with_callers_scratch),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

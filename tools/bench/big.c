@@ -82,9 +82,13 @@ static void ticks(long n)
 #define STACK_BYTES ((size_t)64 << 20)
 #define PAINT 0xa5
 
+static coaster_build_work work; /* coaster_track_build_with's scratch, in static storage */
+static int build_mode; /* 1: coaster_track_build (its scratch on the stack), 2: _build_with */
+
 static void *run_build(void *arg)
 {
-    if (arg) coaster_track_build(&track, NULL);
+    if (arg && build_mode == 1) coaster_track_build(&track, NULL);
+    if (arg && build_mode == 2) coaster_track_build_with(&track, &work, NULL);
     return NULL;
 }
 
@@ -110,14 +114,17 @@ static size_t touched(int do_build)
 
 static void stack(void)
 {
-    size_t idle = touched(0), b3, b300 = 0;
-    load_default();
-    b3 = touched(1) - idle;
-    if (COASTER_MAX_SEGMENTS >= 300) {
-        load_split(100);
-        b300 = touched(1) - idle;
+    size_t idle = touched(0), b[2][2] = {{0, 0}, {0, 0}};
+    for (build_mode = 1; build_mode <= 2; build_mode++) {
+        load_default();
+        b[build_mode - 1][0] = touched(1) - idle;
+        if (COASTER_MAX_SEGMENTS >= 300) {
+            load_split(100);
+            b[build_mode - 1][1] = touched(1) - idle;
+        }
     }
-    printf("stack_bytes build3 %lu build300 %lu\n", (unsigned long)b3, (unsigned long)b300);
+    printf("stack_bytes build3 %lu build300 %lu with3 %lu with300 %lu\n", (unsigned long)b[0][0], (unsigned long)b[0][1],
+           (unsigned long)b[1][0], (unsigned long)b[1][1]);
 }
 
 int main(int argc, char **argv)
