@@ -6,6 +6,7 @@
 
 #define KEYS COASTER_FRAME_KEYS
 #define DEG (3.14159265358979f / 180.0f)
+#define NK (COASTER_MAX_SEGMENTS * KEYS)
 
 const char *coaster_bank_name(coaster_bank mode)
 {
@@ -293,14 +294,15 @@ static void own_roll(int n, const float *delta, const key_geo *geo, float *d)
 
 void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work)
 {
-    float *phi = work->key_[0], *v = work->key_[1], *delta = work->key_[2], *step = work->key_[3], *lo = work->key_[4];
+    float(*key)[NK] = work->u_.bank_.key_;
+    float *phi = key[0], *v = key[1], *delta = key[2], *step = key[3], *lo = key[4];
     key_geo geo_rows, *geo = &geo_rows;
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
     int n = tr->count * KEYS, k, any_fixed = 0;
     if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
-    geo->tan = work->geo_[0], geo->curv = work->geo_[1], geo->y = work->key_[5];
+    geo->tan = work->u_.bank_.geo_[0], geo->curv = work->u_.bank_.geo_[1], geo->y = key[5];
     key_steps(tr, n, step); /* metres to the next key, and the geometry, once */
     for (k = 0; k < n; k++) key_sense(tr, k, geo);
     base_roll(tr, n, delta, geo);

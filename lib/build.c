@@ -4,13 +4,22 @@
 #include <string.h>
 #include "curve.h"
 
+/* The same bits (a joint must be exact; -0 is not 0 here, as memcmp had it), word by word. */
+static int same_point(const vec3 *a, const vec3 *b)
+{
+    uint32_t x[3], y[3];
+    memcpy(x, a, sizeof x);
+    memcpy(y, b, sizeof y);
+    return x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+}
+
 /* The first segment that does not begin where the one before it ends, or -1 (a loop). */
 static int open_joint(const coaster_track *tr)
 {
     int k;
     for (k = 1; k <= tr->count; k++) { /* segment 1 first: the seam is checked last */
-        int s = k % tr->count;
-        if (memcmp(&tr->cp[k - 1][3], &tr->cp[s][0], sizeof(vec3)) != 0) return s;
+        int s = k < tr->count ? k : 0; /* no division: the M0 has none */
+        if (!same_point(&tr->cp[k - 1][3], &tr->cp[s][0])) return s;
     }
     return -1;
 }
@@ -63,7 +72,7 @@ static coaster_result build_table(coaster_track *track, float *tt, float *g, coa
             if (!coaster_priv_point_ok(track->cp[s][i]))
                 return coaster_priv_failn(st, COASTER_ERANGE, coaster_priv_at(track->src_line[s], s),
                                           "control point not finite or beyond 1e6 in segment ", s, "");
-            if (memcmp(&track->cp[s][i], &track->cp[0][0], sizeof(vec3)) != 0) same = 0;
+            if (!same_point(&track->cp[s][i], &track->cp[0][0])) same = 0;
         }
     if (same)
         return coaster_priv_fail(st, COASTER_EZEROLEN, coaster_priv_at(track->src_line[0], 0),
@@ -100,7 +109,7 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
 
 coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st)
 {
-    coaster_result r = work ? build_table(track, work->step_[0], work->step_[1], st)
+    coaster_result r = work ? build_table(track, work->u_.step_[0], work->u_.step_[1], st)
                             : coaster_priv_error(st, COASTER_EINVAL, "NULL build scratch");
     if (r != COASTER_OK) return r;
     coaster_priv_build_frames(track, work);

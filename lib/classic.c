@@ -55,6 +55,13 @@ int coaster_priv_classic_constant(const coaster_track *tr, const coaster_ride_de
     return d->classic == COASTER_CLASSIC_CONSTANT || (d->classic == COASTER_CLASSIC_AUTO && !coaster_track_is_default(tr));
 }
 
+/* Whether this classic ride takes the report's constant velocity: decided where it is placed, and
+ * only by a classic ride (a physics firmware links none of it). */
+void coaster_priv_classic_place(coaster_ride *ride, const coaster_track *tr)
+{
+    ride->classic_const_ = coaster_priv_classic_constant(tr, &ride->desc_);
+}
+
 /* Constant velocity at the desc's speed, by arc length, at classic's 60 ticks a second. */
 static void classic_constant(coaster_ride *ride, const coaster_track *tr)
 {

@@ -244,16 +244,20 @@ typedef struct coaster_track {
     coaster_vec3 bbox_min_, bbox_max_;
 } coaster_track;
 
-/* A build's scratch (all private): the bank's values at every frame key (roll, speed, base roll,
- * step, bound, height) and its geometry (tangent, curvature), and the table's per sample (t, the
- * speed's rate). coaster_track_build keeps one on its stack: 106,304 bytes with the default
- * capacities, 1,536 with the small ones (docs/reference.md, "Tables"). Where the stack is short,
- * keep one in static storage and build with coaster_track_build_with: then a build needs about
- * 600 bytes of stack whatever the capacities. */
+/* A build's scratch (all private): the table's per sample (t, the speed's rate), then the bank's
+ * at every frame key (roll, speed, base roll, step, bound, height; tangent, curvature).
+ * coaster_track_build keeps one on its stack: 98,304 bytes with the default capacities, 1,152
+ * with the small ones (docs/reference.md, "Tables"). Where the stack is short, keep one in static
+ * storage and build with coaster_track_build_with: then a build needs about 600 bytes of stack
+ * whatever the capacities. */
 typedef struct coaster_build_work {
-    float key_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-    coaster_vec3 geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-    float step_[2][COASTER_STEPS];
+    union { /* the table's part is done with before the bank's begins */
+        float step_[2][COASTER_STEPS];
+        struct {
+            float key_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+            coaster_vec3 geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
+        } bank_;
+    } u_;
 } coaster_build_work;
 
 /* Set the track up empty (no segments, auto-bank for the default ride). It writes only the
@@ -536,6 +540,7 @@ typedef struct coaster_ride {
     float drag_per_kg_, dt_;   /* physics: drag / mass; constant and physics: 1 / rate */
     int ok_;                   /* set by coaster_ride_init: a zeroed ride is refused */
     void (*tick_)(struct coaster_ride *, const struct coaster_track *); /* the mode's tick */
+    void (*place_)(struct coaster_ride *, const struct coaster_track *); /* the mode's own placing, or NULL */
     coaster_vec3 tangent_, curvature_; /* physics: at the car, for the next tick's load */
     coaster_cursor cursor_;
     float dir_;                /* physics: +1 travelling forwards, -1 rolling back */

@@ -107,7 +107,7 @@ static void spread_twist(coaster_track *tr, coaster_build_work *work, int k0, in
     int m, best_a = -1, best_b = -1, a = -1;
     float best = 0.0f, run = 0.0f, total = 0.0f, done = 0.0f;
     vec3 xp, tp = v3(1, 0, 0), x, t;
-    float *w = work->key_[0], *ds = work->key_[1]; /* the build's scratch: the bank is made after this */
+    float *w = work->u_.bank_.key_[0], *ds = work->u_.bank_.key_[1]; /* the build's scratch: the bank is made after this */
     key_eval(tr, k0 / KEYS, k0 % KEYS, tp, &xp);
     for (m = 0; m < n; m++) { /* weights and steps in loop order */
         int k = (k0 + m) % n;

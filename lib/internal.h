@@ -44,11 +44,20 @@ static inline vec3 coaster_priv_normalize(vec3 a, vec3 fallback)
     return v_scale(a, 1.0f / COASTER_SQRTF(l2));
 }
 
-/* A control point the library accepts: finite, |coordinate| <= COASTER_MAX_COORD. */
+/* A control point the library accepts: finite, |coordinate| <= COASTER_MAX_COORD. On the bits,
+ * as integers: the magnitude's bits order as the magnitudes, NaN and infinity above every finite
+ * float (a core without an FPU would call the float compares). */
+static inline int coaster_priv_coord_ok(float f)
+{
+    uint32_t u, m;
+    float lim = COASTER_MAX_COORD;
+    memcpy(&u, &f, sizeof u);
+    memcpy(&m, &lim, sizeof m);
+    return (u & 0x7fffffffu) <= m;
+}
 static inline int coaster_priv_point_ok(vec3 p)
 {
-    return f_finite(p.x) && f_finite(p.y) && f_finite(p.z) && fabsf(p.x) <= COASTER_MAX_COORD &&
-           fabsf(p.y) <= COASTER_MAX_COORD && fabsf(p.z) <= COASTER_MAX_COORD;
+    return coaster_priv_coord_ok(p.x) & coaster_priv_coord_ok(p.y) & coaster_priv_coord_ok(p.z);
 }
 #define COASTER_MISMATCH_TEXT "track set up with other capacities than the library (COASTER_MAX_SEGMENTS, COASTER_STEPS, COASTER_FRAME_KEYS)"
 
@@ -130,11 +139,25 @@ static inline uint64_t coaster_priv_double_bits(float f)
     return ((uint64_t)((u >> 23) + 896u) << 52) | ((uint64_t)(u & 0x7fffffu) << 29);
 }
 
+/* floorf(x) for x >= 0 (not a NaN), by clearing the fraction's bits below the binary point: no
+ * libm call and no float compare on a core without an FPU. */
+static inline float coaster_priv_floor_nonneg(float x)
+{
+    uint32_t u;
+    int e;
+    memcpy(&u, &x, sizeof u);
+    e = (int)(u >> 23) - 127; /* the unbiased exponent (x >= 0: no sign bit) */
+    if (e < 0) return 0.0f;
+    if (e < 23) u &= ~(0x7fffffu >> e);
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
+
 /* A whole float >= 0 as a count, in 32-bit conversions only (a 64-bit one is done in double
  * arithmetic by the Cortex-M0's runtime). */
 static inline uint64_t coaster_priv_count(float n)
 {
-    float hi = floorf(n * (1.0f / 4294967296.0f));
+    float hi = coaster_priv_floor_nonneg(n * (1.0f / 4294967296.0f));
     return ((uint64_t)(uint32_t)hi << 32) + (uint32_t)(n - hi * 4294967296.0f);
 }
 

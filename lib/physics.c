@@ -13,7 +13,7 @@ void coaster_priv_wrap(coaster_ride *ride, const coaster_track *tr)
         coaster_priv_pair_add(&ride->distance_, &ride->distance_lo_, 0.0f);
     } else if (d >= len) { /* many laps in one step, in bounded time */
         float rest = coaster_priv_wrap_float(d, len);
-        ride->laps_ += coaster_priv_count(floorf((d - rest) / len + 0.5f));
+        ride->laps_ += coaster_priv_count(coaster_priv_floor_nonneg((d - rest) / len + 0.5f));
         ride->distance_ = rest;
         ride->distance_lo_ = 0.0f;
     }

@@ -72,6 +72,7 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_tick_physics(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_physics_place(coaster_ride *ride, const coaster_track *tr);
+void coaster_priv_classic_place(coaster_ride *ride, const coaster_track *tr);
 void coaster_priv_wrap(coaster_ride *ride, const coaster_track *tr);
 int coaster_priv_classic_constant(const coaster_track *tr, const coaster_ride_desc *d);
 #define COASTER_CLASSIC_RATE 60.0f

@@ -34,12 +34,11 @@ static void clock_start(coaster_ride *ride)
 /* Place the car at its distance (after init, a mode change or a track change). */
 static void place(coaster_ride *ride, const coaster_track *tr)
 {
-    ride->classic_const_ = coaster_priv_classic_constant(tr, &ride->desc_);
     ride->cursor_.segment = -1;
     coaster_cursor_find(tr, &ride->cursor_, ride->distance_, &ride->segment_, &ride->t_, NULL);
     ride->track_length_ = tr->length_;
     ride->track_count_ = tr->count;
-    if (ride->desc_.mode == COASTER_MODE_PHYSICS) coaster_priv_physics_place(ride, tr);
+    if (ride->place_) ride->place_(ride, tr); /* physics: the energy; classic: its rule */
 }
 
 /* The track changed under the car (an edit or a morph): keep the car's fraction of
@@ -69,8 +68,14 @@ static coaster_priv_tick_fn mode_tick(coaster_mode mode)
            : mode == COASTER_MODE_CONSTANT ? coaster_priv_tick_constant : coaster_priv_tick_physics;
 }
 
+static coaster_priv_tick_fn mode_place(coaster_mode mode)
+{
+    return mode == COASTER_MODE_CLASSIC ? coaster_priv_classic_place
+           : mode == COASTER_MODE_CONSTANT ? (coaster_priv_tick_fn)0 : coaster_priv_physics_place;
+}
+
 static coaster_result init_with(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc,
-                                coaster_priv_tick_fn tick, coaster_status *st)
+                                coaster_priv_tick_fn tick, coaster_priv_tick_fn place_fn, coaster_status *st)
 {
     coaster_result r = coaster_priv_check_track(track, COASTER_BUILT_TABLE, st);
     if (r != COASTER_OK) return r;
@@ -86,6 +91,7 @@ static coaster_result init_with(coaster_ride *ride, const coaster_track *track, 
     ride->dt_ = 1.0f / ride->desc_.rate;
     clock_start(ride);
     ride->tick_ = tick;
+    ride->place_ = place_fn;
     ride->dir_ = 1.0f;
     ride->ok_ = 1;
     place(ride, track);
@@ -95,7 +101,8 @@ static coaster_result init_with(coaster_ride *ride, const coaster_track *track, 
 
 coaster_result coaster_ride_init(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc, coaster_status *st)
 {
-    return init_with(ride, track, desc, mode_tick(desc ? desc->mode : COASTER_MODE_PHYSICS), st);
+    coaster_mode mode = desc ? desc->mode : COASTER_MODE_PHYSICS;
+    return init_with(ride, track, desc, mode_tick(mode), mode_place(mode), st);
 }
 
 coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track *track, const coaster_ride_desc *desc, coaster_status *st)
@@ -104,7 +111,7 @@ coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track
     if (r != COASTER_OK) return r;
     if (desc && desc->mode != COASTER_MODE_DEFAULT && desc->mode != COASTER_MODE_PHYSICS)
         return coaster_priv_error(st, COASTER_EINVAL, "desc.mode: coaster_ride_init_physics starts physics rides only");
-    return init_with(ride, track, desc, coaster_priv_tick_physics, st);
+    return init_with(ride, track, desc, coaster_priv_tick_physics, coaster_priv_physics_place, st);
 }
 
 /* A tick's common case, checked inline: a set-up ride on the built track it was placed on (the
@@ -209,6 +216,7 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
     }
     ride->desc_.mode = mode;
     ride->tick_ = mode_tick(mode);
+    ride->place_ = mode_place(mode);
     ride->dir_ = 1.0f; /* a new run: forwards, nothing rolled back yet */
     ride->reversed_ = ride->rolled_back_ = ride->at_rest_ = 0;
     clock_start(ride);

@@ -55,7 +55,7 @@ coaster_result coaster_track_close(coaster_track *track, coaster_status *st)
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
     if (track->count < 1) return coaster_priv_error(st, COASTER_EEMPTY, "track has no segments");
-    for (i = 0; i < track->count; i++) track->cp[i][3] = track->cp[(i + 1) % track->count][0];
+    for (i = 0; i < track->count; i++) track->cp[i][3] = track->cp[i + 1 < track->count ? i + 1 : 0][0]; /* no division: the M0 has none */
     track->built_ = 0;
     return COASTER_OK;
 }
