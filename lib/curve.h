@@ -29,23 +29,36 @@ static inline void coaster_priv_point(const coaster_track *tr, int seg, float t,
     *tan = l2 > 1e-30f ? v_scale(d, 1.0f / COASTER_SQRTF(l2)) : v3(0, 0, 0);
 }
 
+/* The lanes of a power-major row to work: all four where a vector unit does them in one step
+ * (the fourth is 0), the three coordinates on a scalar core (the fourth would cost its work). */
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__) || defined(__VSX__)
+#define COASTER_LANES 4
+#else
+#define COASTER_LANES 3
+#endif
+
 /* Power-basis evaluation of a built segment (Horner); inline, so a NULL output costs nothing.
  * Written per lane over the power-major rows, which a vectorising compiler makes one step for
- * the three coordinates (the fourth lane is 0); each lane's arithmetic is the scalar one. */
+ * the three coordinates; each lane's arithmetic is the scalar one, so every target agrees. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
     const float(*c)[4] = tr->coef_[seg], (*e)[4] = tr->dcoef_[seg];
     float a[4], b[4], q[4];
+#define COASTER_LANE(k)                                                    \
+    a[k] = c[0][k] + t * (c[1][k] + t * (c[2][k] + t * c[3][k])), \
+    b[k] = e[0][k] + t * (e[1][k] + t * e[2][k]), q[k] = e[1][k] + t * e[3][k]
+#if COASTER_LANES == 4
     int k;
-    for (k = 0; k < 4; k++) {
-        a[k] = c[0][k] + t * (c[1][k] + t * (c[2][k] + t * c[3][k]));
-        b[k] = e[0][k] + t * (e[1][k] + t * e[2][k]);
-        q[k] = e[1][k] + t * e[3][k];
-    }
+    for (k = 0; k < 4; k++) COASTER_LANE(k); /* the loop is what the vectoriser makes one step of */
+#else
+    COASTER_LANE(0), COASTER_LANE(1), COASTER_LANE(2); /* written out: -Os keeps a loop a loop */
+#endif
+#undef COASTER_LANE
     if (p) *p = v3(a[0], a[1], a[2]);
     if (d1) *d1 = v3(b[0], b[1], b[2]);
     if (d2) *d2 = v3(q[0], q[1], q[2]);
 }
+
 /* Smallest rotation taking unit a to unit b, applied to v. */
 static inline vec3 coaster_priv_rotate_between(vec3 v, vec3 a, vec3 b)
 {

@@ -20,6 +20,9 @@ extern const coaster_track coaster_prebuilt_track;
 #define track coaster_prebuilt_track
 #else
 static coaster_track track;
+#if !defined(CHECK_PREBUILT)
+static coaster_build_work work; /* a build's scratch in static storage: the stack stays small */
+#endif
 #endif
 
 /* ---- output without stdio ----------------------------------------------------------- */
@@ -90,7 +93,7 @@ static int load(void)
     for (i = 0; i < 3; i++)
         if (coaster_track_parse(&track, names[i], files[i], strlen(files[i]), 0) != COASTER_OK) return 1;
     coaster_track_close(&track, NULL);
-    return coaster_track_build(&track, 0) != COASTER_OK;
+    return coaster_track_build_with(&track, &work, 0) != COASTER_OK;
 }
 #endif
 
@@ -221,7 +224,7 @@ static uint32_t run(void (*fn)(void), uint32_t reps)
 #if !defined(CHECK_PREBUILT)
 static void do_init(void) { coaster_track_init(&track); }
 static void do_load(void) { load(); }
-static void do_build(void) { coaster_track_build(&track, 0); }
+static void do_build(void) { coaster_track_build_with(&track, &work, 0); }
 static void do_build_table(void) { coaster_track_build_table(&track, 0); }
 #endif
 static void do_tick(void) { coaster_ride_tick(&ride, &track, NULL); }
