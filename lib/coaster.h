@@ -57,7 +57,7 @@ extern "C" {
 #define COASTER_API
 #endif
 
-#define COASTER_VERSION "0.2.1"
+#define COASTER_VERSION "0.3.0"
 
 /* ---- capacities (stb-style: override with -D) ---------------------------- */
 #ifndef COASTER_MAX_SEGMENTS

@@ -10,70 +10,67 @@
 
 #define SIG 19    /* significant digits kept exactly (< 2^64); later ones only say "more" */
 #define EXP_CAP 200000000 /* exponents saturate here: far past 1e38, far inside an int */
-#define LIMBS 11  /* 352 bits: 10^66 shifted by 27, or a 64-bit mantissa shifted past it */
+#define LIMBS 22  /* 352 bits: 10^66 shifted by 27, or a 64-bit mantissa shifted past it */
 
-typedef struct big { uint32_t w[LIMBS]; } big;
+/* A big integer in 16-bit limbs: every product and carry fits 32 bits, so a core without a
+ * 64-bit multiply (the Cortex-M0) calls no library routine for it. */
+typedef struct big { uint16_t w[LIMBS]; } big;
 
 static void big_set(big *a, uint64_t v)
 {
     int i;
-    for (i = 0; i < LIMBS; i++) a->w[i] = i == 0 ? (uint32_t)v : i == 1 ? (uint32_t)(v >> 32) : 0;
-}
-
-static void big_mul(big *a, uint32_t k)
-{
-    uint64_t carry = 0;
-    int i;
-    for (i = 0; i < LIMBS; i++) {
-        carry += (uint64_t)a->w[i] * k;
-        a->w[i] = (uint32_t)carry;
-        carry >>= 32;
-    }
+    for (i = 0; i < LIMBS; i++, v >>= 16) a->w[i] = (uint16_t)v;
 }
 
 static void big_pow10(big *a, int e) /* a *= 10^e */
 {
-    for (; e >= 9; e -= 9) big_mul(a, 1000000000u);
-    for (; e > 0; e--) big_mul(a, 10u);
+    for (; e > 0; e -= 4) {
+        uint32_t carry = 0, k = e >= 4 ? 10000u : e == 3 ? 1000u : e == 2 ? 100u : 10u;
+        int i;
+        for (i = 0; i < LIMBS; i++) {
+            carry += a->w[i] * k;
+            a->w[i] = (uint16_t)carry;
+            carry >>= 16;
+        }
+    }
 }
 
 static int big_bits(const big *a)
 {
     int i, b;
     for (i = LIMBS - 1; i >= 0; i--)
-        if (a->w[i]) { for (b = 31; !(a->w[i] >> b); b--) {} return 32 * i + b + 1; }
+        if (a->w[i]) { for (b = 15; !(a->w[i] >> b); b--) {} return 16 * i + b + 1; }
     return 0;
 }
 
-static void big_shl(big *a, int n)
+static void big_shl(big *a, unsigned n)
 {
-    int i, limbs = n / 32, bits = n % 32;
+    int i, limbs = (int)(n / 16);
+    unsigned bits = n % 16;
     for (i = LIMBS - 1; i >= 0; i--) {
         uint32_t hi = i - limbs >= 0 ? a->w[i - limbs] : 0, lo = i - limbs - 1 >= 0 ? a->w[i - limbs - 1] : 0;
-        a->w[i] = bits ? (hi << bits) | (lo >> (32 - bits)) : hi;
+        a->w[i] = (uint16_t)(((hi << 16 | lo) << bits) >> 16);
     }
 }
 
 static void big_shr1(big *a)
 {
     int i;
-    for (i = 0; i < LIMBS; i++) a->w[i] = (a->w[i] >> 1) | (i + 1 < LIMBS ? a->w[i + 1] << 31 : 0);
+    for (i = 0; i < LIMBS; i++) a->w[i] = (uint16_t)((a->w[i] >> 1) | (i + 1 < LIMBS ? a->w[i + 1] << 15 : 0));
 }
 
 /* a -= b if a >= b; returns 1 if it did. */
 static int big_sub_if(big *a, const big *b)
 {
-    uint64_t borrow = 0;
-    big d;
+    uint32_t borrow = 0;
     int i;
     for (i = LIMBS - 1; i >= 0 && a->w[i] == b->w[i]; i--) {}
     if (i >= 0 && a->w[i] < b->w[i]) return 0;
     for (i = 0; i < LIMBS; i++) {
-        uint64_t t = (uint64_t)a->w[i] - b->w[i] - borrow;
-        d.w[i] = (uint32_t)t;
-        borrow = (t >> 63) & 1u;
+        uint32_t t = (uint32_t)a->w[i] - b->w[i] - borrow;
+        a->w[i] = (uint16_t)t;
+        borrow = t >> 31;
     }
-    *a = d;
     return 1;
 }
 
@@ -111,7 +108,7 @@ static float exact(uint64_t m, int e10, int more)
     big_set(&b, 1);
     if (e10 >= 0) big_pow10(&a, e10); else big_pow10(&b, -e10);
     s = 26 + big_bits(&b) - big_bits(&a); /* a 2^s / b then has 26 or 27 bits */
-    if (s >= 0) big_shl(&a, s); else big_shl(&b, -s);
+    if (s >= 0) big_shl(&a, (unsigned)s); else big_shl(&b, (unsigned)-s);
     big_shl(&b, 26);
     for (k = 0; k < 27; k++) { /* restoring division: one quotient bit a step */
         q = (q << 1) | (uint32_t)big_sub_if(&a, &b);
@@ -122,6 +119,19 @@ static float exact(uint64_t m, int e10, int more)
 
 /* Exact powers of ten in float (5^10 < 2^24). */
 static const float pow10f[11] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+
+/* m = m * 10 + d. On a core without a 64-bit multiply (Thumb-1: the Cortex-M0) in two 32-bit
+ * halves of 16-bit products, which the runtime's multiply routine would otherwise do; the same
+ * integer either way. */
+static uint64_t times10_add(uint64_t m, uint32_t d)
+{
+#if defined(__thumb__) && !defined(__thumb2__)
+    uint32_t lo = (uint32_t)m, t = (lo & 0xffffu) * 10u + d, u = (lo >> 16) * 10u + (t >> 16);
+    return ((uint64_t)((uint32_t)(m >> 32) * 10u + (u >> 16)) << 32) | (u << 16) | (t & 0xffffu);
+#else
+    return m * 10u + d;
+#endif
+}
 
 /* The digits of [+-] digits [. digits]: the first SIG significant ones in *m, the decimal
  * exponent of m's last digit added to *e10, *more if a later digit is not 0. Returns the count
@@ -136,7 +146,7 @@ static size_t digits(const char *s, size_t n, size_t *i, uint64_t *m, int *e10, 
         if (c < '0' || c > '9') break;
         count++;
         if (*nsig < SIG && (*nsig > 0 || c != '0')) {
-            *m = *m * 10u + (uint64_t)(c - '0');
+            *m = times10_add(*m, (uint32_t)(c - '0'));
             (*nsig)++;
             *e10 -= frac;
         } else if (*nsig < SIG) {
@@ -169,8 +179,8 @@ int coaster_priv_parse_number(const char *s, size_t n, float *out)
     if (i != n) return 0;
     e10 += eneg ? -exp : exp;
     if (m == 0) v = 0.0f;
-    else if (!more && m <= (1u << 24) && e10 >= -10 && e10 <= 10) /* one exact operation, rounded once */
-        v = e10 < 0 ? (float)(uint32_t)m / pow10f[-e10] : (float)(uint32_t)m * pow10f[e10]; /* m <= 2^24 */
+    else if (!more && m <= (1u << 24) && e10 >= -10 && e10 <= 10) /* one exact operation, rounded once; m */
+        v = e10 < 0 ? (float)(int32_t)m / pow10f[-e10] : (float)(int32_t)m * pow10f[e10]; /* fits a signed int */
     else
         v = exact(m, e10, more);
     *out = neg ? -v : v;

@@ -1,22 +1,50 @@
 /* desc.c - a ride's desc: zero means default, resolved once at entry; the range check. */
+#include <stddef.h>
 #include <string.h>
 #include "internal.h"
 
+/* The desc's ten floats, mass to start_distance, are read as their bits: every check below is
+ * an integer compare (a float compare is a library call on a core without an FPU, and the
+ * bits order like the floats for v >= 0; sign set means negative, -0 or a negative NaN). */
+#define FIELDS 10
+extern char coaster_priv_desc_floats_follow[offsetof(coaster_ride_desc, start_distance) -
+                                            offsetof(coaster_ride_desc, mass) == (FIELDS - 1) * sizeof(float) ? 1 : -1];
+typedef union fbits { float f; uint32_t u; } fbits;
+#define POS_INF 0x7f800000u
+#define NEG_ZERO 0x80000000u
+#define FLOATS(d, type) ((type float *)(type void *)((type char *)(d) + offsetof(coaster_ride_desc, mass)))
+static uint32_t field(const coaster_ride_desc *d, int i)
+{
+    fbits b;
+    b.f = FLOATS(d, const)[i]; /* not memcpy: on the Cortex-M0 that is a call */
+    return b.u;
+}
+static void set_field(coaster_ride_desc *d, int i, uint32_t u)
+{
+    fbits b;
+    b.u = u;
+    FLOATS(d, )[i] = b.f;
+}
+/* v > 0 (+inf included, NaN not); v < 0 (-inf included, NaN not). */
+static int positive(uint32_t u) { return u - 1u < POS_INF; }
+static int negative(uint32_t u) { return u - (NEG_ZERO + 1u) < POS_INF; }
+
 coaster_ride_desc coaster_ride_desc_resolve(const coaster_ride_desc *desc)
 {
+    /* the defaults, mass to start_speed (min_speed: no floor, nothing moves a car that cannot crest) */
+    static const fbits def[FIELDS - 1] = {{50.0f}, {9.8f}, {120.0f}, {10.0f}, {0.015f}, {0.02f}, {0.0f}, {4.0f}, {1.5f}};
     coaster_ride_desc d;
+    int i;
     if (desc) d = *desc; else memset(&d, 0, sizeof d);
     if (d.mode == COASTER_MODE_DEFAULT) d.mode = COASTER_MODE_PHYSICS;
-    if (!(d.mass > 0.0f)) d.mass = 50.0f;
-    if (!(d.gravity > 0.0f)) d.gravity = 9.8f;
-    if (!(d.rate > 0.0f)) d.rate = 120.0f;
-    if (!(d.speed > 0.0f)) d.speed = 10.0f;
-    d.friction = d.friction < 0.0f ? 0.0f : d.friction > 0.0f ? d.friction : 0.015f;
-    d.drag = d.drag < 0.0f ? 0.0f : d.drag > 0.0f ? d.drag : 0.02f;
-    if (!(d.min_speed > 0.0f)) d.min_speed = 0.0f; /* no floor: nothing moves a car that cannot crest */
-    if (!(d.lift_speed > 0.0f)) d.lift_speed = 4.0f;
-    if (!(d.start_speed > 0.0f)) d.start_speed = 1.5f;
-    if (!(d.start_distance >= 0.0f) || !f_finite(d.start_distance)) d.start_distance = 0.0f;
+    for (i = 0; i < FIELDS - 1; i++) {
+        uint32_t u = field(&d, i);
+        /* friction and drag: below 0 (COASTER_DISABLED) none; every field: not above 0, the default */
+        if (!positive(u)) u = (i == 4 || i == 5) && negative(u) ? 0u : def[i].u;
+        set_field(&d, i, u);
+    }
+    i = FIELDS - 1; /* start_distance: kept when finite and >= 0 (-0 too) */
+    if (!(field(&d, i) < POS_INF || field(&d, i) == NEG_ZERO)) d.start_distance = 0.0f;
     return d;
 }
 
@@ -40,33 +68,56 @@ int coaster_priv_known_mode(coaster_mode m)
     return 0;
 }
 
-/* 0 (the default) or within (0, hi]. */
-static int zero_or(float v, float hi) { return v == 0.0f || (v > 0.0f && v <= hi); }
-/* 0, COASTER_DISABLED or within [0, hi]. */
-static int off_or(float v, float hi) { return v == COASTER_DISABLED || (v >= 0.0f && v <= hi); }
-
-/* The first field out of its range, named as the message says it, or NULL. */
-static const char *bad_field(const coaster_ride_desc *d)
+/* Each field's accepted range, [lo, hi] or either zero, or COASTER_DISABLED for friction and
+ * drag: every field but rate and start_distance takes 0 for its default. */
+static const struct { fbits lo, hi; } range[FIELDS] = {
+    {{0.0f}, {1e6f}}, {{0.0f}, {1000.0f}}, {{1e-3f}, {1e6f}}, {{0.0f}, {1e4f}}, {{0.0f}, {10.0f}},
+    {{0.0f}, {1e4f}}, {{0.0f}, {1000.0f}}, {{0.0f}, {1000.0f}}, {{0.0f}, {1e4f}}, {{0.0f}, {1e9f}},
+};
+#ifndef COASTER_NO_MESSAGES
+/* The fields' messages in one string (no table of pointers: a shared library would relocate it). */
+static const char bad_texts[] =
+    "desc.mass: not finite or outside 0..1e6 kg\0"
+    "desc.gravity: not finite or outside 0..1000 m/s^2\0"
+    "desc.rate: outside 1e-3..1e6 Hz (0: default)\0"
+    "desc.speed: not finite or outside 0..1e4 m/s\0"
+    "desc.friction: outside 0..10 (COASTER_DISABLED: none)\0"
+    "desc.drag: outside 0..1e4 kg/m (COASTER_DISABLED: none)\0"
+    "desc.min_speed: not finite or outside 0..1000 m/s\0"
+    "desc.lift_speed: not finite or outside 0..1000 m/s\0"
+    "desc.start_speed: not finite or outside 0..1e4 m/s\0"
+    "desc.start_distance: outside 0..1e9 m";
+static const char *bad_text(int i)
 {
-    if (!zero_or(d->mass, 1e6f)) return COASTER_TEXT("desc.mass: not finite or outside 0..1e6 kg");
-    if (!zero_or(d->gravity, 1000.0f)) return COASTER_TEXT("desc.gravity: not finite or outside 0..1000 m/s^2");
-    if (!(d->rate == 0.0f || (d->rate >= 1e-3f && d->rate <= 1e6f))) return COASTER_TEXT("desc.rate: outside 1e-3..1e6 Hz (0: default)");
-    if (!zero_or(d->speed, 1e4f)) return COASTER_TEXT("desc.speed: not finite or outside 0..1e4 m/s");
-    if (!off_or(d->friction, 10.0f)) return COASTER_TEXT("desc.friction: outside 0..10 (COASTER_DISABLED: none)");
-    if (!off_or(d->drag, 1e4f)) return COASTER_TEXT("desc.drag: outside 0..1e4 kg/m (COASTER_DISABLED: none)");
-    if (!zero_or(d->min_speed, 1000.0f)) return COASTER_TEXT("desc.min_speed: not finite or outside 0..1000 m/s");
-    if (!zero_or(d->lift_speed, 1000.0f)) return COASTER_TEXT("desc.lift_speed: not finite or outside 0..1000 m/s");
-    if (!zero_or(d->start_speed, 1e4f)) return COASTER_TEXT("desc.start_speed: not finite or outside 0..1e4 m/s");
-    if (!(d->start_distance >= 0.0f && d->start_distance <= 1e9f)) return COASTER_TEXT("desc.start_distance: outside 0..1e9 m");
-    return NULL;
+    const char *s = bad_texts;
+    for (; i > 0; i--)
+        while (*s++) {}
+    return s;
+}
+#define BAD_TEXT(i) bad_text(i)
+#else
+#define BAD_TEXT(i) ""
+#endif
+
+/* The first field out of its range (its index), or -1. */
+static int bad_field(const coaster_ride_desc *d)
+{
+    int i;
+    for (i = 0; i < FIELDS; i++) {
+        uint32_t u = field(d, i);
+        if (u << 1 == 0u || u - range[i].lo.u <= range[i].hi.u - range[i].lo.u) continue; /* +-0 or in range */
+        if ((i == 4 || i == 5) && u == 0xbf800000u) continue;                             /* COASTER_DISABLED */
+        return i;
+    }
+    return -1;
 }
 
 coaster_result coaster_priv_desc_check(const coaster_ride_desc *d, coaster_status *st)
 {
-    const char *bad;
+    int bad;
     if (!d) return COASTER_OK;
     if (!coaster_priv_known_mode(d->mode)) return coaster_priv_error(st, COASTER_EINVAL, "desc.mode: not a coaster_mode");
-    if ((bad = bad_field(d)) != NULL) return coaster_priv_error(st, COASTER_ERANGE, bad);
+    if ((bad = bad_field(d)) >= 0) return coaster_priv_error(st, COASTER_ERANGE, BAD_TEXT(bad));
     switch (d->classic) {
     case COASTER_CLASSIC_AUTO: case COASTER_CLASSIC_BANDS: case COASTER_CLASSIC_CONSTANT: return COASTER_OK;
     }

@@ -3,11 +3,32 @@
 #include <math.h>
 #include "internal.h"
 
+/* v / 10 in shifts and adds (Hacker's Delight's divu10, 64-bit where long is): a core without a
+ * divide instruction (the Cortex-M0) links no division routine for it. The estimate is low by
+ * at most one; the remainder mends it. */
+static unsigned long div10(unsigned long v, unsigned *rem)
+{
+    unsigned long q = (v >> 1) + (v >> 2), r;
+    q += q >> 4;
+    q += q >> 8;
+    q += q >> 16;
+    if (sizeof q > 4) q += q >> 16 >> 16;
+    q >>= 3;
+    r = v - ((q << 3) + (q << 1));
+    while (r > 9) { q++; r -= 10; }
+    *rem = (unsigned)r;
+    return q;
+}
+
 size_t coaster_priv_digits(char *out, unsigned long v, int width)
 {
     size_t k = 0, i, w = width < 0 ? 0 : width > 20 ? 20 : (size_t)width; /* 20: 2^64's digits */
     char rev[24];
-    do { rev[k++] = (char)('0' + v % 10); v /= 10; } while (v && k < 20);
+    do {
+        unsigned r;
+        v = div10(v, &r);
+        rev[k++] = (char)('0' + r);
+    } while (v && k < 20);
     while (k < w) rev[k++] = '0';
     for (i = 0; i < k; i++) out[i] = rev[k - 1 - i];
     return k;

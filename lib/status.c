@@ -9,16 +9,20 @@ static size_t put(char *buf, size_t at, size_t cap, const char *s)
     return at;
 }
 
+/* The status filled with the message; returns the message's length. */
+static size_t fill(coaster_status *st, coaster_result code, coaster_where where, const char *message)
+{
+    st->code = code;
+    st->line = where.line;
+    st->segment = where.segment;
+    st->what = 0;
+    st->message[0] = '\0';
+    return put(st->message, 0, sizeof st->message, message);
+}
+
 coaster_result coaster_priv_fail_text(coaster_status *st, coaster_result code, coaster_where where, const char *message)
 {
-    if (st) {
-        st->code = code;
-        st->line = where.line;
-        st->segment = where.segment;
-        st->what = 0;
-        st->message[0] = '\0';
-        put(st->message, 0, sizeof st->message, message);
-    }
+    if (st) fill(st, code, where, message);
     return code;
 }
 
@@ -27,10 +31,9 @@ coaster_result coaster_priv_failn_text(coaster_status *st, coaster_result code, 
 {
     if (st) {
         char num[25];
-        size_t at;
-        coaster_priv_fail_text(st, code, where, before);
+        size_t at = fill(st, code, where, before);
         num[coaster_priv_digits(num, (unsigned long)(n < 0 ? 0 : n), 1)] = '\0';
-        at = put(st->message, strlen(st->message), sizeof st->message, num);
+        at = put(st->message, at, sizeof st->message, num);
         put(st->message, at, sizeof st->message, after);
     }
     return code;

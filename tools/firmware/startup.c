@@ -1,7 +1,6 @@
 /* startup.c - reset for a Cortex-M: copy .data, zero .bss, paint the stack so its high-water
  * mark can be read back, run main, report its result through semihosting. */
 #include <stdint.h>
-#include <string.h>
 #include "board.h"
 
 extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _sstack, _estack;
@@ -11,10 +10,13 @@ int main(void);
 
 void reset_handler(void)
 {
-    volatile uint32_t *s = &_sstack;
+    volatile uint32_t *s = &_sstack, *d = &_sdata;
+    const uint32_t *from = &_sidata;
     uint32_t here;
-    memcpy(&_sdata, &_sidata, (size_t)((char *)&_edata - (char *)&_sdata));
-    memset(&_sbss, 0, (size_t)((char *)&_ebss - (char *)&_sbss));
+    /* word loops, not memcpy and memset: a firmware that calls neither links neither (newlib's
+     * M4 memcpy is 308 bytes); volatile, so gcc does not turn them back into the calls */
+    while (d < &_edata) *d++ = *from++;
+    for (d = &_sbss; d < &_ebss; d++) *d = 0;
     /* paint up to just below this frame */
     for (; (uintptr_t)s < (uintptr_t)&here - 64; s++) *s = PAINT;
     board_init();

@@ -13,7 +13,7 @@ static coaster_ride ride;
 static void led(unsigned tick)
 {
     float duty = coaster_ride_speed(&ride) * (16.0f / 20.0f);
-    board_led((float)(tick & 15u) < duty);
+    board_led((float)(int)(tick & 15u) < duty); /* signed: the runtime's int-to-float is linked anyway */
 }
 
 /* A physics ride starts through coaster_ride_init_physics, which links no other mode. */
@@ -39,6 +39,7 @@ int main(void) { return ride_for(&coaster_prebuilt_track, COASTER_MODE_PHYSICS, 
 
 #else
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
+extern const unsigned long coaster_fw_track_len[3]; /* no strlen linked */
 static coaster_track track;
 
 /* Builds only the tables when the firmware rides for speed alone (no frame code linked). */
@@ -48,7 +49,7 @@ static int load(int frames)
     int i;
     coaster_track_init(&track);
     for (i = 0; i < 3; i++)
-        if (coaster_track_parse(&track, "track", files[i], strlen(files[i]), 0) != COASTER_OK) return 1;
+        if (coaster_track_parse(&track, "track", files[i], coaster_fw_track_len[i], 0) != COASTER_OK) return 1;
     coaster_track_close(&track, NULL);
     return (frames ? coaster_track_build(&track, 0) : coaster_track_build_table(&track, 0)) != COASTER_OK;
 }
