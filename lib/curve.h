@@ -116,7 +116,28 @@ static inline float coaster_priv_distance_of(const coaster_track *tr, int seg, f
     return tr->seg_start_[seg] + arc[i] + (arc[i + 1] - arc[i]) * fr;
 }
 
-/* The span holding a segment-local arc length, from a sample at or before it (table.c). */
-int coaster_priv_span_from(const float *arc, int i, float local);
+/* The span holding a segment-local arc length (arc[i] <= local < arc[i + 1], 0 <= local < the
+ * segment's length) from a guess j, bracketed by doubling steps from it and halved (table.c). */
+int coaster_priv_span_near(const float *arc, int j, float local);
+
+/* The guess: where local would be if the arc length grew at the rate it does over span i. */
+static inline int coaster_priv_span_guess(const float *arc, int i, float local)
+{
+    float span = arc[i + 1] - arc[i], f = span > 0.0f ? (local - arc[i]) / span : 0.0f;
+    if (!(f > (float)-i)) return 0; /* also where span is 0 and local below it: NaN-free */
+    return f < (float)(COASTER_STEPS - 2 - i) ? i + (int)f : COASTER_STEPS - 2;
+}
+
+/* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has:
+ * a car moves a sample or two a tick at the default steps, but hundreds on a fine table, where
+ * the guess from the spacing is nearly always right; so the cost does not grow with the samples
+ * crossed. */
+static inline int coaster_priv_span_from(const float *arc, int from, float local)
+{
+    int j;
+    if (arc[from + 1] > local) return from;
+    j = coaster_priv_span_guess(arc, from + 1, local);
+    return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, j, local);
+}
 
 #endif

@@ -32,6 +32,26 @@ COASTER_HOT_INLINE void advance(coaster_ride *ride, const coaster_track *tr, flo
     if (!(ride->distance_ < tr->length_ && ride->distance_ >= 0.0f)) coaster_priv_wrap(ride, tr);
 }
 
+/* Onto segment s from the one before it, with what coaster_cursor_find would find there (the
+ * same distance, rounded as it rounds it) but without its checks, wrapping and walking: on a
+ * track of many short segments the car changes segment every few ticks. 0 where that is not
+ * plainly so (the seam, a distance on a joint or past the segment), for the general walk. */
+static int into_next(coaster_ride *ride, const coaster_track *tr, int s)
+{
+    float d = ride->distance_ + ride->distance_lo_, local;
+    const float *arc;
+    int i;
+    if (s >= tr->count || !(d >= tr->seg_start_[s] && d < tr->seg_start_[s + 1])) return 0;
+    arc = tr->arc_[s];
+    local = d - tr->seg_start_[s];
+    if (!(local > 0.0f && local < arc[COASTER_STEPS - 1])) return 0;
+    i = coaster_priv_span_from(arc, 0, local);
+    ride->cursor_.segment = ride->segment_ = s;
+    ride->cursor_.sample = i;
+    ride->t_ = coaster_priv_span_t(arc, i, local);
+    return 1;
+}
+
 /* Move the cursor to the car's distance: a step forward within the segment is
  * the common case (a few samples per tick); anything else takes the general walk. */
 COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
@@ -47,6 +67,7 @@ COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
             ride->t_ = coaster_priv_span_t(arc, i, local);
             return;
         }
+        if (local >= arc[COASTER_STEPS - 1] && into_next(ride, tr, seg + 1)) return;
     }
     coaster_cursor_find(tr, &ride->cursor_, ride->distance_ + ride->distance_lo_, &ride->segment_, &ride->t_, NULL);
 }

@@ -183,7 +183,7 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
 /* The span i with arc[i] <= local < arc[i + 1], given 0 <= local < arc[LAST], from a guess j: the
  * guess bracketed by doubling steps from it, then halved, so the cost follows how wrong the guess
  * was, not how many samples lie between (a car crosses hundreds a tick on a fine table). */
-static int span_near(const float *arc, int j, float local)
+int coaster_priv_span_near(const float *arc, int j, float local)
 {
     int lo = 0, hi = LAST, step; /* arc[lo] <= local < arc[hi] */
     for (step = 1; j > 0 && arc[j] > local; step *= 2) { /* the guess is past it */
@@ -200,21 +200,6 @@ static int span_near(const float *arc, int j, float local)
     return lo;
 }
 
-/* The guess: where local would be if the arc length grew at the rate it does over span i. */
-static int guess(const float *arc, int i, float local)
-{
-    float span = arc[i + 1] - arc[i], f = span > 0.0f ? (local - arc[i]) / span : 0.0f;
-    if (!(f > (float)-i)) return 0; /* also where span is 0 and local below it: NaN-free */
-    return f < (float)(LAST - 1 - i) ? i + (int)f : LAST - 1;
-}
-
-/* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has. */
-int coaster_priv_span_from(const float *arc, int from, float local)
-{
-    if (arc[from + 1] > local) return from;
-    return span_near(arc, guess(arc, from + 1, local), local);
-}
-
 /* t for a segment-local arc length; *hint is a sample index to walk from
  * (-1: binary search). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
@@ -228,7 +213,7 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
     else { /* guessed as if the arc length grew evenly along the segment, then two secant steps */
         float f = local * ((float)LAST / arc[LAST]);
         i = f < (float)(LAST - 1) ? (int)f : LAST - 1;
-        i = span_near(arc, guess(arc, guess(arc, i, local), local), local);
+        i = coaster_priv_span_near(arc, coaster_priv_span_guess(arc, coaster_priv_span_guess(arc, i, local), local), local);
     }
     if (hint) *hint = i;
     return coaster_priv_span_t(arc, i, local);
