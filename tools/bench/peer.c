@@ -121,7 +121,7 @@ void peer_time(void)
                 table_ours, "table_ours", table_sisl, "table_sisl", samples);
     coaster_track_build(&track, NULL); /* the alternation may end on a table-only build */
     bench_note("sample_read: SISL keeps no sample table, so no read ratio against it (read_*_vs_array compare ours with a plain array)");
-    bench_ratio("eval_sisl_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_lean against s1227 + normalise + SISL's table",
+    bench_ratio("eval_sisl_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_fast against s1227 + normalise + SISL's table",
                 eval_ours, "eval_ours", eval_sisl, "eval_sisl", CALLS);
     bench_ratio("point_sisl_vs_ours", "position, unit tangent, curvature vector, loop distance at random (seg, t); frame left out: SISL has none",
                 point_ours, "point_ours", point_sisl, "point_sisl", CALLS);
