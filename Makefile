@@ -335,14 +335,14 @@ target-check:
 
 # The baseline and the peer (SISL, libsisl-dev) are linked into the same binary: one run, same flags.
 BENCH_SRC := tools/bench/bench.c tools/bench/peer.c tools/bench/baseline.c
-$(BUILD)/bench/bench: $(BENCH_SRC) tools/bench/bench.h tools/bench/baseline.h tests/report.h $(LIB_A)
+$(BUILD)/bench/bench: $(BENCH_SRC) tools/bench/bench.h tools/bench/baseline.h tools/bench/load.h tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) -fno-math-errno -ffp-contract=off -Ilib -Itests $(BENCH_SRC) -o $@ $(LIB_A) -lsisl -lm
 
 # The tick, init, build and stack at other capacities (SEGMENTSxSTEPS in the name): the library's
 # sources built with the library's flags and those capacities, all three alike.
 BENCH_BIG := $(BUILD)/bench/big-32x1000 $(BUILD)/bench/big-300x1000 $(BUILD)/bench/big-300x10000
-$(BENCH_BIG): $(BUILD)/bench/big-%: tools/bench/big.c $(LIB_SRC) $(wildcard lib/*.h)
+$(BENCH_BIG): $(BUILD)/bench/big-%: tools/bench/big.c tools/bench/load.h $(LIB_SRC) $(wildcard lib/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(filter-out -fPIC,$(LIBFLAGS)) -DCOASTER_MAX_SEGMENTS=$(word 1,$(subst x, ,$*)) \
 	    -DCOASTER_STEPS=$(word 2,$(subst x, ,$*)) tools/bench/big.c $(LIB_SRC) -o $@ -lm -pthread

@@ -275,28 +275,29 @@ coaster_result coaster_track_at_distance(const coaster_track *track, float dista
     return COASTER_OK;
 }
 
-coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
+/* The lean outputs at a loop distance, by the cascade or (fast) the power basis. */
+COASTER_HOT_INLINE coaster_result lean_at(const coaster_track *track, float distance, int fast, coaster_sample *out,
+                                          coaster_status *st)
 {
     int seg;
     float t, d;
     coaster_result r = check(track, 0, TABLE, out && f_finite(distance), BAD_D, st);
     if (r != COASTER_OK) return r;
     d = find(track, distance, &seg, &t);
-    out->tangent = point_at(track, seg, t, &out->pos);
+    if (fast) horner(track, seg, t, out);
+    else out->tangent = point_at(track, seg, t, &out->pos);
     out->distance = d;
     return COASTER_OK;
 }
 
+coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
+{
+    return lean_at(track, distance, 0, out, st);
+}
+
 coaster_result coaster_track_fast_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
 {
-    int seg;
-    float t, d;
-    coaster_result r = check(track, 0, TABLE, out && f_finite(distance), BAD_D, st);
-    if (r != COASTER_OK) return r;
-    d = find(track, distance, &seg, &t);
-    horner(track, seg, t, out);
-    out->distance = d;
-    return COASTER_OK;
+    return lean_at(track, distance, 1, out, st);
 }
 
 coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur, float distance,

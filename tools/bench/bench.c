@@ -18,6 +18,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "coaster.h"
+#include "load.h"
 #include "report.h"
 #include "bench.h"
 #include "baseline.h"
@@ -160,22 +161,7 @@ static const loop *find_loop(const char *name, double *per);
 /* ---- setup ------------------------------------------------------------------------- */
 static void load_default(void)
 {
-    static char buf[4096];
-    char path[256];
-    int i;
-    const char *dir = getenv("COASTER_DATA") ? getenv("COASTER_DATA") : "data";
-    coaster_track_init(&track);
-    for (i = 1; i <= 3; i++) {
-        FILE *f;
-        size_t n;
-        snprintf(path, sizeof path, "%s/track-%d.txt", dir, i);
-        f = fopen(path, "rb");
-        if (!f) { perror(path); exit(1); }
-        n = fread(buf, 1, sizeof buf, f);
-        fclose(f);
-        if (coaster_track_parse(&track, path, buf, n, NULL) != COASTER_OK) { fprintf(stderr, "%s: bad track\n", path); exit(1); }
-    }
-    coaster_track_close(&track, NULL);
+    bench_load_default(&track);
     if (coaster_track_build(&track, NULL) != COASTER_OK) exit(1);
 }
 

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "coaster.h"
+#include "load.h"
 
 static coaster_track track;
 static coaster_ride ride;
@@ -20,22 +21,7 @@ volatile float sink;
 
 static void load_default(void)
 {
-    static char buf[4096];
-    char path[256];
-    int i;
-    const char *dir = getenv("COASTER_DATA") ? getenv("COASTER_DATA") : "data";
-    coaster_track_init(&track);
-    for (i = 1; i <= 3; i++) {
-        FILE *f;
-        size_t n;
-        snprintf(path, sizeof path, "%s/track-%d.txt", dir, i);
-        f = fopen(path, "rb");
-        if (!f) { perror(path); exit(1); }
-        n = fread(buf, 1, sizeof buf, f);
-        fclose(f);
-        if (coaster_track_parse(&track, path, buf, n, NULL) != COASTER_OK) { fprintf(stderr, "%s: bad track\n", path); exit(1); }
-    }
-    coaster_track_close(&track, NULL);
+    bench_load_default(&track);
 }
 
 /* The default track with each segment cut into `parts` equal parts of t (last first, so the
