@@ -128,16 +128,10 @@ static inline int coaster_priv_span_guess(const float *arc, int i, float local)
     return f < (float)(COASTER_STEPS - 2 - i) ? i + (int)f : COASTER_STEPS - 2;
 }
 
-/* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has:
+/* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has (table.c):
  * a car moves a sample or two a tick at the default steps, but hundreds on a fine table, where
  * the guess from the spacing is nearly always right; so the cost does not grow with the samples
  * crossed. */
-static inline int coaster_priv_span_from(const float *arc, int from, float local)
-{
-    int j;
-    if (arc[from + 1] > local) return from;
-    j = coaster_priv_span_guess(arc, from + 1, local);
-    return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, j, local);
-}
+int coaster_priv_span_from(const float *arc, int from, float local);
 
 #endif

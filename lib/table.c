@@ -200,6 +200,14 @@ int coaster_priv_span_near(const float *arc, int j, float local)
     return lo;
 }
 
+int coaster_priv_span_from(const float *arc, int from, float local)
+{
+    int j;
+    if (arc[from + 1] > local) return from;
+    j = coaster_priv_span_guess(arc, from + 1, local);
+    return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, j, local);
+}
+
 /* t for a segment-local arc length; *hint is a sample index to walk from
  * (-1: binary search). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
