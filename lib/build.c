@@ -24,18 +24,19 @@ static int open_joint(const coaster_track *tr)
     return -1;
 }
 
-/* A float's bits as an integer in the float's order (finite values; -0 below +0): integer
- * minima and maxima vectorise where a float compare-and-select does not. */
-static inline int32_t order_key(float f)
+/* A float's bits as an unsigned integer in the float's order (finite values; -0 below +0):
+ * negative floats' bits all flipped, positive ones' sign set. Integer minima and maxima
+ * vectorise where a float compare-and-select does not. */
+static inline uint32_t order_key(float f)
 {
-    int32_t u;
+    uint32_t u;
     memcpy(&u, &f, sizeof u);
-    return u ^ (int32_t)((uint32_t)(u >> 31) >> 1);
+    return u ^ ((0u - (u >> 31)) | 0x80000000u);
 }
 
-static inline float key_float(int32_t k)
+static inline float key_float(uint32_t k)
 {
-    int32_t u = k ^ (int32_t)((uint32_t)(k >> 31) >> 1);
+    uint32_t u = k ^ ((0u - ((k >> 31) ^ 1u)) | 0x80000000u);
     float f;
     memcpy(&f, &u, sizeof f);
     return f;
@@ -44,13 +45,13 @@ static inline float key_float(int32_t k)
 /* The centreline's box widened to hold segment s's samples: all three coordinates in one pass,
  * six running bounds side by side (one sample at a time, branching, it was a third of the table
  * build). */
-static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
+static void widen(coaster_track *tr, int s, uint32_t lo[3], uint32_t hi[3])
 {
     const float *x = tr->pos_[s][0], *y = tr->pos_[s][1], *z = tr->pos_[s][2];
-    int32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
+    uint32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
     int i;
     for (i = 0; i < COASTER_STEPS; i++) {
-        int32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
+        uint32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
         a0 = p < a0 ? p : a0, b0 = p > b0 ? p : b0;
         a1 = q < a1 ? q : a1, b1 = q > b1 ? q : b1;
         a2 = r < a2 ? r : a2, b2 = r > b2 ? r : b2;
@@ -62,7 +63,7 @@ static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
 static coaster_result build_table(coaster_track *track, float *tt, float *g, coaster_status *st)
 {
     float total = 0.0f;
-    int32_t lo[3], hi[3]; /* the box, as order_key */
+    uint32_t lo[3], hi[3]; /* the box, as order_key */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
@@ -109,8 +110,9 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
 
 coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st)
 {
-    coaster_result r = work ? build_table(track, work->u_.step_[0], work->u_.step_[1], st)
-                            : coaster_priv_error(st, COASTER_EINVAL, "NULL build scratch");
+    coaster_result r = coaster_priv_check_track(track, 0, st);
+    if (r == COASTER_OK)
+        r = work ? build_table(track, work->u_.step_[0], work->u_.step_[1], st) : coaster_priv_error(st, COASTER_EINVAL, "NULL build scratch");
     if (r != COASTER_OK) return r;
     coaster_priv_build_frames(track, work);
     coaster_priv_apply_bank(track, work);

@@ -1,5 +1,5 @@
 /*
- * coaster.h - libcoaster 0.2: a car riding a closed track of cubic Bezier curves.
+ * coaster.h - libcoaster 0.3: a car riding a closed track of cubic Bezier curves.
  *
  * C99, no heap allocation, no I/O, no hidden global state. The caller owns every struct
  * (keep a coaster_track in static storage: ~906 KiB with the default capacities); the
@@ -39,7 +39,7 @@
  * message text is linked (docs/embedded.md measures the flash it saves).
  *
  * Units: metres, seconds, kilograms, radians (degrees where a name says so); y is up.
- * Changes since 0.1: docs/library.md, "Changes in 0.2".
+ * Changes since 0.1: docs/library.md, "Changes in 0.2", "0.2.1" and "0.3".
  */
 #ifndef COASTER_H
 #define COASTER_H
@@ -91,12 +91,16 @@ extern "C" {
 #define COASTER_KINK_DEG 1.0f     /* a joint whose tangents turn more than this is a kink */
 #define COASTER_MAX_ADVANCE_TICKS 20000000 /* ticks one coaster_ride_advance runs at most */
 
-/* The capacities as one number. A program and the library built with different values
- * disagree on every struct's layout; the calls that set a struct up (coaster_track_init,
+/* The structs' layout revision: 3 since 0.3 (the power basis kept power-major), 0 before. */
+#define COASTER_LAYOUT 3u
+/* The capacities and the layout as one number. A program and the library built with different
+ * values disagree on every struct's layout; the calls that set a struct up (coaster_track_init,
  * coaster_track_random, coaster_morph_start) pass this and sizeof, and refuse with
- * COASTER_EMISMATCH instead of writing past the caller's struct. Build with the flags
- * `pkg-config --cflags coaster` gives. */
-#define COASTER_CAPS (((uint32_t)COASTER_MAX_SEGMENTS << 22) ^ ((uint32_t)COASTER_STEPS << 8) ^ (uint32_t)COASTER_FRAME_KEYS)
+ * COASTER_EMISMATCH instead of writing past the caller's struct, and a track set up by another
+ * layout (a prebuilt track from an older coaster-prebuild) is refused by every call. Build with the
+ * flags `pkg-config --cflags coaster` gives. */
+#define COASTER_CAPS (((uint32_t)COASTER_MAX_SEGMENTS << 22) ^ ((uint32_t)COASTER_STEPS << 8) ^ (uint32_t)COASTER_FRAME_KEYS ^ \
+                      ((uint32_t)COASTER_LAYOUT << 18))
 
 #if COASTER_STEPS < 2 || COASTER_FRAME_KEYS < 2 || COASTER_MAX_SEGMENTS < 1
 #error "coaster: COASTER_STEPS and COASTER_FRAME_KEYS must be >= 2, COASTER_MAX_SEGMENTS >= 1"
@@ -384,7 +388,7 @@ COASTER_API coaster_result coaster_track_eval(const coaster_track *track, int se
 #define COASTER_POINT_ALL 7u
 COASTER_API coaster_result coaster_track_eval_parts(const coaster_track *track, int segment, float t,
                                                     unsigned parts, coaster_point *out, coaster_status *st);
-/* Deprecated (kept through 0.2, gone in 0.3): coaster_track_eval at t = i / (COASTER_STEPS - 1)
+/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_eval at t = i / (COASTER_STEPS - 1)
  * gives the same point. Sample i (0..COASTER_STEPS-1) of the fixed-step table of a segment, as a full point
  * (pos, tangent and distance read from the table). */
 COASTER_API coaster_result coaster_track_sample(const coaster_track *track, int segment, int i,
@@ -395,7 +399,7 @@ COASTER_API coaster_result coaster_track_at_distance(const coaster_track *track,
 
 /* The lean queries: position, unit tangent and loop distance, nothing else. */
 typedef struct coaster_sample { coaster_vec3 pos, tangent; float distance; } coaster_sample;
-/* Deprecated (kept through 0.2, gone in 0.3): coaster_track_table reads it in place, and
+/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_table reads it in place, and
  * coaster_track_eval_lean at a sample's t gives it bit for bit. Sample i of a segment's table. */
 COASTER_API coaster_result coaster_track_read(const coaster_track *track, int segment, int i,
                                               coaster_sample *out, coaster_status *st);
@@ -441,7 +445,7 @@ typedef struct coaster_table {
 } coaster_table;
 COASTER_API coaster_result coaster_track_table(const coaster_track *track, int segment, coaster_table *out, coaster_status *st);
 
-/* Deprecated (kept through 0.2, gone in 0.3): coaster_track_eval_lean's distance is the same.
+/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_eval_lean's distance is the same.
  * Loop distance of (segment, t), linear between table samples. */
 COASTER_API coaster_result coaster_track_distance_of(const coaster_track *track, int segment,
                                                      float t, float *distance, coaster_status *st);

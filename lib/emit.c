@@ -162,7 +162,10 @@ static void put_header(emitter *e, const coaster_track *t, const char *name)
     put_u(e, COASTER_STEPS);
     put(e, " -DCOASTER_FRAME_KEYS=");
     put_u(e, COASTER_FRAME_KEYS);
-    put(e, "\"\n#endif\n\nconst coaster_track ");
+    put(e, "\"\n#endif\n#if !defined(COASTER_LAYOUT) || COASTER_LAYOUT != ");
+    put_u(e, COASTER_LAYOUT);
+    put(e, "\n#error \"this track was written for another version of coaster.h's structs: run coaster-prebuild again\"");
+    put(e, "\n#endif\n\nconst coaster_track ");
     put(e, name);
     put(e, " = {\n    .caps_ = ");
     put_u(e, (unsigned long)t->caps_);

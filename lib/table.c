@@ -18,8 +18,9 @@ static coaster_result check_fail(const coaster_track *tr, int seg, int need, int
  * all is well: a query is often a table read, which costs less than a call. */
 COASTER_HOT_INLINE coaster_result check(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
 {
-    if (tr && ((tr->caps_ == COASTER_CAPS) & (tr->built_ >= need) & (tr->count <= COASTER_MAX_SEGMENTS) &
-               (seg >= 0) & (seg < tr->count) & (ok != 0))) /* one branch, not seven */
+    /* the capacities first: nothing else of a struct of other capacities may be read */
+    if (tr && tr->caps_ == COASTER_CAPS &&
+        ((tr->built_ >= need) & (tr->count <= COASTER_MAX_SEGMENTS) & (seg >= 0) & (seg < tr->count) & (ok != 0)))
         return COASTER_OK;
     return check_fail(tr, seg, need, ok, bad, st);
 }

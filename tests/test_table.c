@@ -319,6 +319,22 @@ static void build_with_callers_scratch(void **state)
     assert_int_equal(coaster_track_build_with(&b, NULL, NULL), COASTER_EINVAL);
 }
 
+/* A track set up by another layout of the structs (0.2's prebuilt tracks carry its number) is
+ * refused by every call, as one of other capacities is. */
+static void older_layout_is_refused(void **state)
+{
+    coaster_sample o;
+    coaster_ride ride;
+    (void)state;
+    load_default(&tr);
+    tr.caps_ ^= COASTER_LAYOUT << 18; /* what 0.2 wrote */
+    assert_int_equal(coaster_track_eval_fast(&tr, 0, 0.5f, &o, NULL), COASTER_EMISMATCH);
+    assert_int_equal(coaster_track_lean_at_distance(&tr, 1.0f, &o, NULL), COASTER_EMISMATCH);
+    assert_int_equal(coaster_ride_init(&ride, &tr, NULL, NULL), COASTER_EMISMATCH);
+    tr.caps_ ^= COASTER_LAYOUT << 18;
+    assert_int_equal(coaster_track_eval_fast(&tr, 0, 0.5f, &o, NULL), COASTER_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -336,6 +352,7 @@ int main(void)
         cmocka_unit_test(init_writes_only_the_header),
         cmocka_unit_test(fast_queries_agree_with_the_cascade),
         cmocka_unit_test(build_with_callers_scratch),
+        cmocka_unit_test(older_layout_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
