@@ -24,19 +24,20 @@ static int open_joint(const coaster_track *tr)
     return -1;
 }
 
-/* A float's bits as an unsigned integer in the float's order (finite values; -0 below +0):
- * negative floats' bits all flipped, positive ones' sign set. Integer minima and maxima
- * vectorise where a float compare-and-select does not. */
-static inline uint32_t order_key(float f)
+/* A float's bits as an integer in the float's order (finite values; -0 below +0): the magnitude,
+ * its bits flipped for a negative float. Only values below 2^31 change type, so every step is
+ * defined C. Integer minima and maxima vectorise where a float compare-and-select does not. */
+static inline int32_t order_key(float f)
 {
     uint32_t u;
     memcpy(&u, &f, sizeof u);
-    return u ^ ((0u - (u >> 31)) | 0x80000000u);
+    return (int32_t)(u & 0x7fffffffu) ^ -(int32_t)(u >> 31);
 }
 
-static inline float key_float(uint32_t k)
+static inline float key_float(int32_t k)
 {
-    uint32_t u = k ^ ((0u - ((k >> 31) ^ 1u)) | 0x80000000u);
+    int32_t neg = k < 0;
+    uint32_t u = (uint32_t)(k ^ -neg) | ((uint32_t)neg << 31);
     float f;
     memcpy(&f, &u, sizeof f);
     return f;
@@ -45,13 +46,13 @@ static inline float key_float(uint32_t k)
 /* The centreline's box widened to hold segment s's samples: all three coordinates in one pass,
  * six running bounds side by side (one sample at a time, branching, it was a third of the table
  * build). */
-static void widen(coaster_track *tr, int s, uint32_t lo[3], uint32_t hi[3])
+static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
 {
     const float *x = tr->pos_[s][0], *y = tr->pos_[s][1], *z = tr->pos_[s][2];
-    uint32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
+    int32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
     int i;
     for (i = 0; i < COASTER_STEPS; i++) {
-        uint32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
+        int32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
         a0 = p < a0 ? p : a0, b0 = p > b0 ? p : b0;
         a1 = q < a1 ? q : a1, b1 = q > b1 ? q : b1;
         a2 = r < a2 ? r : a2, b2 = r > b2 ? r : b2;
@@ -63,7 +64,7 @@ static void widen(coaster_track *tr, int s, uint32_t lo[3], uint32_t hi[3])
 static coaster_result build_table(coaster_track *track, float *tt, float *g, coaster_status *st)
 {
     float total = 0.0f;
-    uint32_t lo[3], hi[3]; /* the box, as order_key */
+    int32_t lo[3], hi[3]; /* the box, as order_key */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
