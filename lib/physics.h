@@ -14,18 +14,18 @@ static inline float coaster_priv_loss_per_m(const coaster_ride_desc *d, float dr
     return d->friction * COASTER_SQRTF(v_dot(n, n)) + drag_per_kg * v * v;
 }
 
-/* v^2 of a car that arrives at (seg, t) with v2 (negative: it could not get there) after what
- * the track does to it over ds metres: a lift, a station or a launch adds energy (*added, and
- * the car is carried forwards), brakes and station tyres take it down to their speed. A chain
- * or tyres holding a car at their speed keep it there; a slower car is brought up to `drive`
- * (its speed before the step plus COASTER_DRIVE_G g dt), not to their speed in one tick. The
- * physics tick and the auto-bank's energy walk share it, so they agree on every section. */
 /* Track where nothing acts on the car: no section, no chain, no floor speed (most of a ride). */
 static inline int coaster_priv_unpowered(const coaster_track *tr, int seg, const coaster_ride_desc *d)
 {
     return !(tr->lift[seg] | tr->section[seg][0].kind) && !(d->min_speed > 0.0f);
 }
 
+/* v^2 of a car that arrives at (seg, t) with v2 (negative: it could not get there) after what
+ * the track does to it over ds metres: a lift, a station or a launch adds energy (*added, and
+ * the car is carried forwards), brakes and station tyres take it down to their speed. A chain
+ * or tyres holding a car at their speed keep it there; a slower car is brought up to `drive`
+ * (its speed before the step plus COASTER_DRIVE_G g dt), not to their speed in one tick. The
+ * physics tick and the auto-bank's energy walk share it, so they agree on every section. */
 static inline float coaster_priv_powered_v2(const coaster_track *tr, int seg, float t, const coaster_ride_desc *d,
                                             float v2, float ds, float drive, int *added)
 {

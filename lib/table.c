@@ -30,8 +30,6 @@ COASTER_HOT_INLINE coaster_result check(const coaster_track *tr, int seg, int ne
 #define BAD_I COASTER_TEXT("NULL output or sample index outside 0..COASTER_STEPS-1")
 #define BAD_D COASTER_TEXT("NULL output or a distance that is not finite")
 
-#define distance_of coaster_priv_distance_of
-
 /* The cascade's tangent, or where the derivative vanishes the limit's direction; a segment
  * that is a single point borrows the one before it. */
 static vec3 point_at(const coaster_track *tr, int seg, float t, vec3 *pos)
@@ -71,7 +69,7 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned
 {
     out->segment = seg;
     out->t = t;
-    out->distance = distance_of(tr, seg, t);
+    out->distance = coaster_priv_distance_of(tr, seg, t);
     out->tangent = point_at(tr, seg, t, &out->pos);
     fill_parts(tr, seg, t, parts, out);
 }
@@ -142,7 +140,7 @@ coaster_result coaster_track_table(const coaster_track *track, int segment, coas
 static void lean(const coaster_track *tr, int seg, float t, coaster_sample *out)
 {
     out->tangent = point_at(tr, seg, t, &out->pos);
-    out->distance = distance_of(tr, seg, t);
+    out->distance = coaster_priv_distance_of(tr, seg, t);
 }
 
 coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, float t, coaster_sample *out, coaster_status *st)
@@ -169,7 +167,7 @@ coaster_result coaster_track_eval_fast(const coaster_track *track, int segment, 
     coaster_result r = check(track, segment, TABLE, out && t >= 0.0f && t <= 1.0f, BAD_T, st);
     if (r != COASTER_OK) return r;
     horner(track, segment, t, out);
-    out->distance = distance_of(track, segment, t);
+    out->distance = coaster_priv_distance_of(track, segment, t);
     return COASTER_OK;
 }
 
@@ -177,7 +175,7 @@ coaster_result coaster_track_distance_of(const coaster_track *track, int segment
 {
     coaster_result r = check(track, segment, TABLE, distance && t >= 0.0f && t <= 1.0f, BAD_T, st);
     if (r != COASTER_OK) return r;
-    *distance = distance_of(track, segment, t);
+    *distance = coaster_priv_distance_of(track, segment, t);
     return COASTER_OK;
 }
 
@@ -209,8 +207,8 @@ int coaster_priv_span_from(const float *arc, int from, float local)
     return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, j, local);
 }
 
-/* t for a segment-local arc length; *hint is a sample index to walk from
- * (-1: binary search). */
+/* t for a segment-local arc length; *hint is a sample index to search from (-1: none, then the
+ * first guess is as if the arc length grew evenly along the segment, refined by two secant steps). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 {
     const float *arc = tr->arc_[seg];
@@ -218,8 +216,8 @@ static float local_t(const coaster_track *tr, int seg, float local, int *hint)
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
     if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
     if (hint && *hint >= 0 && *hint < LAST && arc[*hint] <= local) i = coaster_priv_span_from(arc, *hint, local);
-    else if (hint && *hint > 0 && *hint < LAST && arc[*hint - 1] <= local) i = *hint - 1; /* a step back */
-    else { /* guessed as if the arc length grew evenly along the segment, then two secant steps */
+    else if (hint && *hint > 0 && *hint < LAST) i = coaster_priv_span_near(arc, *hint, local); /* behind it */
+    else {
         float f = local * ((float)LAST / arc[LAST]);
         i = f < (float)(LAST - 1) ? (int)f : LAST - 1;
         i = coaster_priv_span_near(arc, coaster_priv_span_guess(arc, coaster_priv_span_guess(arc, i, local), local), local);

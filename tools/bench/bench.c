@@ -37,75 +37,36 @@ static GLfloatPoint out_pts[COASTER_MAX_SEGMENTS][COASTER_STEPS];
 coaster_sample ring[64]; /* results land here: no chain of dependent adds between calls */
 
 /* ---- the timed loops (named, not static: callgrind toggles on them) ---------------------- */
-BENCH_NOINLINE void read_ours_seq(void)
-{
-    int s, i, k = 0;
-    for (s = 0; s < track.count; s++)
-        for (i = 0; i < COASTER_STEPS; i++) ring[k++ & 63] = coaster_track_peek(&track, s, i);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void read_checked_seq(void)
-{
-    int s, i, k = 0;
-    for (s = 0; s < track.count; s++)
-        for (i = 0; i < COASTER_STEPS; i++) coaster_track_read(&track, s, i, &ring[k++ & 63], NULL);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void read_base_seq(void)
-{
-    int s, i, k = 0;
-    for (s = 0; s < track.count; s++)
-        for (i = 0; i < COASTER_STEPS; i++) base_read(s, i, &ring[k++ & 63]);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void read_ours_rand(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) ring[k & 63] = coaster_track_peek(&track, rseg[k], ridx[k]);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void read_base_rand(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) base_read(rseg[k], ridx[k], &ring[k & 63]);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void eval_ours(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) coaster_track_eval_fast(&track, rseg[k], rt[k], &ring[k & 63], NULL);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void eval_lean_ours(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) coaster_track_eval_lean(&track, rseg[k], rt[k], &ring[k & 63], NULL);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void eval_horner(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) base_eval(rseg[k], rt[k], &ring[k & 63]);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void dist_ours(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) coaster_track_fast_at_distance(&track, rdist[k], &ring[k & 63], NULL);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void dist_lean_ours(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) coaster_track_lean_at_distance(&track, rdist[k], &ring[k & 63], NULL);
-    sink = ring[5].pos.x;
-}
-BENCH_NOINLINE void dist_base(void)
-{
-    int k;
-    for (k = 0; k < CALLS; k++) base_at_distance(rdist[k], &ring[k & 63]);
-    sink = ring[5].pos.x;
-}
+/* One loop each, the same shape on both sides: every sample in order, or the CALLS random
+ * arguments; each result lands in the ring (OUT). The call is the only difference. */
+#define SEQ_LOOP(name, call)                                                                       \
+    BENCH_NOINLINE void name(void)                                                                 \
+    {                                                                                              \
+        int s, i, k = 0;                                                                           \
+        for (s = 0; s < track.count; s++)                                                          \
+            for (i = 0; i < COASTER_STEPS; i++, k++) call;                                         \
+        sink = ring[5].pos.x;                                                                      \
+    }
+#define RAND_LOOP(name, call)                                                                      \
+    BENCH_NOINLINE void name(void)                                                                 \
+    {                                                                                              \
+        int k;                                                                                     \
+        for (k = 0; k < CALLS; k++) call;                                                          \
+        sink = ring[5].pos.x;                                                                      \
+    }
+#define OUT ring[k & 63]
+SEQ_LOOP(read_ours_seq, OUT = coaster_track_peek(&track, s, i))
+SEQ_LOOP(read_checked_seq, coaster_track_read(&track, s, i, &OUT, NULL))
+SEQ_LOOP(read_base_seq, base_read(s, i, &OUT))
+RAND_LOOP(read_ours_rand, OUT = coaster_track_peek(&track, rseg[k], ridx[k]))
+RAND_LOOP(read_base_rand, base_read(rseg[k], ridx[k], &OUT))
+RAND_LOOP(eval_ours, coaster_track_eval_fast(&track, rseg[k], rt[k], &OUT, NULL))
+RAND_LOOP(eval_lean_ours, coaster_track_eval_lean(&track, rseg[k], rt[k], &OUT, NULL))
+RAND_LOOP(eval_horner, base_eval(rseg[k], rt[k], &OUT))
+RAND_LOOP(dist_ours, coaster_track_fast_at_distance(&track, rdist[k], &OUT, NULL))
+RAND_LOOP(dist_lean_ours, coaster_track_lean_at_distance(&track, rdist[k], &OUT, NULL))
+RAND_LOOP(dist_base, base_at_distance(rdist[k], &OUT))
+#undef OUT
 /* The tables alone: what the report's loop computed (bit for bit), with tangents and arc length. */
 BENCH_NOINLINE void table_ours(void)
 {
