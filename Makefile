@@ -14,7 +14,11 @@ MANDIR  ?= $(PREFIX)/share/man
 BINDIR  ?= $(PREFIX)/bin
 
 VERSION := $(shell sed -n 's/^\#define COASTER_VERSION "\(.*\)"/\1/p' lib/coaster.h)
-WARN    := -std=c99 -pedantic -Wall -Wextra -Werror
+# Float arithmetic done in float (FLT_EVAL_METHOD 0), or results differ between targets: the
+# flag that gives it where $(CC) needs one (gcc on s390x, i386's x87), for every compile and in
+# coaster.pc; coaster.h refuses a build without it (docs/embedded.md, "Bit-identical").
+FLOAT_FLAGS := $(shell CC='$(CC)' tools/float-flags -std=c99 $(CFLAGS))
+WARN    := -std=c99 $(FLOAT_FLAGS) -pedantic -Wall -Wextra -Werror
 # sqrtf without errno lets it compile to one instruction (and vectorise).
 # -std=c99 implies -ffp-contract=off: no fused multiply-add, so every target rounds alike (a
 # GNU C build of the M4F diverges within 10 ticks: make target-check proves it). Say it
@@ -39,7 +43,7 @@ DEPS_STEP = true
 endif
 
 .PHONY: check-nl2-caps test coaster-ride docs-figures check-terse help check-opt check-house check-noalloc check-readme check-programs check-install check-clang run-tests
-.PHONY: gpio-check check-gpio-judge target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
+.PHONY: portable-check gpio-check check-gpio-judge target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
 help:
@@ -51,7 +55,8 @@ help:
 	@echo 'make lib | programs | tests      just those'
 	@echo 'make run-tests       the unit tests;  make check-programs  the programs as users run them'
 	@echo 'make check-sanitize  everything under ASan and UBSan;  make check-clang  with clang;  make check-opt  -O0..-Os, gcc and clang'
-	@echo 'make target-check    the library on emulated Cortex-M0 and M4F (QEMU);  make cross  other cores'
+	@echo 'make target-check    the library on emulated Cortex-M0 and M4F (QEMU);  make cross  their sizes'
+	@echo 'make portable-check  the library on s390x, mips, powerpc, aarch64, i386 and tcc: bit-identical or refused'
 	@echo 'make gpio-check      the LED through a real kernel GPIO chip in a QEMU VM (downloads Debian kernel packages once)'
 	@echo 'make bench           speed against SISL and the report'"'"'s loops;  make fuzz  libFuzzer on the parser'
 	@echo 'make install [PREFIX=/usr/local] [DESTDIR=...]  |  make uninstall  |  make clean'
@@ -278,7 +283,7 @@ check: deps
 # ---- install ------------------------------------------------------------------
 coaster.pc.in: ;
 $(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h FORCE
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|; s|@DATADIR@|$(DATADIR)|; s|@CAPS@|$(strip $(PC_CAPS))|' $< > $@
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|; s|@DATADIR@|$(DATADIR)|; s|@FLOAT@ |$(if $(FLOAT_FLAGS),$(FLOAT_FLAGS) ,)|; s|@CAPS@|$(strip $(PC_CAPS))|' $< > $@
 
 install: all $(BUILD)/coaster.pc
 	$(MAKE) --no-print-directory NO_DEPS=1 programs
@@ -332,6 +337,12 @@ check-gpio-judge:
 # counts, linked sizes, stack; fails above the ceilings (docs/embedded.md).
 target-check:
 	BUILD=$(BUILD) tools/target-check
+
+# The library on other compilers and cores (Debian's cross compilers, qemu-user): the check
+# program and the library guide's example, line by line against this host; the unit tests on a
+# big-endian core (docs/embedded.md, "Bit-identical").
+portable-check: $(BUILD)/readme_example.c $(BUILD)/coaster-prebuild
+	BUILD=$(BUILD) tools/portable-check
 
 # The baseline and the peer (SISL, libsisl-dev) are linked into the same binary: one run, same flags.
 BENCH_SRC := tools/bench/bench.c tools/bench/peer.c tools/bench/baseline.c

@@ -1,14 +1,15 @@
 /* classic.c - the report's slope-banded stepping (CheckSlope), faithfully. */
+#include <float.h>
 #include <math.h>
 #include "physics.h"
 
 /* The report's bands in its order: (lo, hi) strict, target step, PE (0) or KE (1). */
 static const coaster_band bands[] = {
-    {2.5f, 3.4e38f, 0.000001f, 0},  {2.3f, 2.5f, 0.0000005f, 0}, {2.0f, 2.3f, 0.0000003f, 0},
+    {2.5f, FLT_MAX, 0.000001f, 0},  {2.3f, 2.5f, 0.0000005f, 0}, {2.0f, 2.3f, 0.0000003f, 0},
     {1.8f, 2.0f, 0.0000002f, 0},      {1.7f, 1.8f, 0.00000015f, 0}, {1.6f, 1.7f, 0.0000001f, 0},
     {1.4f, 1.6f, 0.00000009f, 0},     {1.2f, 1.4f, 0.00000001f, 0}, {1.0f, 1.1f, 0.0005f, 1},
     {0.8f, 1.0f, 0.0006f, 1},         {0.6f, 0.8f, 0.0009f, 1},     {0.4f, 0.6f, 0.0007f, 1},
-    {0.2f, 0.4f, 0.002f, 1},          {-3.4e38f, 0.2f, 0.0007f, 1},
+    {0.2f, 0.4f, 0.002f, 1},          {-FLT_MAX, 0.2f, 0.0007f, 1},
 };
 
 const coaster_band *coaster_classic_bands(int *count)

@@ -44,8 +44,25 @@
 #ifndef COASTER_H
 #define COASTER_H
 
+#include <float.h>
 #include <stddef.h>
 #include <stdint.h>
+
+/* ---- the float rules results depend on (docs/embedded.md, "Bit-identical") ------------ */
+/* Every target gives the same bits only where float arithmetic is done in float. gcc on s390x
+ * in ISO C mode (-std=c99) and i386's x87 evaluate it wider (FLT_EVAL_METHOD 1 and 2); the
+ * Makefile and coaster.pc add the flag that fixes it (tools/float-flags); a build without it is
+ * refused here rather than silently different. Define COASTER_ALLOW_EXCESS_PRECISION to build
+ * anyway (results then differ from other targets', e.g. a track prebuilt elsewhere). */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(COASTER_ALLOW_EXCESS_PRECISION)
+#error "coaster: FLT_EVAL_METHOD is not 0 (float evaluated in a wider type): build with -fexcess-precision=fast (gcc, s390x) or -msse2 -mfpmath=sse (i386), or define COASTER_ALLOW_EXCESS_PRECISION"
+#endif
+/* tcc 0.9.27 (x86-64) stores the second half of a 12-byte float struct returned in registers
+ * as 8 bytes, over the local beside it: coaster_vec3 results corrupt what is next to them (the
+ * physics' curvature comes out wrong). Refused unless COASTER_ALLOW_TCC is defined. */
+#if defined(__TINYC__) && __TINYC__ <= 927 && !defined(COASTER_ALLOW_TCC)
+#error "coaster: tcc 0.9.27 miscompiles functions returning coaster_vec3 (results wrong): use gcc or clang, or define COASTER_ALLOW_TCC"
+#endif
 
 #ifdef __cplusplus
 extern "C" {

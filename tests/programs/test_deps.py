@@ -8,7 +8,8 @@ from harness import ROOT, main, run, tmpdir
 RIDE = ["pkg-config", "make", "gcc", "libgpiod-dev"]
 RUN_ONLY = ["libpng-dev", "libglfw3-dev", "libgl-dev", "libosmesa6-dev", "libstb-dev"]
 CHECK_ONLY = ["clang", "libcmocka-dev", "xvfb", "valgrind", "gcc-arm-none-eabi", "libsisl-dev", "qemu-system-arm",
-              "qemu-system-x86", "libclang-rt-14-dev"]
+              "qemu-system-x86", "libclang-rt-14-dev", "qemu-user", "tcc", "gcc-s390x-linux-gnu", "gcc-mips-linux-gnu",
+              "gcc-powerpc-linux-gnu", "gcc-aarch64-linux-gnu", "gcc-i686-linux-gnu"]
 
 
 def missing_on_empty_machine(purpose):

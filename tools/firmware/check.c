@@ -8,10 +8,6 @@
 #include "board.h"
 #include "coaster.h"
 
-#ifndef CHECK_TICKS
-#define CHECK_TICKS 2000
-#endif
-
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
 
 static coaster_ride ride;
@@ -154,17 +150,27 @@ static void print_state(const char *mode)
     board_puts("\n");
 }
 
+/* Where each mode's state is printed, in seconds of ride: on the drop, in the valley, through the
+ * turns, on the return and its brakes, and laps later. The default track's chain lift holds the
+ * car at 4 m/s until about 22 s and a physics lap takes about 40 s: a sample on the lift would
+ * see none of the physics (and a build that breaks it would still match). */
+static const uint16_t sample_s[] = {24, 27, 31, 35, 38, 150};
+
 static void ride_mode(coaster_mode mode, const char *name)
 {
     coaster_ride_desc d;
-    int i;
+    uint32_t done = 0, i, k;
     memset(&d, 0, sizeof d);
     d.mode = mode;
     coaster_ride_init(&ride, &track, &d, NULL);
-    for (i = 0; i < CHECK_TICKS; i++) coaster_ride_tick(&ride, &track, NULL);
-    print_state(name);
-    coaster_ride_init(&ride, &track, &d, NULL); /* the clock: 12.5 s fed in frames of 1/50 s */
-    for (i = 0; i < 625; i++) coaster_ride_advance(&ride, &track, 0.02, 0, NULL);
+    for (k = 0; k < sizeof sample_s / sizeof sample_s[0]; k++) {
+        uint32_t due = (uint32_t)(sample_s[k] / coaster_ride_tick_seconds(&ride) + 0.5);
+        for (i = done; i < due; i++) coaster_ride_tick(&ride, &track, NULL);
+        done = due;
+        print_state(name);
+    }
+    coaster_ride_init(&ride, &track, &d, NULL); /* the clock: 29 s fed in frames of 1/50 s */
+    for (i = 0; i < 1450; i++) coaster_ride_advance(&ride, &track, 0.02, 0, NULL);
     print_state(name);
 }
 
