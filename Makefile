@@ -61,7 +61,7 @@ help:
 	@echo 'make bench           speed against SISL and the report'"'"'s loops;  make fuzz  libFuzzer on the parser'
 	@echo 'make install [PREFIX=/usr/local] [DESTDIR=...]  |  make uninstall  |  make clean'
 	@echo 'make golden | docs-renders | docs-screens        refresh the golden image and the README pictures, on purpose'
-	@echo 'make docs-figures    rewrite docs/embedded.md'"'"'s measured figures from a fresh run'
+	@echo 'make docs-figures    rewrite docs/embedded.md'"'"'s measured figures (and the README'"'"'s portability line) from a fresh run'
 
 lib: $(LIB_A) $(LIB_SO)
 
@@ -382,11 +382,13 @@ docs-screens: programs
 
 # The measured figures in docs/embedded.md, rewritten from a fresh run of the tools that measure
 # them (tools/docs-figures): run after a change that moves them.
-docs-figures:
+docs-figures: $(BUILD)/readme_example.c $(BUILD)/coaster-prebuild
 	@mkdir -p $(BUILD)
 	BUILD=$(BUILD) tools/cross > $(BUILD)/figures-cross.log
 	BUILD=$(BUILD) tools/target-check > $(BUILD)/figures-target.log
-	tools/docs-figures $(BUILD)/figures-cross.log $(BUILD)/figures-target.log
+	BUILD=$(BUILD) tools/portable-check > $(BUILD)/figures-portable.log
+	BUILD=$(BUILD) tools/bench/float-cost > $(BUILD)/figures-float-cost.log
+	tools/docs-figures $(BUILD)/figures-cross.log $(BUILD)/figures-target.log $(BUILD)/figures-portable.log $(BUILD)/figures-float-cost.log
 
 # Refresh the golden image of the default scene, on purpose, after a deliberate change to the scene.
 golden: programs

@@ -74,7 +74,7 @@ extern "C" {
 #define COASTER_API
 #endif
 
-#define COASTER_VERSION "0.3.0"
+#define COASTER_VERSION "0.3.1"
 
 /* ---- capacities (stb-style: override with -D) ---------------------------- */
 #ifndef COASTER_MAX_SEGMENTS

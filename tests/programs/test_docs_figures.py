@@ -50,5 +50,28 @@ def test_a_log_without_figures_changes_nothing():
     assert open(doc).read() == before
 
 
+def test_portable_lines_land_in_the_table_and_the_readme():
+    d, doc = doc_copy()
+    readme = os.path.join(d, "README.md")
+    shutil.copy(os.path.join(ROOT, "README.md"), readme)
+    log = write(os.path.join(d, "portable.log"), open(LOG).read() + "\n".join([
+        'portable s390x gcc-12 "-O2 -fexcess-precision=fast" identical 0/34 (check 0/24, example 0/10)',
+        'portable s390x gcc-12 "-O3 -fexcess-precision=fast" identical 0/34 (check 0/24, example 0/10)',
+        'portable i386 gcc-12 "-std=c99 -O2 (no project flags)" refused: coaster: FLT_EVAL_METHOD is not 0 (float ...)',
+        'known x86_64 tcc-0.9.27 "-DCOASTER_ALLOW_TCC" differs 14/34 (check 7/24, example 7/10)',
+        "portable-probe curvature forced to 0: caught, 7/24 lines differ (the track's line agrees)",
+        'portable-tests s390x gcc-12 "-O2" passed: 16 programs, 111 tests (tests/compat/cmocka)']) + "\n")
+    r = run([TOOL, "--doc", doc, "--readme", readme, log])
+    assert r.returncode == 0, r.stdout + r.stderr
+    body = open(doc).read()
+    assert "| s390x | gcc-12 | `-O2 -fexcess-precision=fast`, `-O3 -fexcess-precision=fast` | identical 0/34 |" in body
+    assert "| i386 | gcc-12 | `-std=c99 -O2 (no project flags)` | refused: FLT_EVAL_METHOD is not 0 |" in body
+    assert "| x86_64 | tcc-0.9.27 | `-DCOASTER_ALLOW_TCC` | **differs** 14/34 (documented) |" in body
+    text = open(readme).read()
+    assert "2 builds bit-identical" in text and "1 refused" in text and "1 documented difference" in text, text
+    assert "caught on 7 of 24 lines" in text and "passed on s390x (16 programs, 111 tests)" in text
+    assert run([TOOL, "--doc", doc, "--readme", readme, "--check", log]).returncode == 0
+
+
 if __name__ == "__main__":
     main(globals())

@@ -13,7 +13,7 @@ SKIP = (
     (re.compile(r"\bsudo\b"), "needs sudo"),
     (re.compile(r"^make check\b"), "runs the whole suite, of which this test is part"),
 )
-HEAVY = ("gpio-vm", "target", "cross", "clang", "sanitize", "stage", "bench", "fuzz")
+HEAVY = ("gpio-vm", "target", "cross", "clang", "sanitize", "stage", "bench", "fuzz", "portable")
 
 
 def blocks():
