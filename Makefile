@@ -18,11 +18,11 @@ VERSION := $(shell sed -n 's/^\#define COASTER_VERSION "\(.*\)"/\1/p' lib/coaste
 # flag that gives it where $(CC) needs one (gcc on s390x, i386's x87), for every compile and in
 # coaster.pc; coaster.h refuses a build without it (docs/embedded.md, "Bit-identical").
 FLOAT_FLAGS := $(shell CC='$(CC)' tools/float-flags -std=c99 $(CFLAGS))
-WARN    := -std=c99 $(FLOAT_FLAGS) -pedantic -Wall -Wextra -Werror
+WARN    := $(strip -std=c99 $(FLOAT_FLAGS) -pedantic -Wall -Wextra -Werror)
 # sqrtf without errno lets it compile to one instruction (and vectorise).
 # -std=c99 implies -ffp-contract=off: no fused multiply-add, so every target rounds alike (a
-# GNU C build of the M4F diverges within 10 ticks: make target-check proves it). Say it
-# explicitly too, and coaster.pc passes it to every user.
+# fused M4F build differs on 22 of the check's 23 lines: make target-check proves it). Say it
+# explicitly too, and coaster.pc passes it to every user (lib/internal.h holds it as well).
 # Capacities (e.g. CAPS="-DCOASTER_MAX_SEGMENTS=8 -DCOASTER_STEPS=200"): the library, the
 # programs and the tests are built with them, and coaster.pc hands them to every user.
 CAPS ?=

@@ -57,9 +57,14 @@
 #if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(COASTER_ALLOW_EXCESS_PRECISION)
 #error "coaster: FLT_EVAL_METHOD is not 0 (float evaluated in a wider type): build with -fexcess-precision=fast (gcc, s390x) or -msse2 -mfpmath=sse (i386), or define COASTER_ALLOW_EXCESS_PRECISION"
 #endif
+/* -ffast-math lets the compiler reorder and fuse float arithmetic: results of its choosing. */
+#if defined(__FAST_MATH__) && !defined(COASTER_ALLOW_FAST_MATH)
+#error "coaster: -ffast-math changes float results from target to target: build without it, or define COASTER_ALLOW_FAST_MATH"
+#endif
 /* tcc 0.9.27 (x86-64) stores the second half of a 12-byte float struct returned in registers
  * as 8 bytes, over the local beside it: coaster_vec3 results corrupt what is next to them (the
- * physics' curvature comes out wrong). Refused unless COASTER_ALLOW_TCC is defined. */
+ * physics' curvature comes out wrong). Diagnosed on x86-64, refused on every tcc target alike
+ * (the others untested) unless COASTER_ALLOW_TCC is defined. */
 #if defined(__TINYC__) && __TINYC__ <= 927 && !defined(COASTER_ALLOW_TCC)
 #error "coaster: tcc 0.9.27 miscompiles functions returning coaster_vec3 (results wrong): use gcc or clang, or define COASTER_ALLOW_TCC"
 #endif

@@ -3,15 +3,16 @@
 #define COASTER_INTERNAL_H
 
 /* No fused multiply-add, however the library's files are compiled: a*b+c rounded once on
- * aarch64, s390x or an FMA x86 but twice elsewhere would part the targets. -std=c99 implies
- * -ffp-contract=off with gcc, but gcc's default GNU mode contracts, and clang contracts within
- * an expression even under -std=c99; a build that copies lib/ without the Makefile's flags
- * gets the same bits (make portable-check builds it so). Before any function, header ones too;
+ * aarch64, s390x or an FMA x86 but twice elsewhere would part the targets. gcc's ISO modes
+ * (-std=c99) contract nothing unless told to, but its default GNU modes do; clang contracts
+ * within an expression even under -std=c99. So a build that copies lib/ without the Makefile's
+ * flags gets the same bits (make portable-check builds it so). gcc's pragma only where it is
+ * needed: it also moves code a little (the optimize pragma is not meant to be everywhere).
  * COASTER_ALLOW_CONTRACTION lets fusing through (make target-check proves the difference). */
 #if defined(COASTER_ALLOW_CONTRACTION) /* results then differ between targets */
 #elif defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
-#elif defined(__GNUC__)
+#elif defined(__GNUC__) && !defined(__STRICT_ANSI__)
 #pragma GCC optimize("fp-contract=off")
 #endif
 

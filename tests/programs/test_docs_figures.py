@@ -68,7 +68,8 @@ def test_portable_lines_land_in_the_table_and_the_readme():
     assert "| i386 | gcc-12 | `-std=c99 -O2 (no project flags)` | refused: FLT_EVAL_METHOD is not 0 |" in body
     assert "| x86_64 | tcc-0.9.27 | `-DCOASTER_ALLOW_TCC` | **differs** 14/34 (documented) |" in body
     text = open(readme).read()
-    assert "2 builds bit-identical" in text and "1 refused" in text and "1 documented difference" in text, text
+    assert "2 builds bit-identical" in text and "1 refused at compile time with the documented message (FLT_EVAL_METHOD" in text, text
+    assert "1 documented difference (x86_64 tcc-0.9.27 `-DCOASTER_ALLOW_TCC`)" in text, text
     assert "caught on 7 of 24 lines" in text and "passed on s390x (16 programs, 111 tests)" in text
     assert run([TOOL, "--doc", doc, "--readme", readme, "--check", log]).returncode == 0
 

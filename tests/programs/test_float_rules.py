@@ -53,6 +53,14 @@ def test_wider_evaluation_is_refused_with_the_message():
         assert r.returncode == 0, r.stderr
 
 
+def test_fast_math_is_refused_unless_allowed():
+    need("clang")
+    for cc in ["gcc", "clang"]:
+        r = compile_lib(cc, "-O2", "-ffast-math")
+        assert r.returncode != 0 and "coaster: -ffast-math changes float results" in r.stderr, (cc, r.stderr[-300:])
+        assert compile_lib(cc, "-O2", "-ffast-math", "-DCOASTER_ALLOW_FAST_MATH").returncode == 0
+
+
 def test_tcc_is_refused_unless_allowed():
     need("tcc")
     r = run(["tcc", "-I" + LIB, "-c", os.path.join(LIB, "physics.c"), "-o", os.path.join(tmpdir(), "p.o")])
@@ -66,7 +74,7 @@ def fused(cc, *flags):
     out = os.path.join(tmpdir(), "b.s")
     r = compile_lib(cc, "-O2", *flags, out=out)
     assert r.returncode == 0, r.stderr
-    return len(re.findall(r"\bfn?m(add|sub)\b|\bfmadd|\bfmsub", open(out).read()))
+    return len(re.findall(r"\bfn?m(add|sub)|\bfml[as]\b", open(out).read()))
 
 
 def test_the_pragma_holds_contraction_off():

@@ -21,7 +21,7 @@ int main(int argc, char **argv)
     coaster_track_close(&track, NULL);
     if (stage >= 1) coaster_track_build_table(&track, NULL);
     if (stage >= 2) coaster_track_build_with(&track, &work, NULL);
-    if (stage >= 3) { /* past the station and onto the lift, then the ticks counted */
+    if (stage >= 3) { /* 25 s (station and lift), then the ticks counted: the drop and on */
         coaster_ride_init(&ride, &track, NULL, NULL);
         for (i = 0; i < 3000 + ticks; i++) coaster_ride_tick(&ride, &track, NULL);
     }
