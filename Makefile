@@ -23,16 +23,14 @@ WARN    := $(strip -std=c99 $(FLOAT_FLAGS) -pedantic -Wall -Wextra -Werror)
 # -std=c99 implies -ffp-contract=off: no fused multiply-add, so every target rounds alike (a
 # fused M4F build differs on 22 of the check's 23 lines: make target-check proves it). Say it
 # explicitly too, and coaster.pc passes it to every user (lib/internal.h holds it as well).
-# Capacities (e.g. CAPS="-DCOASTER_MAX_SEGMENTS=8 -DCOASTER_STEPS=200"): the library, the
-# programs and the tests are built with them, and coaster.pc hands them to every user.
-CAPS ?=
-PC_CAPS := $(if $(strip $(CAPS)),$(CAPS),$(shell sed -n 's/^\#define \(COASTER_MAX_SEGMENTS\|COASTER_STEPS\|COASTER_FRAME_KEYS\) \([0-9]*\).*/-D\1=\2/p' lib/coaster.h | tr '\n' ' '))
-LIBFLAGS := $(WARN) -fno-math-errno -ffp-contract=off -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib $(CAPS)
+# Sizes are chosen at run time since 0.4 (coaster_track_desc): no capacity is compiled in.
+LIBFLAGS := $(WARN) -fno-math-errno -ffp-contract=off -fPIC -fvisibility=hidden -DCOASTER_BUILD -Ilib
 
 LIB_SRC := $(wildcard lib/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
 LIB_A   := $(BUILD)/libcoaster.a
-LIB_SO  := $(BUILD)/libcoaster.so.0
+SONAME  := libcoaster.so.1
+LIB_SO  := $(BUILD)/$(SONAME)
 
 # tools/deps installs what is missing, per purpose: `run` (the programs), `check` (the tests, the
 # cores, the peers), `ride` (coaster-ride alone, on a Raspberry Pi).
@@ -42,7 +40,7 @@ else
 DEPS_STEP = true
 endif
 
-.PHONY: check-nl2-caps test coaster-ride docs-figures check-terse help check-opt check-house check-noalloc check-readme check-programs check-install check-clang run-tests
+.PHONY: test coaster-ride docs-figures check-terse help check-opt check-house check-noalloc check-readme check-programs check-install check-clang run-tests
 .PHONY: portable-check gpio-check check-gpio-judge target-check all lib programs run check install uninstall clean deps tests golden docs-renders docs-screens bench cross fuzz check-sanitize check-fuzz-regress check-gpio-v2 FORCE
 all: lib programs
 
@@ -74,15 +72,15 @@ $(LIB_A): $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(LIB_SO): $(LIB_OBJ)
-	$(CC) $(CFLAGS) -shared -Wl,-soname,libcoaster.so.0 $(LDFLAGS) -o $@ $^ -lm
-	ln -sf libcoaster.so.0 $(BUILD)/libcoaster.so
+	$(CC) $(CFLAGS) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ -lm
+	ln -sf $(SONAME) $(BUILD)/libcoaster.so
 
 deps:
 	$(DEPS_STEP) check
 
 # ---- programs -------------------------------------------------------------------
-FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common $(CAPS)
-COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/trackmesh.c frontends/common/figures.c frontends/common/report.c
+FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common
+COMMON_SRC := frontends/common/cli.c frontends/common/trackmem.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/trackmesh.c frontends/common/figures.c frontends/common/report.c
 COMMON_SRC += frontends/common/tracksave.c # the viewer's save that keeps the files' text
 COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
 
@@ -162,28 +160,20 @@ CMOCKA_CFLAGS := $(shell $(PKG_CONFIG) --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
-TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS) $(CAPS)
+TEST_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Itests $(CMOCKA_CFLAGS)
 
 $(BUILD)/tests/%: tests/%.c tests/helpers.h tests/report.h $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(TEST_FLAGS) $< -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
 
-# test_caps is a program built with other capacities than the library: its own -D values.
-$(BUILD)/tests/test_caps: tests/test_caps.c $(LIB_A)
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib $(CMOCKA_CFLAGS) -DCOASTER_STEPS=101 -DCOASTER_FRAME_KEYS=7 $< -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
 
 # nl2 tests: the NoLimits 2 CSV round trip links coaster-track's NL2 code (and the outfile it
 # writes through) into the test.
 NL2_SRC := frontends/track/nl2.c frontends/track/nl2csv.c frontends/track/fit.c
-$(BUILD)/tests/test_nl2: tests/test_nl2.c $(NL2_SRC) $(wildcard frontends/track/*.h) frontends/common/outfile.c frontends/common/cli.c tests/helpers.h $(LIB_A)
+NL2_COMMON := frontends/common/outfile.c frontends/common/cli.c frontends/common/trackmem.c
+$(BUILD)/tests/test_nl2: tests/test_nl2.c $(NL2_SRC) $(NL2_COMMON) $(wildcard frontends/track/*.h) tests/helpers.h $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(TEST_FLAGS) -Ifrontends/track -Ifrontends/common $< $(NL2_SRC) frontends/common/outfile.c frontends/common/cli.c -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
-
-# The round trip again at 128 segments, where every track of test_nl2 fits.
-check-nl2-caps:
-	$(MAKE) --no-print-directory NO_DEPS=1 -s BUILD=$(BUILD)/caps128 CAPS=-DCOASTER_MAX_SEGMENTS=128 $(BUILD)/caps128/tests/test_nl2
-	./$(BUILD)/caps128/tests/test_nl2
+	$(CC) $(CFLAGS) $(TEST_FLAGS) -Ifrontends/track -Ifrontends/common $< $(NL2_SRC) $(NL2_COMMON) -o $@ $(LIB_A) $(CMOCKA_LIBS) -lm
 
 tests: $(TEST_BIN)
 
@@ -265,7 +255,7 @@ check-opt:
 # The library as a firmware may build it, without message text (COASTER_NO_MESSAGES), warning-free
 # with gcc and clang (make target-check links and measures it on the cores).
 check-terse:
-	@for cc in gcc clang; do for f in $(LIB_SRC); do $$cc $(WARN) -fno-math-errno -ffp-contract=off -DCOASTER_BUILD -Ilib $(CAPS) \
+	@for cc in gcc clang; do for f in $(LIB_SRC); do $$cc $(WARN) -fno-math-errno -ffp-contract=off -DCOASTER_BUILD -Ilib \
 	    -DCOASTER_NO_MESSAGES -O2 -c $$f -o /dev/null || exit 1; done; done; echo "check-terse: the library builds without message text, gcc and clang"
 
 # Everything once more with clang, warnings as errors.
@@ -274,7 +264,7 @@ check-clang:
 
 check: deps
 	$(MAKE) --no-print-directory NO_DEPS=1 all tests
-	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-terse check-gpio-v2 check-gpio-judge run-tests check-nl2-caps check-fuzz-regress check-programs check-readme check-install check-clang
+	$(MAKE) --no-print-directory NO_DEPS=1 check-noalloc check-house check-terse check-gpio-v2 check-gpio-judge run-tests check-fuzz-regress check-programs check-readme check-install check-clang
 	@if command -v qemu-system-arm >/dev/null 2>&1 && command -v arm-none-eabi-gcc >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory NO_DEPS=1 target-check; \
 	else echo "check: qemu-system-arm or arm-none-eabi-gcc missing: target-check skipped (tools/deps installs them)"; fi
@@ -283,15 +273,15 @@ check: deps
 # ---- install ------------------------------------------------------------------
 coaster.pc.in: ;
 $(BUILD)/coaster.pc: coaster.pc.in lib/coaster.h FORCE
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|; s|@DATADIR@|$(DATADIR)|; s|@FLOAT@ |$(if $(FLOAT_FLAGS),$(FLOAT_FLAGS) ,)|; s|@CAPS@|$(strip $(PC_CAPS))|' $< > $@
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCDIR@|$(INCDIR)|; s|@VERSION@|$(VERSION)|; s|@DATADIR@|$(DATADIR)|; s| *@FLOAT@|$(if $(FLOAT_FLAGS), $(FLOAT_FLAGS),)|' $< > $@
 
 install: all $(BUILD)/coaster.pc
 	$(MAKE) --no-print-directory NO_DEPS=1 programs
 	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(DATADIR)
 	install -m 644 lib/coaster.h $(DESTDIR)$(INCDIR)/coaster.h
 	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/libcoaster.a
-	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/libcoaster.so.0
-	ln -sf libcoaster.so.0 $(DESTDIR)$(LIBDIR)/libcoaster.so
+	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libcoaster.so
 	install -m 644 $(BUILD)/coaster.pc $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
 	install -m 644 data/track-1.txt data/track-2.txt data/track-3.txt data/teapot.bpt $(DESTDIR)$(DATADIR)/
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
@@ -303,7 +293,7 @@ install: all $(BUILD)/coaster.pc
 	install -m 644 man/coaster-track.5 $(DESTDIR)$(MANDIR)/man5/
 
 uninstall:
-	rm -f $(DESTDIR)$(INCDIR)/coaster.h $(DESTDIR)$(LIBDIR)/libcoaster.a $(DESTDIR)$(LIBDIR)/libcoaster.so.0 \
+	rm -f $(DESTDIR)$(INCDIR)/coaster.h $(DESTDIR)$(LIBDIR)/libcoaster.a $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	      $(DESTDIR)$(LIBDIR)/libcoaster.so $(DESTDIR)$(LIBDIR)/pkgconfig/coaster.pc
 	rm -f $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(BINDIR)/%) $(PROGRAMS:$(BUILD)/%=$(DESTDIR)$(MANDIR)/man1/%.1) \
 	      $(DESTDIR)$(MANDIR)/man5/coaster-track.5
@@ -355,8 +345,8 @@ $(BUILD)/bench/bench: $(BENCH_SRC) tools/bench/bench.h tools/bench/baseline.h to
 BENCH_BIG := $(BUILD)/bench/big-32x1000 $(BUILD)/bench/big-300x1000 $(BUILD)/bench/big-300x10000
 $(BENCH_BIG): $(BUILD)/bench/big-%: tools/bench/big.c tools/bench/load.h $(LIB_SRC) $(wildcard lib/*.h)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(filter-out -fPIC,$(LIBFLAGS)) -DCOASTER_MAX_SEGMENTS=$(word 1,$(subst x, ,$*)) \
-	    -DCOASTER_STEPS=$(word 2,$(subst x, ,$*)) tools/bench/big.c $(LIB_SRC) -o $@ -lm -pthread
+	$(CC) $(CFLAGS) $(filter-out -fPIC,$(LIBFLAGS)) -DBIG_SEGMENTS=$(word 1,$(subst x, ,$*)) \
+	    -DBIG_STEPS=$(word 2,$(subst x, ,$*)) tools/bench/big.c $(LIB_SRC) -o $@ -lm -pthread
 
 bench: $(BUILD)/bench/bench $(BENCH_BIG) programs
 	BUILD=$(BUILD) tools/bench/run

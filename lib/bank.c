@@ -4,9 +4,7 @@
 #include <string.h>
 #include "physics.h"
 
-#define KEYS COASTER_FRAME_KEYS
 #define DEG (3.14159265358979f / 180.0f)
-#define NK (COASTER_MAX_SEGMENTS * KEYS)
 
 const char *coaster_bank_name(coaster_bank mode)
 {
@@ -22,9 +20,8 @@ coaster_result coaster_track_set_bank(coaster_track *track, coaster_bank mode, c
     track->bank_mode_ = mode;
     if (ride) track->bank_ride_ = *ride; else memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
     if (track->built_ == COASTER_BUILT_FRAMES) {
-        coaster_build_work work; /* the stack coaster_track_build takes */
-        coaster_priv_build_frames(track, &work);
-        coaster_priv_apply_bank(track, &work);
+        coaster_priv_build_frames(track);
+        coaster_priv_apply_bank(track);
     }
     return COASTER_OK;
 }
@@ -42,11 +39,11 @@ coaster_result coaster_track_set_segment_bank(coaster_track *track, int segment,
     return COASTER_OK;
 }
 
-static float key_t(int j) { return (float)j / (float)(KEYS - 1); }
+static float key_t(const coaster_track *tr, int j) { return (float)j / (float)(tr->keys_ - 1); }
 
 static float key_distance(const coaster_track *tr, int k)
 {
-    return coaster_priv_distance_of(tr, k / KEYS, key_t(k % KEYS));
+    return coaster_priv_distance_of(tr, k / tr->keys_, key_t(tr, k % tr->keys_));
 }
 
 /* Metres from each key to the next round the loop. */
@@ -68,10 +65,10 @@ typedef struct key_geo { vec3 *tan, *curv; float *y; } key_geo;
 static void key_sense(const coaster_track *tr, int k, const key_geo *g)
 {
     vec3 d1, d2;
-    coaster_priv_eval_raw(tr, k / KEYS, key_t(k % KEYS), NULL, &d1, &d2);
-    g->tan[k] = coaster_priv_unit_tangent(tr, k / KEYS, key_t(k % KEYS));
+    coaster_priv_eval_raw(tr, k / tr->keys_, key_t(tr, k % tr->keys_), NULL, &d1, &d2);
+    g->tan[k] = coaster_priv_unit_tangent(tr, k / tr->keys_, key_t(tr, k % tr->keys_));
     g->curv[k] = coaster_priv_curvature(d1, d2, g->tan[k]);
-    g->y[k] = coaster_priv_height(tr, k / KEYS, key_t(k % KEYS));
+    g->y[k] = coaster_priv_height(tr, k / tr->keys_, key_t(tr, k % tr->keys_));
 }
 
 /* The ride's speed at every key: constant mode's speed, or the physics ride's energy
@@ -92,7 +89,7 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
     for (i = 0, k = k0; i <= 2 * n; i++, k = k == n - 1 ? 0 : k + 1) {
         float y = geo->y[k], v2 = i == 0 ? d->start_speed * d->start_speed : 2.0f * (e - g * y);
         int added = 0;
-        v2 = coaster_priv_powered_v2(tr, k / KEYS, key_t(k % KEYS), d, v2, step[k ? k - 1 : n - 1], 1e30f, &added);
+        v2 = coaster_priv_powered_v2(tr, k / tr->keys_, key_t(tr, k % tr->keys_), d, v2, step[k ? k - 1 : n - 1], 1e30f, &added);
         if (!(v2 >= 0.0f)) v2 = 0.0f; /* a car that would not get here: bank it as standing */
         v[k] = COASTER_SQRTF(v2);
         e = 0.5f * v2 + g * y - coaster_priv_loss_per_m(d, drag_per_kg, geo->tan[k], geo->curv[k], v[k]) * step[k];
@@ -106,7 +103,7 @@ static void key_speeds(const coaster_track *tr, const coaster_ride_desc *d, int 
  * the angle from flipping over when the vertical load changes sign. */
 static float heartline(const coaster_track *tr, int k, float v, float g, const key_geo *geo)
 {
-    vec3 tan = geo->tan[k], up = tr->up_key_[k / KEYS][k % KEYS], a;
+    vec3 tan = geo->tan[k], up = tr->up_key_[k], a;
     float aup, alat, floor_up, lim = COASTER_BANK_MAX * DEG, phi;
     a = v_add(v_scale(geo->curv[k], v * v), v3(0.0f, g, 0.0f));
     aup = v_dot(a, up);
@@ -124,8 +121,8 @@ static void base_roll(const coaster_track *tr, int n, float *delta, const key_ge
     int k;
     for (k = 0; k < n; k++) {
         int p = k ? k - 1 : n - 1;
-        delta[k] = coaster_priv_roll_between(tr->up_key_[p / KEYS][p % KEYS], geo->tan[p],
-                                             tr->up_key_[k / KEYS][k % KEYS], geo->tan[k]);
+        delta[k] = coaster_priv_roll_between(tr->up_key_[p], geo->tan[p],
+                                             tr->up_key_[k], geo->tan[k]);
     }
 }
 
@@ -230,7 +227,7 @@ static int fixed_both(const coaster_track *tr, int s)
  * frame's own roll within it: d[j], key j from the segment's first (d[0] = 0). */
 static float fixed_turn(const coaster_track *tr, int s, const float *d)
 {
-    return (tr->bank_deg[(s + 1) % tr->count] - tr->bank_deg[s]) * DEG + d[KEYS - 1];
+    return (tr->bank_deg[(s + 1) % tr->count] - tr->bank_deg[s]) * DEG + d[tr->keys_ - 1];
 }
 
 static float seg_length(const coaster_track *tr, int s)
@@ -244,15 +241,15 @@ static float run_rate(const coaster_track *tr, int s, const float *d)
     int p = (s + tr->count - 1) % tr->count;
     float l0 = seg_length(tr, p), l1 = seg_length(tr, s);
     if (!fixed_both(tr, p) || !fixed_both(tr, s) || !(l0 > 0.0f) || !(l1 > 0.0f)) return 0.0f;
-    return 0.5f * (fixed_turn(tr, p, d + p * KEYS) / l0 + fixed_turn(tr, s, d + s * KEYS) / l1);
+    return 0.5f * (fixed_turn(tr, p, d + p * tr->keys_) / l0 + fixed_turn(tr, s, d + s * tr->keys_) / l1);
 }
 
 /* The bank at key k of a segment fixed at both ends (d as above, for the whole track). */
 static float fixed_between(const coaster_track *tr, int k, const float *d)
 {
-    int s = k / KEYS, j = k % KEYS;
-    float len = seg_length(tr, s), turn = fixed_turn(tr, s, d + s * KEYS);
-    float x = len > 0.0f ? (key_distance(tr, k) - tr->seg_start_[s]) / len : key_t(j);
+    int s = k / tr->keys_, j = k % tr->keys_;
+    float len = seg_length(tr, s), turn = fixed_turn(tr, s, d + s * tr->keys_);
+    float x = len > 0.0f ? (key_distance(tr, k) - tr->seg_start_[s]) / len : key_t(tr, j);
     float m0 = run_rate(tr, s, d), m1 = run_rate(tr, (s + 1) % tr->count, d), whole;
     x = x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; /* a joint's keys may round a hair apart */
     whole = turn * x * x * (3.0f - 2.0f * x) + len * (m0 * x * (x - 1.0f) * (x - 1.0f) + m1 * x * x * (x - 1.0f));
@@ -263,8 +260,8 @@ static float fixed_between(const coaster_track *tr, int k, const float *d)
  * segment, from its first key). */
 static float with_fixed(const coaster_track *tr, int k, float automatic, const float *d)
 {
-    int s = k / KEYS, next = (s + 1) % tr->count;
-    float u = key_t(k % KEYS), w = u * u * (3.0f - 2.0f * u), a, b;
+    int s = k / tr->keys_, next = (s + 1) % tr->count;
+    float u = key_t(tr, k % tr->keys_), w = u * u * (3.0f - 2.0f * u), a, b;
     if (fixed_both(tr, s)) return fixed_between(tr, k, d);
     a = tr->bank_fixed[s] ? tr->bank_deg[s] * DEG : automatic;
     b = tr->bank_fixed[next] ? tr->bank_deg[next] * DEG : automatic;
@@ -285,24 +282,26 @@ static float own_weight(float ty)
 }
 
 /* d[k]: how far the base frame rolls on its own (where steep) from its segment's first key to k. */
-static void own_roll(int n, const float *delta, const key_geo *geo, float *d)
+static void own_roll(const coaster_track *tr, int n, const float *delta, const key_geo *geo, float *d)
 {
     int k;
     for (k = 0; k < n; k++)
-        d[k] = k % KEYS == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo->tan[k].y) + own_weight(geo->tan[k - 1].y));
+        d[k] = k % tr->keys_ == 0 ? 0.0f : d[k - 1] + delta[k] * 0.5f * (own_weight(geo->tan[k].y) + own_weight(geo->tan[k - 1].y));
 }
 
-void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work)
+void coaster_priv_apply_bank(coaster_track *tr)
 {
-    float(*key)[NK] = work->u_.bank_.key_;
-    float *phi = key[0], *v = key[1], *delta = key[2], *step = key[3], *lo = key[4];
+    size_t nk = (size_t)tr->cap_ * (size_t)tr->keys_; /* the working rows: six of floats, two of vectors */
+    float *phi = coaster_priv_work(tr, 0, nk), *v = coaster_priv_work(tr, 1, nk), *delta = coaster_priv_work(tr, 2, nk);
+    float *step = coaster_priv_work(tr, 3, nk), *lo = coaster_priv_work(tr, 4, nk);
     key_geo geo_rows, *geo = &geo_rows;
     coaster_ride_desc d = coaster_ride_desc_resolve(&tr->bank_ride_);
-    int n = tr->count * KEYS, k, any_fixed = 0;
-    if (n < KEYS) return; /* a built track has a segment at least (and the compiler cannot know) */
+    int n = tr->count * tr->keys_, k, any_fixed = 0;
+    if (n < tr->keys_) return; /* a built track has a segment at least (and the compiler cannot know) */
     for (k = 0; k < tr->count; k++) any_fixed |= tr->bank_fixed[k];
     if (tr->bank_mode_ == COASTER_BANK_NONE && !any_fixed) return;
-    geo->tan = work->u_.bank_.geo_[0], geo->curv = work->u_.bank_.geo_[1], geo->y = key[5];
+    geo->tan = (vec3 *)coaster_priv_work(tr, 6, nk), geo->curv = (vec3 *)coaster_priv_work(tr, 9, nk);
+    geo->y = coaster_priv_work(tr, 5, nk);
     key_steps(tr, n, step); /* metres to the next key, and the geometry, once */
     for (k = 0; k < n; k++) key_sense(tr, k, geo);
     base_roll(tr, n, delta, geo);
@@ -316,9 +315,9 @@ void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work)
     } else {
         memset(phi, 0, sizeof(float) * (size_t)n);
     }
-    if (any_fixed) own_roll(n, delta, geo, lo); /* lo is free again: the base frame's own roll */
+    if (any_fixed) own_roll(tr, n, delta, geo, lo); /* lo is free again: the base frame's own roll */
     for (k = 0; k < n; k++) {
-        vec3 *up = &tr->up_key_[k / KEYS][k % KEYS], tan = geo->tan[k];
+        vec3 *up = &tr->up_key_[k], tan = geo->tan[k];
         float a = any_fixed ? with_fixed(tr, k, phi[k], lo) : phi[k], sn, cs;
         if (a == 0.0f) continue;
         coaster_priv_sincos(a, &sn, &cs);

@@ -48,10 +48,10 @@ static inline float key_float(int32_t k)
  * build). */
 static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
 {
-    const float *x = tr->pos_[s][0], *y = tr->pos_[s][1], *z = tr->pos_[s][2];
+    const float *x = coaster_priv_pos(tr, s, 0), *y = coaster_priv_pos(tr, s, 1), *z = coaster_priv_pos(tr, s, 2);
     int32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
-    int i;
-    for (i = 0; i < COASTER_STEPS; i++) {
+    int i, n = tr->steps_;
+    for (i = 0; i < n; i++) {
         int32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
         a0 = p < a0 ? p : a0, b0 = p > b0 ? p : b0;
         a1 = q < a1 ? q : a1, b1 = q > b1 ? q : b1;
@@ -60,14 +60,16 @@ static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
     lo[0] = a0, lo[1] = a1, lo[2] = a2, hi[0] = b0, hi[1] = b1, hi[2] = b2;
 }
 
-/* The tables, with room for each sample's t (divided once per build) and its speed's rate. */
-static coaster_result build_table(coaster_track *track, float *tt, float *g, coaster_status *st)
+/* The tables, in the working rows each sample's t (divided once per build) and its speed's rate. */
+coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
-    float total = 0.0f;
+    float total = 0.0f, *tt, *g;
     int32_t lo[3], hi[3]; /* the box, as order_key */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
+    if (!track->work_) return coaster_priv_error(st, COASTER_EINVAL, "a prebuilt track cannot be written");
+    tt = coaster_priv_work(track, 0, (size_t)track->steps_), g = coaster_priv_work(track, 1, (size_t)track->steps_);
     if (track->count < 1) return coaster_priv_error(st, COASTER_EEMPTY, "track has no segments");
     for (s = 0; s < track->count; s++)
         for (i = 0; i < 4; i++) {
@@ -84,11 +86,11 @@ static coaster_result build_table(coaster_track *track, float *tt, float *g, coa
                                   "track is not closed: a segment does not begin where the one before ends at segment ",
                                   s, " (coaster_track_close joins them, as the report's SetupCurves)");
     for (i = 0; i < 3; i++) lo[i] = hi[i] = order_key((&track->cp[0][0].x)[i]);
-    coaster_priv_sample_ts(tt);
+    coaster_priv_sample_ts(tt, track->steps_);
     for (s = 0; s < track->count; s++) {
         coaster_priv_build_segment(track, s, tt, g);
         track->seg_start_[s] = total;
-        total += track->arc_[s][COASTER_STEPS - 1];
+        total += coaster_priv_arc(track, s)[track->steps_ - 1];
         widen(track, s, lo, hi); /* the centreline's bounds, at the table's samples */
     }
     track->bbox_min_ = v3(key_float(lo[0]), key_float(lo[1]), key_float(lo[2]));
@@ -103,28 +105,32 @@ static coaster_result build_table(coaster_track *track, float *tt, float *g, coa
     return COASTER_OK;
 }
 
-coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
+coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
 {
-    float tt[COASTER_STEPS], g[COASTER_STEPS];
-    return build_table(track, tt, g, st);
-}
-
-coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st)
-{
-    coaster_result r = coaster_priv_check_track(track, 0, st);
-    if (r == COASTER_OK)
-        r = work ? build_table(track, work->u_.step_[0], work->u_.step_[1], st) : coaster_priv_error(st, COASTER_EINVAL, "NULL build scratch");
+    coaster_result r = coaster_track_build_table(track, st);
     if (r != COASTER_OK) return r;
-    coaster_priv_build_frames(track, work);
-    coaster_priv_apply_bank(track, work);
+    coaster_priv_build_frames(track);
+    coaster_priv_apply_bank(track);
     track->built_ = COASTER_BUILT_FRAMES;
     return COASTER_OK;
 }
 
-coaster_result coaster_track_build(coaster_track *track, coaster_status *st)
+/* A built track's tables into a track of the same steps and keys. */
+static void copy_tables(coaster_track *dst, const coaster_track *src, size_t n)
 {
-    coaster_build_work work; /* on the stack: coaster_track_build_with takes the caller's */
-    return coaster_track_build_with(track, &work, st);
+    size_t samples = n * (size_t)src->steps_;
+    memcpy(dst->coef_, src->coef_, n * sizeof src->coef_[0]);
+    memcpy(dst->dcoef_, src->dcoef_, n * sizeof src->dcoef_[0]);
+    memcpy(dst->pos_, src->pos_, samples * 3u * sizeof(float));
+    memcpy(dst->tan_, src->tan_, samples * 3u * sizeof(float));
+    memcpy(dst->arc_, src->arc_, samples * sizeof(float));
+    memcpy(dst->seg_start_, src->seg_start_, (n + 1u) * sizeof(float));
+    memcpy(dst->up_key_, src->up_key_, n * (size_t)src->keys_ * sizeof(vec3));
+    dst->length_ = src->length_;
+    dst->twist_ = src->twist_;
+    dst->bbox_min_ = src->bbox_min_;
+    dst->bbox_max_ = src->bbox_max_;
+    dst->built_ = src->built_;
 }
 
 /* Build again as far as it was built. */
@@ -172,9 +178,7 @@ coaster_result coaster_track_split_segment(coaster_track *track, int segment, fl
         return coaster_priv_failn(st, COASTER_EINVAL, coaster_priv_at(0, segment), "no such segment: ", segment, "");
     if (!(t > 0.0f && t < 1.0f))
         return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, segment), "split t must be inside (0, 1)");
-    if (track->count >= COASTER_MAX_SEGMENTS)
-        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(0, segment), "more than ",
-                                  COASTER_MAX_SEGMENTS, " segments (COASTER_MAX_SEGMENTS)");
+    if (track->count >= track->cap_) return coaster_priv_full(track, segment, st);
     level = track->built_;
     coaster_priv_get_segment(track, segment, &saved);
     coaster_priv_split_halves(track, segment, t, half);
@@ -210,4 +214,31 @@ coaster_result coaster_track_remove_segment(coaster_track *track, int segment, c
     coaster_priv_put_segment(track, prev, &saved[0]);
     rebuild(track, level, NULL);
     return r;
+}
+
+coaster_result coaster_track_copy(coaster_track *dst, const coaster_track *src, coaster_status *st)
+{
+    size_t n;
+    coaster_result r;
+    if ((r = coaster_priv_check_track(src, 0, st)) != COASTER_OK || (r = coaster_priv_check_track(dst, 0, st)) != COASTER_OK)
+        return r;
+    if (dst == src) return COASTER_OK;
+    if (!dst->work_) return coaster_priv_error(st, COASTER_EINVAL, "a prebuilt track cannot be written");
+    if (src->count > dst->cap_) return coaster_priv_full(dst, -1, st);
+    n = (size_t)src->count;
+    memcpy(dst->cp, src->cp, n * sizeof src->cp[0]);
+    memcpy(dst->lift, src->lift, n);
+    memcpy(dst->bank_fixed, src->bank_fixed, n);
+    memcpy(dst->lift_speed, src->lift_speed, n * sizeof(float));
+    memcpy(dst->bank_deg, src->bank_deg, n * sizeof(float));
+    memcpy(dst->src_line, src->src_line, n * sizeof(int));
+    memcpy(dst->section, src->section, n * sizeof src->section[0]);
+    dst->count = src->count;
+    dst->bank_mode_ = src->bank_mode_;
+    dst->bank_ride_ = src->bank_ride_;
+    dst->built_ = 0;
+    if (!src->built_) return COASTER_OK;
+    if (dst->steps_ != src->steps_ || dst->keys_ != src->keys_) return rebuild(dst, src->built_, st);
+    copy_tables(dst, src, n);
+    return COASTER_OK;
 }

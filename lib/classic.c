@@ -72,7 +72,7 @@ static void classic_constant(coaster_ride *ride, const coaster_track *tr)
     if (d < ride->distance_) ride->laps_++;
     ride->distance_ = d;
     ride->distance_lo_ = 0.0f;
-    coaster_cursor_find(tr, &ride->cursor_, d, &ride->segment_, &ride->t_, NULL);
+    coaster_priv_cursor_find(tr, &ride->cursor_.segment, &ride->cursor_.sample, d, &ride->segment_, &ride->t_);
 }
 
 void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
@@ -87,8 +87,8 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
         return;
     }
     /* k of the fixed-step table sample under the car */
-    i = (int)(ride->t_ * (float)(COASTER_STEPS - 1));
-    coaster_priv_eval_raw(tr, seg, (float)i / (float)(COASTER_STEPS - 1), NULL, &d1, NULL);
+    i = (int)(ride->t_ * tr->last_);
+    coaster_priv_eval_raw(tr, seg, (float)i / tr->last_, NULL, &d1, NULL);
     k = coaster_priv_slope(d1);
     ride->step_ = coaster_classic_step(ride->step_, k, ride->desc_.mass, ride->desc_.gravity, dt);
     /* Where the bands would leave the car stopped (a climb steeper than they were tuned
@@ -111,7 +111,7 @@ void coaster_priv_tick_classic(coaster_ride *ride, const coaster_track *tr)
         if (++seg >= tr->count) { seg = 0; ride->laps_++; }
     }
     ride->segment_ = seg;
-    coaster_track_distance_of(tr, seg, ride->t_, &dist, NULL);
+    dist = coaster_priv_distance_of(tr, seg, ride->t_);
     ride->distance_ = dist;
     ride->distance_lo_ = 0.0f;
     moved = ride->distance_ - ride->prev_distance_;

@@ -79,25 +79,16 @@ extern "C" {
 #define COASTER_API
 #endif
 
-#define COASTER_VERSION "0.3.1"
+#define COASTER_VERSION "0.4.0"
+#define COASTER_VERSION_NUM 400 /* major * 10000 + minor * 100 + patch */
 
-/* ---- capacities (stb-style: override with -D) ---------------------------- */
-#ifndef COASTER_MAX_SEGMENTS
-#define COASTER_MAX_SEGMENTS 32   /* cubic segments in one track */
-#endif
-#ifndef COASTER_STEPS
-#define COASTER_STEPS 1000        /* fixed samples per segment, as in the report */
-#endif
-#ifndef COASTER_FRAME_KEYS
-#define COASTER_FRAME_KEYS 64     /* rotation-minimizing frame keys per segment */
-#endif
-#ifndef COASTER_MAX_LINE
+/* ---- sizes -------------------------------------------------------------------------- */
+#define COASTER_STEPS 1000        /* default samples per segment, as in the report */
+#define COASTER_FRAME_KEYS 64     /* default rotation-minimizing frame keys per segment */
 #define COASTER_MAX_LINE 256      /* longest accepted track-file line, bytes */
-#endif
 #define COASTER_MAX_COORD 1e6f    /* largest accepted |coordinate| */
-#ifndef COASTER_SECTIONS
-#define COASTER_SECTIONS 2        /* brake, station or launch sections per segment */
-#endif
+#define COASTER_SECTIONS 2        /* brake, station or launch sections a segment may hold */
+#define COASTER_LIMIT_SEGMENTS 1000000 /* the most segments one track may hold */
 
 /* ---- constants (what the ride and the bank hold to; docs/reference.md) ------------ */
 #define COASTER_DISABLED (-1.0f)  /* for a desc's friction or drag: none at all (0 means default) */
@@ -112,21 +103,6 @@ extern "C" {
 #define COASTER_BANK_MAX 175.0f   /* the heartline angle is held to this many degrees */
 #define COASTER_KINK_DEG 1.0f     /* a joint whose tangents turn more than this is a kink */
 #define COASTER_MAX_ADVANCE_TICKS 20000000 /* ticks one coaster_ride_advance runs at most */
-
-/* The structs' layout revision: 3 since 0.3 (the power basis kept power-major), 0 before. */
-#define COASTER_LAYOUT 3u
-/* The capacities and the layout as one number. A program and the library built with different
- * values disagree on every struct's layout; the calls that set a struct up (coaster_track_init,
- * coaster_track_random, coaster_morph_start) pass this and sizeof, and refuse with
- * COASTER_EMISMATCH instead of writing past the caller's struct, and a track set up by another
- * layout (a prebuilt track from an older coaster-prebuild) is refused by every call. Build with the
- * flags `pkg-config --cflags coaster` gives. */
-#define COASTER_CAPS (((uint32_t)COASTER_MAX_SEGMENTS << 22) ^ ((uint32_t)COASTER_STEPS << 8) ^ (uint32_t)COASTER_FRAME_KEYS ^ \
-                      ((uint32_t)COASTER_LAYOUT << 18))
-
-#if COASTER_STEPS < 2 || COASTER_FRAME_KEYS < 2 || COASTER_MAX_SEGMENTS < 1
-#error "coaster: COASTER_STEPS and COASTER_FRAME_KEYS must be >= 2, COASTER_MAX_SEGMENTS >= 1"
-#endif
 
 /* ---- status ---------------------------------------------------------------- */
 typedef enum coaster_result {
@@ -236,67 +212,74 @@ typedef struct coaster_section {
 } coaster_section;
 COASTER_API const char *coaster_section_name(coaster_section_kind kind);
 
-/*
- * Storage (docs/reference.md, "Tables"): per segment and fixed step i (t = i / (COASTER_STEPS
- * - 1)) the track holds, in float and structure-of-arrays order, the point the report's
- * ComputeBezier cascade gives (bit for bit), its unit tangent and the segment-local arc
- * length: 28 bytes a sample. Reading a sample is a table read. Frames are kept at
- * COASTER_FRAME_KEYS keys per segment. With the default capacities a track is 927,908 bytes
- * on x86-64 (docs/reference.md, "Tables", lists the parts); keep it in static storage.
- */
+/* ---- the track's memory (jsmn's way: the caller hands it in) --------------------------------
+ * A track holds, per segment and fixed step i (t = i / (steps - 1)), in float and
+ * structure-of-arrays order, the point the report's ComputeBezier cascade gives (bit for bit), its
+ * unit tangent and the segment-local arc length (28 B a sample), the frame at `frame_keys` keys (12
+ * B a key) and the build's working rows (48 B a key): docs/library.md, "Memory", lists every part.
+ * Sizes are chosen at run time; zero means default. */
+typedef struct coaster_track_desc {
+    int segments;   /* the most segments the track may hold: 32 (1 .. COASTER_LIMIT_SEGMENTS) */
+    int steps;      /* samples per segment: COASTER_STEPS, the report's 1000 (2 .. 100000) */
+    int frame_keys; /* frame keys per segment: COASTER_FRAME_KEYS (2 .. 4096) */
+} coaster_track_desc;
+#define COASTER_PRIV_A16(n) ((((size_t)(n)) + 15u) & ~(size_t)15u)
+#define COASTER_PRIV_MAX(a, b) ((a) > (b) ? (a) : (b))
+/* The bytes coaster_track_init needs, as a constant expression for static storage (give every
+ * argument, defaults included): equal to coaster_track_bytes for the same sizes. */
+#define COASTER_TRACK_BYTES(segments, steps, keys) \
+    (15u + COASTER_PRIV_A16((size_t)(segments) * 48u) + 2u * COASTER_PRIV_A16(segments) + \
+     3u * COASTER_PRIV_A16((size_t)(segments) * 4u) + COASTER_PRIV_A16((size_t)(segments) * 32u) + \
+     2u * COASTER_PRIV_A16((size_t)(segments) * 64u) + 2u * COASTER_PRIV_A16((size_t)(segments) * (steps) * 12u) + \
+     COASTER_PRIV_A16((size_t)(segments) * (steps) * 4u) + COASTER_PRIV_A16(((size_t)(segments) + 1u) * 4u) + \
+     COASTER_PRIV_A16((size_t)(segments) * (keys) * 12u) + \
+     COASTER_PRIV_A16(COASTER_PRIV_MAX((size_t)(steps) * 8u, (size_t)(segments) * (keys) * 48u)))
+/* The same at run time; 0 for sizes out of range (or a size that does not fit a size_t). */
+COASTER_API size_t coaster_track_bytes(const coaster_track_desc *desc);
+
+/* The track: a header the caller owns, its arrays in the memory handed to coaster_track_init. The
+ * public fields are read and written freely (for segments 0..count-1); private ones end in '_'. */
 typedef struct coaster_track {
-    uint32_t caps_;                              /* private: COASTER_CAPS it was set up with */
-    int count;                                   /* segments */
-    coaster_vec3 cp[COASTER_MAX_SEGMENTS][4];    /* control points */
-    unsigned char lift[COASTER_MAX_SEGMENTS];    /* 1: chain lift segment */
-    float lift_speed[COASTER_MAX_SEGMENTS];      /* m/s, 0: the ride's default */
-    int src_line[COASTER_MAX_SEGMENTS];          /* line of the segment's first point */
-    unsigned char bank_fixed[COASTER_MAX_SEGMENTS]; /* 1: a `bank` line fixes the roll at the start */
-    float bank_deg[COASTER_MAX_SEGMENTS];        /* that roll, degrees, positive towards the right */
-    coaster_section section[COASTER_MAX_SEGMENTS][COASTER_SECTIONS]; /* brake, station, launch runs */
-    coaster_bank bank_mode_;                     /* private: auto (0) or none; coaster_track_set_bank */
-    coaster_ride_desc bank_ride_;                /* private: the ride auto-bank is for (zero: default) */
-    /* private, derived by coaster_track_build() (read them through the calls below): */
-    int built_;
-    float coef_[COASTER_MAX_SEGMENTS][4][4];      /* c0..c3 of c0 + c1 t + c2 t^2 + c3 t^3, each x,y,z,0 */
-    float dcoef_[COASTER_MAX_SEGMENTS][4][4];     /* c1, 2 c2, 3 c3, 6 c3 (the derivatives' own), each x,y,z,0 */
-    float pos_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* x, y, z: the report's de Casteljau point at sample i */
-    float tan_[COASTER_MAX_SEGMENTS][3][COASTER_STEPS]; /* unit tangent at sample i */
-    float arc_[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length at sample i */
-    float seg_start_[COASTER_MAX_SEGMENTS + 1];   /* loop distance at each segment start */
-    float length_;                                /* whole loop, metres */
-    coaster_vec3 up_key_[COASTER_MAX_SEGMENTS][COASTER_FRAME_KEYS]; /* banked up at t = j/(KEYS-1) */
-    float twist_;                                 /* seam twist spread over near-vertical parts, radians */
+    int count;                          /* segments */
+    coaster_vec3 (*cp)[4];              /* control points */
+    unsigned char *lift;                /* 1: chain lift segment */
+    float *lift_speed;                  /* m/s, 0: the ride's default */
+    int *src_line;                      /* line of the segment's first point */
+    unsigned char *bank_fixed;          /* 1: a `bank` line fixes the roll at the start */
+    float *bank_deg;                    /* that roll, degrees, positive towards the right */
+    coaster_section (*section)[COASTER_SECTIONS]; /* brake, station, launch runs */
+    /* private (docs/library.md, "Memory"): */
+    uint32_t magic_;
+    int cap_, steps_, keys_, built_;
+    float last_, inv_last_;             /* steps - 1 and its reciprocal, for t = i / (steps - 1) */
+    coaster_bank bank_mode_;
+    coaster_ride_desc bank_ride_;
+    float (*coef_)[4][4], (*dcoef_)[4][4]; /* the power basis and its derivatives' */
+    float *pos_, *tan_, *arc_;          /* [segment][x, y, z][step], [segment][step] */
+    float *seg_start_;                  /* loop distance at each segment start (count + 1) */
+    coaster_vec3 *up_key_;              /* [segment][key] */
+    float *work_;                       /* the build's working rows (NULL: a const, prebuilt track) */
+    void *mem_;                         /* what coaster_track_init was given */
+    float length_, twist_;
     coaster_vec3 bbox_min_, bbox_max_;
 } coaster_track;
 
-/* A build's scratch (all private): the table's per sample (t, the speed's rate), then the bank's
- * at every frame key (roll, speed, base roll, step, bound, height; tangent, curvature).
- * coaster_track_build keeps one on its stack: 98,304 bytes with the default capacities, 1,152
- * with the small ones (docs/reference.md, "Tables"). Where the stack is short, keep one in static
- * storage and build with coaster_track_build_with: then a build needs about 600 bytes of stack
- * whatever the capacities. */
-typedef struct coaster_build_work {
-    union { /* the table's part is done with before the bank's begins */
-        float step_[2][COASTER_STEPS];
-        struct {
-            float key_[6][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-            coaster_vec3 geo_[2][COASTER_MAX_SEGMENTS * COASTER_FRAME_KEYS];
-        } bank_;
-    } u_;
-} coaster_build_work;
-
-/* Set the track up empty (no segments, auto-bank for the default ride). It writes only the
- * track's header, whatever the capacities: a segment's fields are written when it is added or
- * parsed, its tables when it is built, and the fields of segments beyond count are unspecified
- * (a program that fills cp, lift, ... itself sets every field of each segment). COASTER_EMISMATCH (and the track untouched) if this program
- * was compiled with other capacities than the library. Every other call on a track that was
- * not set up this way (or by coaster_track_random) fails with COASTER_EMISMATCH. */
-COASTER_API coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_t caps);
-static inline coaster_result coaster_track_init(coaster_track *track)
-{
-    return coaster_track_init_for(track, sizeof *track, COASTER_CAPS);
-}
+/* Set the track up empty in `mem` (size bytes, at least coaster_track_bytes(desc); any alignment:
+ * a few bytes are skipped to align it), with auto-bank for the default ride. The memory is the
+ * track's until it is given another; nothing else is kept. COASTER_ESPACE (naming the bytes
+ * needed) when size is too small, COASTER_ERANGE for a desc out of range. Every call on a track
+ * not set up this way (or emitted by coaster_track_emit_c) fails with COASTER_EINVAL. */
+COASTER_API coaster_result coaster_track_init(coaster_track *track, void *mem, size_t size, const coaster_track_desc *desc,
+                                              coaster_status *st);
+/* The sizes the track was set up with (defaults resolved), and the memory it was given (NULL for a
+ * track never set up, or a prebuilt one): for the caller to free or reuse. */
+COASTER_API coaster_track_desc coaster_track_sizes(const coaster_track *track);
+COASTER_API void *coaster_track_memory(const coaster_track *track);
+/* Copy src's segments, settings and (same steps and keys, src built) tables into dst, which keeps
+ * its own memory: how a program grows a track (set up a larger one, copy, retry what needed room).
+ * COASTER_ECAPACITY when dst holds fewer segments than src has; dst unchanged on failure. Other
+ * steps or keys: the segments are copied and dst rebuilt as far as src was. */
+COASTER_API coaster_result coaster_track_copy(coaster_track *dst, const coaster_track *src, coaster_status *st);
 /* Append one segment (control points as given; not closed, not built). */
 COASTER_API coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec3 cp[4],
                                                      int lift, float lift_speed, coaster_status *st);
@@ -314,8 +297,6 @@ COASTER_API coaster_result coaster_track_make_c2(coaster_track *track, coaster_s
 /* Build the tables, then the frames and their bank. Fails on an empty, open or zero-length
  * track (the track is then not built). */
 COASTER_API coaster_result coaster_track_build(coaster_track *track, coaster_status *st);
-/* The same with the caller's scratch (not NULL; its contents do not matter before or after). */
-COASTER_API coaster_result coaster_track_build_with(coaster_track *track, coaster_build_work *work, coaster_status *st);
 /* Build only the fixed-step tables (points, tangents, arc length) and what evaluation needs,
  * not the frames: for programs that use the track as a curve, or ride it for its speed (a
  * small firmware then links no frame or bank code). The calls that need a frame
@@ -399,83 +380,31 @@ typedef struct coaster_point {
     float pitch;               /* atan2(dy, horizontal run), positive climbing */
 } coaster_point;
 
-/* Evaluate at (segment, t), t in [0,1]: every field. */
-COASTER_API coaster_result coaster_track_eval(const coaster_track *track, int segment, float t,
-                                              coaster_point *out, coaster_status *st);
-/* The same with only the parts asked for (segment, t, distance, pos and tangent always; the
- * fields of a part not asked for are zero). coaster_track_eval is COASTER_POINT_ALL. */
-#define COASTER_POINT_FRAME 1u      /* up, lateral (needs coaster_track_build) */
+/* The one query: the point at (segment, t), t in [0, 1], or with segment COASTER_BY_DISTANCE at
+ * the loop distance t (wrapped into [0, length)). segment, t, distance, pos and tangent always;
+ * the parts asked for besides (the fields of the others are zero). By default position and
+ * tangent come from the report's cascade (at t = i / (steps - 1): the table's sample bit for bit;
+ * the distance is linear between samples); COASTER_POINT_FAST takes them from the power basis
+ * instead (Horner: faster, within 3e-5 m of the cascade on a 100 m track). A frame needs
+ * coaster_track_build (coaster_track_build_table: COASTER_EINVAL). */
+#define COASTER_BY_DISTANCE (-1)
+#define COASTER_POINT_FRAME 1u      /* up, lateral */
 #define COASTER_POINT_CURVATURE 2u  /* curvature */
 #define COASTER_POINT_PITCH 4u      /* pitch, slope_k */
 #define COASTER_POINT_ALL 7u
-COASTER_API coaster_result coaster_track_eval_parts(const coaster_track *track, int segment, float t,
-                                                    unsigned parts, coaster_point *out, coaster_status *st);
-/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_eval at t = i / (COASTER_STEPS - 1)
- * gives the same point. Sample i (0..COASTER_STEPS-1) of the fixed-step table of a segment, as a full point
- * (pos, tangent and distance read from the table). */
-COASTER_API coaster_result coaster_track_sample(const coaster_track *track, int segment, int i,
-                                                coaster_point *out, coaster_status *st);
-/* Random access by loop distance (wrapped into [0, length)). */
-COASTER_API coaster_result coaster_track_at_distance(const coaster_track *track, float distance,
-                                                     coaster_point *out, coaster_status *st);
+#define COASTER_POINT_FAST 8u       /* position and tangent by the power basis */
+COASTER_API coaster_result coaster_track_point(const coaster_track *track, int segment, float t, unsigned parts,
+                                               coaster_point *out, coaster_status *st);
 
-/* The lean queries: position, unit tangent and loop distance, nothing else. */
-typedef struct coaster_sample { coaster_vec3 pos, tangent; float distance; } coaster_sample;
-/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_table reads it in place, and
- * coaster_track_eval_lean at a sample's t gives it bit for bit. Sample i of a segment's table. */
-COASTER_API coaster_result coaster_track_read(const coaster_track *track, int segment, int i,
-                                              coaster_sample *out, coaster_status *st);
-/* At any (segment, t), by the same cascade as the table: at t = i / (COASTER_STEPS - 1) it
- * gives the table's sample bit for bit; between samples the exact point and tangent, the
- * distance linear between the samples' arc lengths. */
-COASTER_API coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, float t,
-                                                   coaster_sample *out, coaster_status *st);
-/* At a loop distance (wrapped into [0, length)). */
-COASTER_API coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance,
-                                                          coaster_sample *out, coaster_status *st);
-
-/* The same outputs by the power basis (Horner on coefficients kept at build), which is faster
- * than the cascade: within 3e-5 m of it on a 100 m track (float coefficients lose a little), so
- * not the table's values bit for bit at a sample's t. For queries at any t in inner loops. */
-COASTER_API coaster_result coaster_track_eval_fast(const coaster_track *track, int segment, float t,
-                                                   coaster_sample *out, coaster_status *st);
-COASTER_API coaster_result coaster_track_fast_at_distance(const coaster_track *track, float distance,
-                                                          coaster_sample *out, coaster_status *st);
-/* Sample i of a segment's table, inline and unchecked: for a built track (either build), a
- * segment 0..count-1 and i 0..COASTER_STEPS-1, what coaster_track_read gives, at the cost of a
- * plain array read (the checked calls cost more than the read itself). */
-static inline coaster_sample coaster_track_peek(const coaster_track *track, int segment, int i)
-{
-    coaster_sample s;
-    s.pos.x = track->pos_[segment][0][i];
-    s.pos.y = track->pos_[segment][1][i];
-    s.pos.z = track->pos_[segment][2][i];
-    s.tangent.x = track->tan_[segment][0][i];
-    s.tangent.y = track->tan_[segment][1][i];
-    s.tangent.z = track->tan_[segment][2][i];
-    s.distance = track->seg_start_[segment] + track->arc_[segment][i];
-    return s;
-}
-
-/* A segment's whole table, for reading in place (valid until the track changes):
- * sample i is (x[i], y[i], z[i]), tangent (tx[i], ty[i], tz[i]), loop distance
- * start + arc[i]; count is COASTER_STEPS. */
+/* A segment's whole table, read in place for hot loops (valid until the track changes): sample i
+ * is (x[i], y[i], z[i]), tangent (tx[i], ty[i], tz[i]), loop distance start + arc[i]; count is the
+ * track's steps. */
 typedef struct coaster_table {
     const float *x, *y, *z, *tx, *ty, *tz, *arc;
     float start;
     int count;
 } coaster_table;
 COASTER_API coaster_result coaster_track_table(const coaster_track *track, int segment, coaster_table *out, coaster_status *st);
-
-/* Deprecated (kept through 0.3, gone in 0.4): coaster_track_eval_lean's distance is the same.
- * Loop distance of (segment, t), linear between table samples. */
-COASTER_API coaster_result coaster_track_distance_of(const coaster_track *track, int segment,
-                                                     float t, float *distance, coaster_status *st);
-
-/* Incremental look-up for motion: remembers where it was, walks from there. */
-typedef struct coaster_cursor { int segment; int sample; } coaster_cursor;
-COASTER_API coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur,
-                                               float distance, int *segment, float *t, coaster_status *st);
 
 /* ---- track text format (coaster-track(5), docs/reference.md) ------------------ */
 /* Parse one file's text and append its segments. `name` is used in messages.
@@ -515,12 +444,10 @@ COASTER_API float coaster_rng_float(coaster_rng *rng); /* [0,1), 24 bits */
  * between ticks at 120 Hz, no roll-back, into the station at 3 m/s at most, 3.5 m between
  * parts more than 12 m apart along it. Only + - * / sqrt and our own trig are used, so a
  * seed gives the same track on every IEEE-754 platform. The result is closed and built. */
-COASTER_API coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint32_t caps,
-                                                    uint64_t seed, coaster_status *st);
-static inline coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st)
-{
-    return coaster_track_random_for(track, sizeof *track, COASTER_CAPS, seed, st);
-}
+COASTER_API coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st);
+/* Random tracks have at most this many segments: a track holding fewer may be refused
+ * (COASTER_ECAPACITY). */
+#define COASTER_RANDOM_SEGMENTS 32
 
 /* ---- the ride ------------------------------------------------------------------ */
 /*
@@ -568,7 +495,7 @@ typedef struct coaster_ride {
     void (*tick_)(struct coaster_ride *, const struct coaster_track *); /* the mode's tick */
     void (*place_)(struct coaster_ride *, const struct coaster_track *); /* the mode's own placing, or NULL */
     coaster_vec3 tangent_, curvature_; /* physics: at the car, for the next tick's load */
-    coaster_cursor cursor_;
+    struct { int segment, sample; } cursor_; /* where the last look-up found the car */
     float dir_;                /* physics: +1 travelling forwards, -1 rolling back */
     float prev_u_;             /* velocity along the track's direction before the last tick, m/s */
     int classic_const_;        /* classic: 1 rides at constant velocity (the report's rule off its curve) */
@@ -783,33 +710,30 @@ COASTER_API coaster_result coaster_rate(const coaster_stats *stats, coaster_rati
  * with different segment counts below, are ours. Tracks with different segment counts are matched by
  * splitting the longest segments of the shorter one (which keeps its shape); the morph lands on
  * the target itself, with its own segments. */
-/* Treat as opaque: every field is private (names ending in '_'). */
+/* Treat as opaque: every field is private (names ending in '_'). Its three sides (from, to and the
+ * target as given) live in memory the caller hands to coaster_morph_start. */
+typedef struct coaster_morph_side_ {
+    coaster_vec3 (*cp)[4];
+    unsigned char *lift, *bank;
+    float *speed, *deg;
+    coaster_section (*sec)[COASTER_SECTIONS];
+} coaster_morph_side_;
 typedef struct coaster_morph {
-    uint32_t caps_;               /* private: COASTER_CAPS it was set up with */
-    int count_;
-    coaster_vec3 from_[COASTER_MAX_SEGMENTS][4], to_[COASTER_MAX_SEGMENTS][4];
-    unsigned char lift_from_[COASTER_MAX_SEGMENTS], lift_to_[COASTER_MAX_SEGMENTS];
-    float speed_from_[COASTER_MAX_SEGMENTS], speed_to_[COASTER_MAX_SEGMENTS];
-    unsigned char bank_from_[COASTER_MAX_SEGMENTS], bank_to_[COASTER_MAX_SEGMENTS];
-    float deg_from_[COASTER_MAX_SEGMENTS], deg_to_[COASTER_MAX_SEGMENTS];
-    coaster_section sec_from_[COASTER_MAX_SEGMENTS][COASTER_SECTIONS], sec_to_[COASTER_MAX_SEGMENTS][COASTER_SECTIONS];
+    int count_, target_count_, cap_, active_;
+    coaster_morph_side_ from_, to_, target_;
     float duration_, elapsed_;
-    int active_;
-    int target_count_;            /* the target as given (unsplit): the morph lands on it exactly */
-    coaster_vec3 target_cp_[COASTER_MAX_SEGMENTS][4];
-    unsigned char target_lift_[COASTER_MAX_SEGMENTS], target_bank_[COASTER_MAX_SEGMENTS];
-    float target_speed_[COASTER_MAX_SEGMENTS], target_deg_[COASTER_MAX_SEGMENTS];
-    coaster_section target_sec_[COASTER_MAX_SEGMENTS][COASTER_SECTIONS];
 } coaster_morph;
-
-COASTER_API coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,
-                                               const coaster_track *to, float seconds,
-                                               coaster_status *st);
-static inline coaster_result coaster_morph_start(coaster_morph *morph, const coaster_track *from,
-                                                 const coaster_track *to, float seconds, coaster_status *st)
-{
-    return coaster_morph_start_for(morph, sizeof *morph, COASTER_CAPS, from, to, seconds, st);
-}
+/* The bytes a morph between tracks of up to `segments` segments (the larger count) needs. */
+#define COASTER_PRIV_SIDE_BYTES(n) \
+    (COASTER_PRIV_A16((size_t)(n) * 48u) + 2u * COASTER_PRIV_A16(n) + 2u * COASTER_PRIV_A16((size_t)(n) * 4u) + \
+     COASTER_PRIV_A16((size_t)(n) * 32u))
+#define COASTER_MORPH_BYTES(segments) (15u + 3u * COASTER_PRIV_SIDE_BYTES(segments))
+COASTER_API size_t coaster_morph_bytes(int segments);
+/* Start a morph from `from` to `to` over `seconds`, in mem (size bytes: COASTER_MORPH_BYTES of the
+ * larger segment count; COASTER_ESPACE naming the bytes otherwise). The ridden track must hold
+ * that many segments too (coaster_morph_advance: COASTER_ECAPACITY). */
+COASTER_API coaster_result coaster_morph_start(coaster_morph *morph, void *mem, size_t size, const coaster_track *from,
+                                               const coaster_track *to, float seconds, coaster_status *st);
 /* Advance the morph by dt seconds and rebuild `track` (which should be the
  * track being ridden) to the in-between shape. The ride keeps its fraction
  * of the loop (see coaster_ride). Returns COASTER_OK; *done (optional) is 1

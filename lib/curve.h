@@ -42,7 +42,7 @@ static inline void coaster_priv_point(const coaster_track *tr, int seg, float t,
  * the three coordinates; each lane's arithmetic is the scalar one, so every target agrees. */
 static inline void coaster_priv_eval_raw(const coaster_track *tr, int seg, float t, vec3 *p, vec3 *d1, vec3 *d2)
 {
-    const float(*c)[4] = tr->coef_[seg], (*e)[4] = tr->dcoef_[seg];
+    const float(*c)[4] = (const float(*)[4])tr->coef_[seg], (*e)[4] = (const float(*)[4])tr->dcoef_[seg];
     float a[4], b[4], q[4];
 #define COASTER_LANE(k)                                                    \
     a[k] = c[0][k] + t * (c[1][k] + t * (c[2][k] + t * c[3][k])), \
@@ -99,39 +99,39 @@ static inline float coaster_priv_slope(vec3 d)
 }
 
 /* t of a segment-local arc length within table span i (arc[i] <= local < arc[i + 1]). */
-static inline float coaster_priv_span_t(const float *arc, int i, float local)
+static inline float coaster_priv_span_t(const coaster_track *tr, const float *arc, int i, float local)
 {
     float span = arc[i + 1] - arc[i];
-    return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * (1.0f / (float)(COASTER_STEPS - 1));
+    return ((float)i + (span > 0.0f ? (local - arc[i]) / span : 0.0f)) * tr->inv_last_;
 }
 
 /* Loop distance of (seg, t), linear between the table's samples. */
 static inline float coaster_priv_distance_of(const coaster_track *tr, int seg, float t)
 {
-    const float *arc = tr->arc_[seg];
-    float f = t * (float)(COASTER_STEPS - 1), fr;
+    const float *arc = coaster_priv_arc(tr, seg);
+    float f = t * tr->last_, fr;
     int i = (int)f;
-    if (i >= COASTER_STEPS - 1) i = COASTER_STEPS - 2;
+    if (i >= tr->steps_ - 1) i = tr->steps_ - 2;
     fr = f - (float)i;
     return tr->seg_start_[seg] + arc[i] + (arc[i + 1] - arc[i]) * fr;
 }
 
 /* The span holding a segment-local arc length (arc[i] <= local < arc[i + 1], 0 <= local < the
  * segment's length) from a guess j, bracketed by doubling steps from it and halved (table.c). */
-int coaster_priv_span_near(const float *arc, int j, float local);
+int coaster_priv_span_near(const float *arc, int last, int j, float local);
 
 /* The guess: where local would be if the arc length grew at the rate it does over span i. */
-static inline int coaster_priv_span_guess(const float *arc, int i, float local)
+static inline int coaster_priv_span_guess(const float *arc, int last, int i, float local)
 {
     float span = arc[i + 1] - arc[i], f = span > 0.0f ? (local - arc[i]) / span : 0.0f;
     if (!(f > (float)-i)) return 0; /* also where span is 0 and local below it: NaN-free */
-    return f < (float)(COASTER_STEPS - 2 - i) ? i + (int)f : COASTER_STEPS - 2;
+    return f < (float)(last - 1 - i) ? i + (int)f : last - 1;
 }
 
 /* The same from a sample at or before it (arc[from] <= local < arc[LAST]), as a moving car has (table.c):
  * a car moves a sample or two a tick at the default steps, but hundreds on a fine table, where
  * the guess from the spacing is nearly always right; so the cost does not grow with the samples
  * crossed. */
-int coaster_priv_span_from(const float *arc, int from, float local);
+int coaster_priv_span_from(const float *arc, int last, int from, float local);
 
 #endif

@@ -74,17 +74,6 @@ static void put_floats(emitter *e, const float *p, int n)
 
 static void put_vec(emitter *e, vec3 v) { put_floats(e, &v.x, 3); }
 
-static void put_ints(emitter *e, const int *ip, const unsigned char *cp, int n)
-{
-    int i;
-    put(e, "{");
-    for (i = 0; i < n; i++) {
-        if (i) put(e, ", ");
-        put_i(e, ip ? ip[i] : cp[i]);
-    }
-    put(e, "}");
-}
-
 static void field(emitter *e, const char *name)
 {
     put(e, ",\n    .");
@@ -92,12 +81,29 @@ static void field(emitter *e, const char *name)
     put(e, " = ");
 }
 
-/* Per segment rows of a [segment][rows][n] float array (rows 0: [segment][n]), for the
- * segments in use. */
-static void put_rows(emitter *e, const char *name, const float *base, int count, int rows, int n)
+/* `static const TYPE NAME_FIELD` and the dimensions that follow it, as "[3][4] = ". */
+static void array(emitter *e, const char *type, const char *name, const char *field_name, const int dims[3])
 {
-    int s, r, k = rows ? rows : 1;
-    field(e, name);
+    int i;
+    put(e, "static const ");
+    put(e, type);
+    put(e, " ");
+    put(e, name);
+    put(e, "__"); /* not NAME_field: "coaster" + "_section" would be the library's type */
+    put(e, field_name);
+    for (i = 0; i < 3 && dims[i]; i++) { put(e, "["); put_u(e, (unsigned long)dims[i]); put(e, "]"); }
+    put(e, " = ");
+}
+
+/* Per segment rows of a [segment][rows][n] float array (rows 0: [segment][n]), for the segments
+ * in use, as a static array of the name given. */
+static void put_rows(emitter *e, const char *type, const char *name, const char *field_name, const float *base, int count,
+                     int rows, int n)
+{
+    int s, r, k = rows ? rows : 1, dims[3];
+    dims[0] = count, dims[1] = rows ? rows : n, dims[2] = rows ? n : 0;
+    if (type[0] == 'c') dims[2] = 0; /* coaster_vec3: the 3 is the struct's */
+    array(e, type, name, field_name, dims);
     put(e, "{");
     for (s = 0; s < count; s++) {
         put(e, s ? ",\n   " : "");
@@ -108,7 +114,7 @@ static void put_rows(emitter *e, const char *name, const float *base, int count,
         }
         if (rows) put(e, "}");
     }
-    put(e, "}");
+    put(e, "};\n");
 }
 
 static void put_desc(emitter *e, const coaster_ride_desc *d)
@@ -126,10 +132,11 @@ static void put_desc(emitter *e, const coaster_ride_desc *d)
 }
 
 /* Every segment's sections as {kind, speed, from, to} rows. */
-static void put_sections(emitter *e, const coaster_track *t)
+static void put_sections(emitter *e, const coaster_track *t, const char *name)
 {
-    int s, i;
-    field(e, "section");
+    int s, i, dims[3];
+    dims[0] = t->count, dims[1] = COASTER_SECTIONS, dims[2] = 0;
+    array(e, "coaster_section", name, "section", dims);
     put(e, "{");
     for (s = 0; s < t->count; s++) {
         put(e, s ? ",\n   {" : "{");
@@ -144,58 +151,80 @@ static void put_sections(emitter *e, const coaster_track *t)
         }
         put(e, "}");
     }
-    put(e, "}");
+    put(e, "};\n");
 }
 
-static void put_header(emitter *e, const coaster_track *t, const char *name)
+/* A one-row array of ints or bytes (ip or cp), or of floats (fp). */
+static void put_list(emitter *e, const char *type, const char *name, const char *field_name, const int *ip,
+                     const unsigned char *cp, const float *fp, int n)
 {
-    put(e, "/* A built coaster track, written by coaster_track_emit_c: do not edit. */\n#include \"coaster.h\"\n");
-    put(e, "#if COASTER_MAX_SEGMENTS != ");
-    put_u(e, COASTER_MAX_SEGMENTS);
-    put(e, " || COASTER_STEPS != ");
-    put_u(e, COASTER_STEPS);
-    put(e, " || COASTER_FRAME_KEYS != ");
-    put_u(e, COASTER_FRAME_KEYS);
-    put(e, "\n#error \"this track was built with -DCOASTER_MAX_SEGMENTS=");
-    put_u(e, COASTER_MAX_SEGMENTS);
-    put(e, " -DCOASTER_STEPS=");
-    put_u(e, COASTER_STEPS);
-    put(e, " -DCOASTER_FRAME_KEYS=");
-    put_u(e, COASTER_FRAME_KEYS);
-    put(e, "\"\n#endif\n#if !defined(COASTER_LAYOUT) || COASTER_LAYOUT != ");
-    put_u(e, COASTER_LAYOUT);
-    put(e, "\n#error \"this track was written for another version of coaster.h's structs: run coaster-prebuild again\"");
-    put(e, "\n#endif\n\nconst coaster_track ");
+    int dims[3], i;
+    dims[0] = n, dims[1] = dims[2] = 0;
+    array(e, type, name, field_name, dims);
+    if (fp) put_floats(e, fp, n);
+    else {
+        put(e, "{");
+        for (i = 0; i < n; i++) { if (i) put(e, ", "); put_i(e, ip ? ip[i] : cp[i]); }
+        put(e, "}");
+    }
+    put(e, ";\n");
+}
+
+/* Exactly the storage the track's segments need: one static array for each of its arrays. */
+static void put_arrays(emitter *e, const coaster_track *t, const char *name)
+{
+    const int n = t->count, steps = t->steps_;
+    put_rows(e, "coaster_vec3", name, "cp", &t->cp[0][0].x, n, 4, 3);
+    put_list(e, "unsigned char", name, "lift", 0, t->lift, 0, n);
+    put_list(e, "float", name, "lift_speed", 0, 0, t->lift_speed, n);
+    put_list(e, "int", name, "src_line", t->src_line, 0, 0, n);
+    put_list(e, "unsigned char", name, "bank_fixed", 0, t->bank_fixed, 0, n);
+    put_list(e, "float", name, "bank_deg", 0, 0, t->bank_deg, n);
+    put_sections(e, t, name);
+    put_rows(e, "float", name, "coef_", &t->coef_[0][0][0], n, 4, 4);
+    put_rows(e, "float", name, "dcoef_", &t->dcoef_[0][0][0], n, 4, 4);
+    put_rows(e, "float", name, "pos_", t->pos_, n, 3, steps);
+    put_rows(e, "float", name, "tan_", t->tan_, n, 3, steps);
+    put_rows(e, "float", name, "arc_", t->arc_, n, 0, steps);
+    put_list(e, "float", name, "seg_start_", 0, 0, t->seg_start_, n + 1);
+    put_rows(e, "coaster_vec3", name, "up_key_", &t->up_key_[0].x, n, t->keys_, 3);
+}
+
+/* A pointer field to its array (const cast away: the library never writes a track without work_). */
+static void point_to(emitter *e, const char *name, const char *field_name, const char *type)
+{
+    field(e, field_name);
+    put(e, "(");
+    put(e, type);
+    put(e, ")");
     put(e, name);
-    put(e, " = {\n    .caps_ = ");
-    put_u(e, (unsigned long)t->caps_);
-    put(e, "u");
+    put(e, "__");
+    put(e, field_name);
 }
 
-/* The fields a user sets, then everything the build derived. */
-static void put_body(emitter *e, const coaster_track *t)
+static void put_struct(emitter *e, const coaster_track *t, const char *name)
 {
-    const int n = t->count;
-    field(e, "count");
-    put_i(e, n);
-    put_rows(e, "cp", &t->cp[0][0].x, n, 4, 3);
-    field(e, "lift"); put_ints(e, 0, t->lift, n);
-    field(e, "lift_speed"); put_floats(e, t->lift_speed, n);
-    field(e, "src_line"); put_ints(e, t->src_line, 0, n);
-    field(e, "bank_fixed"); put_ints(e, 0, t->bank_fixed, n);
-    field(e, "bank_deg"); put_floats(e, t->bank_deg, n);
-    put_sections(e, t);
+    static const char *const fields[14][2] = {
+        {"cp", "coaster_vec3 (*)[4]"}, {"lift", "unsigned char *"}, {"lift_speed", "float *"}, {"src_line", "int *"},
+        {"bank_fixed", "unsigned char *"}, {"bank_deg", "float *"}, {"section", "coaster_section (*)[COASTER_SECTIONS]"},
+        {"coef_", "float (*)[4][4]"}, {"dcoef_", "float (*)[4][4]"}, {"pos_", "float *"}, {"tan_", "float *"},
+        {"arc_", "float *"}, {"seg_start_", "float *"}, {"up_key_", "coaster_vec3 *"}};
+    int i;
+    put(e, "\nconst coaster_track ");
+    put(e, name);
+    put(e, " = {\n    .count = ");
+    put_i(e, t->count);
+    for (i = 0; i < 14; i++) point_to(e, name, fields[i][0], fields[i][1]);
+    field(e, "magic_"); put_u(e, (unsigned long)t->magic_); put(e, "u");
+    field(e, "cap_"); put_i(e, t->count);
+    field(e, "steps_"); put_i(e, t->steps_);
+    field(e, "keys_"); put_i(e, t->keys_);
+    field(e, "built_"); put_i(e, t->built_);
+    field(e, "last_"); put_f(e, t->last_);
+    field(e, "inv_last_"); put_f(e, t->inv_last_);
     field(e, "bank_mode_"); put(e, "(coaster_bank)"); put_i(e, (long)t->bank_mode_);
     put_desc(e, &t->bank_ride_);
-    field(e, "built_"); put_i(e, t->built_);
-    put_rows(e, "coef_", &t->coef_[0][0][0], n, 4, 4);
-    put_rows(e, "dcoef_", &t->dcoef_[0][0][0], n, 4, 4);
-    put_rows(e, "pos_", &t->pos_[0][0][0], n, 3, COASTER_STEPS);
-    put_rows(e, "tan_", &t->tan_[0][0][0], n, 3, COASTER_STEPS);
-    put_rows(e, "arc_", &t->arc_[0][0], n, 0, COASTER_STEPS);
-    field(e, "seg_start_"); put_floats(e, t->seg_start_, n + 1);
     field(e, "length_"); put_f(e, t->length_);
-    put_rows(e, "up_key_", &t->up_key_[0][0].x, n, COASTER_FRAME_KEYS, 3);
     field(e, "twist_"); put_f(e, t->twist_);
     field(e, "bbox_min_"); put_vec(e, t->bbox_min_);
     field(e, "bbox_max_"); put_vec(e, t->bbox_max_);
@@ -216,8 +245,11 @@ coaster_result coaster_track_emit_c(const coaster_track *track, const char *name
     memset(&e, 0, sizeof e);
     e.write = write;
     e.ctx = ctx;
-    put_header(&e, track, name);
-    put_body(&e, track);
+    put(&e, "/* A built coaster track, written by coaster_track_emit_c: do not edit. */\n#include \"coaster.h\"\n"
+            "#if !defined(COASTER_VERSION_NUM) || COASTER_VERSION_NUM / 100 != 4\n"
+            "#error \"this track was written for libcoaster 0.4's track layout: run coaster-prebuild again\"\n#endif\n");
+    put_arrays(&e, track, name);
+    put_struct(&e, track, name);
     flush(&e);
     if (e.nonfinite) return coaster_priv_error(st, COASTER_ERANGE, "a value of the track is not finite");
     return e.failed ? coaster_priv_error(st, COASTER_ESPACE, "the writer stopped (returned 0)") : COASTER_OK;

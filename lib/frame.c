@@ -6,7 +6,6 @@
  * stay level. bank.c then rolls these keys into the turns. */
 #include "curve.h"
 
-#define KEYS COASTER_FRAME_KEYS
 /* Horizontal run of the unit tangent (cos pitch) below which the frame is purely
  * rotation-minimizing (pitch > 75.5 deg), and above which it is purely upright (< 60 deg):
  * a wide blend, so a loop a little out of plane, whose level direction swings round near
@@ -58,7 +57,7 @@ static vec3 pull_upright(vec3 r, vec3 t, float w)
 /* Position and unit tangent at key j; the slow, careful tangent only where d1 vanishes. */
 static vec3 key_eval(const coaster_track *tr, int s, int j, vec3 prev, vec3 *pos)
 {
-    float t = (float)j / (float)(KEYS - 1), l2;
+    float t = (float)j / (float)(tr->keys_ - 1), l2;
     vec3 d1;
     coaster_priv_eval_raw(tr, s, t, pos, &d1, NULL);
     l2 = v_dot(d1, d1);
@@ -81,7 +80,7 @@ static vec3 transport(vec3 xp, vec3 tp, vec3 rp, vec3 x, vec3 t)
 }
 
 /* Keys in loop order from the starting key k0: the m-th is (k0 + m) mod n. */
-static vec3 *key_up(coaster_track *tr, int k) { return &tr->up_key_[k / KEYS][k % KEYS]; }
+static vec3 *key_up(coaster_track *tr, int k) { return &tr->up_key_[k]; }
 
 /* The lowest key where the frame is fully upright (else 0). The rider is the right way up
  * there (the bottom of a loop, a station, never the top of a loop), and the seam is on a
@@ -92,7 +91,7 @@ static int start_key(const coaster_track *tr, int n)
     float low = 0.0f;
     vec3 x, t = v3(1, 0, 0);
     for (k = 0; k < n; k++) {
-        t = key_eval(tr, k / KEYS, k % KEYS, t, &x);
+        t = key_eval(tr, k / tr->keys_, k % tr->keys_, t, &x);
         if (upright_weight(t) >= 1.0f && (best < 0 || x.y < low)) { best = k; low = x.y; }
     }
     return best < 0 ? 0 : best;
@@ -102,16 +101,16 @@ static int start_key(const coaster_track *tr, int n)
  * minimizing length), and the whole of it on every key after that stretch, up to the start.
  * A half turn keeps level keys level (it turns the rider over), so straights stay level;
  * with no near-vertical stretch at all, the twist is spread by distance. */
-static void spread_twist(coaster_track *tr, coaster_build_work *work, int k0, int n, float twist)
+static void spread_twist(coaster_track *tr, int k0, int n, float twist)
 {
     int m, best_a = -1, best_b = -1, a = -1;
     float best = 0.0f, run = 0.0f, total = 0.0f, done = 0.0f;
     vec3 xp, tp = v3(1, 0, 0), x, t;
-    float *w = work->u_.bank_.key_[0], *ds = work->u_.bank_.key_[1]; /* the build's scratch: the bank is made after this */
-    key_eval(tr, k0 / KEYS, k0 % KEYS, tp, &xp);
+    float *w = coaster_priv_work(tr, 0, (size_t)n), *ds = coaster_priv_work(tr, 1, (size_t)n); /* the bank is made after this */
+    key_eval(tr, k0 / tr->keys_, k0 % tr->keys_, tp, &xp);
     for (m = 0; m < n; m++) { /* weights and steps in loop order */
         int k = (k0 + m) % n;
-        t = key_eval(tr, k / KEYS, k % KEYS, tp, &x);
+        t = key_eval(tr, k / tr->keys_, k % tr->keys_, tp, &x);
         w[m] = 1.0f - upright_weight(t);
         ds[m] = coaster_priv_len(v_sub(x, xp));
         total += ds[m];
@@ -131,24 +130,24 @@ static void spread_twist(coaster_track *tr, coaster_build_work *work, int k0, in
         else if (m <= best_b) { done += w[m] * ds[m]; f = done / best; }
         else f = 1.0f;
         if (f == 0.0f) continue;
-        t = coaster_priv_unit_tangent(tr, k / KEYS, (float)(k % KEYS) / (float)(KEYS - 1));
+        t = coaster_priv_unit_tangent(tr, k / tr->keys_, (float)(k % tr->keys_) / (float)(tr->keys_ - 1));
         coaster_priv_sincos(-twist * f, &sn, &cs);
         *up = ortho_or_any(v_add(v_scale(*up, cs), v_scale(v_cross(t, *up), sn)), t);
     }
 }
 
-coaster_result coaster_priv_build_frames(coaster_track *tr, coaster_build_work *work)
+coaster_result coaster_priv_build_frames(coaster_track *tr)
 {
-    int n = tr->count * KEYS, k0 = start_key(tr, n), m;
+    int n = tr->count * tr->keys_, k0 = start_key(tr, n), m;
     vec3 x0, t0, r0, xp, tp, rp, r_end;
     float phi;
-    t0 = key_eval(tr, k0 / KEYS, k0 % KEYS, v3(1, 0, 0), &x0);
+    t0 = key_eval(tr, k0 / tr->keys_, k0 % tr->keys_, v3(1, 0, 0), &x0);
     r0 = upright_weight(t0) > 0.0f ? ortho_or_any(v3(0, 1, 0), t0) : any_perpendicular(t0); /* right way up */
     *key_up(tr, k0) = r0;
     xp = x0; tp = t0; rp = r0;
     for (m = 1; m < n; m++) {
         int k = (k0 + m) % n;
-        vec3 x, t = key_eval(tr, k / KEYS, k % KEYS, tp, &x), r;
+        vec3 x, t = key_eval(tr, k / tr->keys_, k % tr->keys_, tp, &x), r;
         r = pull_upright(transport(xp, tp, rp, x, t), t, upright_weight(t));
         *key_up(tr, k) = r;
         xp = x; tp = t; rp = r;
@@ -157,17 +156,17 @@ coaster_result coaster_priv_build_frames(coaster_track *tr, coaster_build_work *
     r_end = pull_upright(transport(xp, tp, rp, x0, t0), t0, upright_weight(t0));
     phi = coaster_priv_atan2(v_dot(v_cross(r0, r_end), t0), v_dot(r0, r_end));
     tr->twist_ = phi;
-    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, work, k0, n, phi);
+    if (phi > 1e-5f || phi < -1e-5f) spread_twist(tr, k0, n, phi);
     return COASTER_OK;
 }
 
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent)
 {
-    float f = t * (float)(KEYS - 1);
+    float f = t * (float)(tr->keys_ - 1);
     int j = (int)f;
     vec3 up;
-    if (j >= KEYS - 1) j = KEYS - 2;
+    if (j >= tr->keys_ - 1) j = tr->keys_ - 2;
     if (j < 0) j = 0;
-    up = v_lerp(tr->up_key_[seg][j], tr->up_key_[seg][j + 1], f - (float)j);
-    return ortho_or_any(v_dot(up, up) > 1e-12f ? up : tr->up_key_[seg][j], tangent);
+    up = v_lerp(coaster_priv_keys(tr, seg)[j], coaster_priv_keys(tr, seg)[j + 1], f - (float)j);
+    return ortho_or_any(v_dot(up, up) > 1e-12f ? up : coaster_priv_keys(tr, seg)[j], tangent);
 }

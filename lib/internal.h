@@ -73,7 +73,6 @@ static inline int coaster_priv_point_ok(vec3 p)
 {
     return coaster_priv_coord_ok(p.x) & coaster_priv_coord_ok(p.y) & coaster_priv_coord_ok(p.z);
 }
-#define COASTER_MISMATCH_TEXT "track set up with other capacities than the library (COASTER_MAX_SEGMENTS, COASTER_STEPS, COASTER_FRAME_KEYS)"
 
 /* The one error convention (status.c): return the code and, given a status, fill it: where
  * (the text's line, 0 if none; the segment, -1 if none) and a one-line message. */
@@ -111,17 +110,36 @@ static inline coaster_result coaster_priv_error(coaster_status *st, coaster_resu
 /* What coaster_track_build_table (tables) and coaster_track_build (tables and frames) leave. */
 #define COASTER_BUILT_TABLE 1
 #define COASTER_BUILT_FRAMES 2
-/* The one entry check of every call that takes a track: COASTER_EINVAL for NULL, COASTER_EMISMATCH
- * for a track set up with other capacities, COASTER_EINVAL for a count out of range or a track
- * not built as far as `need` (0, COASTER_BUILT_TABLE or _FRAMES); OK otherwise. */
+/* What coaster_track_init writes in magic_: a struct not set up by it is refused. */
+#define COASTER_PRIV_MAGIC 0x34414f43u
+/* The one entry check of every call that takes a track: COASTER_EINVAL for NULL, a track not set
+ * up by coaster_track_init, a count out of range or a track not built as far as `need` (0,
+ * COASTER_BUILT_TABLE or _FRAMES); OK otherwise. */
 coaster_result coaster_priv_track_fail(const coaster_track *t, int need, coaster_status *st);
 static inline coaster_result coaster_priv_check_track(const coaster_track *t, int need, coaster_status *st)
 {
-    if (t && t->caps_ == COASTER_CAPS && t->count >= 0 && t->count <= COASTER_MAX_SEGMENTS &&
+    if (t && t->magic_ == COASTER_PRIV_MAGIC && t->count >= 0 && t->count <= t->cap_ &&
         (need == 0 || (t->built_ >= need && t->count >= 1)))
         return COASTER_OK;
     return coaster_priv_track_fail(t, need, st); /* says which */
 }
+/* The track empty again, as coaster_track_init leaves it, in the memory it has (memory.c). */
+void coaster_priv_clear(coaster_track *track);
+/* COASTER_ECAPACITY: the track's memory holds no more segments (track.c). */
+coaster_result coaster_priv_full(const coaster_track *t, int segment, coaster_status *st);
+/* The tables' rows: a coordinate's (0 x, 1 y, 2 z) of the points or tangents, the arc length, the keys. */
+static inline float *coaster_priv_pos(const coaster_track *t, int s, int c)
+{
+    return t->pos_ + ((size_t)s * 3u + (size_t)c) * (size_t)t->steps_;
+}
+static inline float *coaster_priv_tan(const coaster_track *t, int s, int c)
+{
+    return t->tan_ + ((size_t)s * 3u + (size_t)c) * (size_t)t->steps_;
+}
+static inline float *coaster_priv_arc(const coaster_track *t, int s) { return t->arc_ + (size_t)s * (size_t)t->steps_; }
+static inline vec3 *coaster_priv_keys(const coaster_track *t, int s) { return t->up_key_ + (size_t)s * (size_t)t->keys_; }
+/* The build's working rows: n floats each (the table's: steps; the bank's: segments x keys). */
+static inline float *coaster_priv_work(const coaster_track *t, int row, size_t n) { return t->work_ + (size_t)row * n; }
 
 /* For the few small functions of the physics tick, where a call costs as much as the body. */
 #if defined(__GNUC__)
@@ -178,15 +196,17 @@ static inline uint64_t coaster_priv_count(float n)
 /* Decimal digits of v, at least `width` of them, into out (no NUL); returns how many. */
 size_t coaster_priv_digits(char *out, unsigned long v, int width);
 
-/* t = i / (COASTER_STEPS - 1) for every sample (divided once per build, not per segment). */
-void coaster_priv_sample_ts(float tt[COASTER_STEPS]);
+/* t = i / (steps - 1) for every sample (divided once per build, not per segment). */
+void coaster_priv_sample_ts(float *tt, int steps);
 void coaster_priv_build_segment(coaster_track *tr, int s, const float *tt, float *g);
 vec3 coaster_priv_unit_tangent(const coaster_track *tr, int seg, float t);
 vec3 coaster_priv_frame_up(const coaster_track *tr, int seg, float t, vec3 tangent);
-coaster_result coaster_priv_build_frames(coaster_track *tr, coaster_build_work *work);
-void coaster_priv_apply_bank(coaster_track *tr, coaster_build_work *work);
+coaster_result coaster_priv_build_frames(coaster_track *tr);
+void coaster_priv_apply_bank(coaster_track *tr);
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out);
 void coaster_priv_point_at_distance(const coaster_track *tr, float d, unsigned parts, coaster_point *out);
+/* The ride's look-up of (segment, t) at a loop distance, from where its cursor was (table.c). */
+void coaster_priv_cursor_find(const coaster_track *tr, int *cseg, int *csample, float distance, int *segment, float *t);
 
 /* track.c: one segment's own fields, for splitting and joining segments (build.c's
  * coaster_track_split_segment and _remove_segment check the arguments and rebuild). */
@@ -199,7 +219,7 @@ typedef struct coaster_priv_seg {
 } coaster_priv_seg;
 void coaster_priv_get_segment(const coaster_track *tr, int s, coaster_priv_seg *out);
 void coaster_priv_put_segment(coaster_track *tr, int s, const coaster_priv_seg *seg);
-/* Segment `at` made (the later ones moved up; count < COASTER_MAX_SEGMENTS) or taken out. Not built. */
+/* Segment `at` made (the later ones moved up; count < the track's capacity) or taken out. Not built. */
 void coaster_priv_insert_segment(coaster_track *tr, int at, const coaster_priv_seg *seg);
 void coaster_priv_delete_segment(coaster_track *tr, int at);
 /* Segment s split at t in (0, 1): the two halves, the curve unchanged (coaster_bezier_split). */

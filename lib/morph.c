@@ -9,14 +9,8 @@ static float polygon_length(const vec3 cp[4])
            coaster_priv_len(v_sub(cp[3], cp[2]));
 }
 
-/* Split the longest segment in two at its middle (the shape is unchanged). */
 /* One side of a morph: control points and per-segment flags, split in step. */
-typedef struct side {
-    vec3 (*cp)[4];
-    unsigned char *lift, *bank;
-    float *speed, *deg;
-    coaster_section (*sec)[COASTER_SECTIONS];
-} side;
+typedef coaster_morph_side_ side;
 
 /* A segment's sections onto its halves at t = 0.5: each keeps the part of the curve it had. */
 static void split_sections(const coaster_section in[COASTER_SECTIONS], coaster_section left[COASTER_SECTIONS],
@@ -72,47 +66,64 @@ static void split_longest(side m, int *count)
     (*count)++;
 }
 
-coaster_result coaster_morph_start_for(coaster_morph *morph, size_t size, uint32_t caps, const coaster_track *from,
-                                       const coaster_track *to, float seconds, coaster_status *st)
+size_t coaster_morph_bytes(int segments)
+{
+    return segments >= 1 && segments <= COASTER_LIMIT_SEGMENTS ? COASTER_MORPH_BYTES(segments) : 0;
+}
+
+/* A side's arrays from the memory, in the order COASTER_PRIV_SIDE_BYTES counts them. */
+static unsigned char *lay_side(side *m, unsigned char *at, size_t n)
+{
+    m->cp = (vec3(*)[4])(void *)at, at += COASTER_PRIV_A16(n * 48u);
+    m->lift = at, at += COASTER_PRIV_A16(n);
+    m->bank = at, at += COASTER_PRIV_A16(n);
+    m->speed = (float *)(void *)at, at += COASTER_PRIV_A16(n * 4u);
+    m->deg = (float *)(void *)at, at += COASTER_PRIV_A16(n * 4u);
+    m->sec = (coaster_section(*)[COASTER_SECTIONS])(void *)at;
+    return at + COASTER_PRIV_A16(n * 32u);
+}
+
+/* A track's segments into a side. */
+static void take(side m, const coaster_track *t)
+{
+    size_t n = (size_t)t->count;
+    memcpy(m.cp, t->cp, sizeof(vec3) * 4 * n);
+    memcpy(m.lift, t->lift, n);
+    memcpy(m.speed, t->lift_speed, sizeof(float) * n);
+    memcpy(m.bank, t->bank_fixed, n);
+    memcpy(m.deg, t->bank_deg, sizeof(float) * n);
+    memcpy(m.sec, t->section, sizeof t->section[0] * n);
+}
+
+coaster_result coaster_morph_start(coaster_morph *morph, void *mem, size_t size, const coaster_track *from,
+                                   const coaster_track *to, float seconds, coaster_status *st)
 {
     int nf, nt;
+    size_t need;
+    unsigned char *at;
     coaster_result r;
-    if (!morph) return coaster_priv_error(st, COASTER_EINVAL, "NULL morph");
-    if (size != sizeof *morph || caps != COASTER_CAPS) return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
+    if (!morph || !mem) return coaster_priv_error(st, COASTER_EINVAL, "NULL morph or memory");
     if ((r = coaster_priv_check_track(from, 0, st)) != COASTER_OK || (r = coaster_priv_check_track(to, 0, st)) != COASTER_OK)
         return r;
     if (from->count < 1 || to->count < 1 || !(seconds >= 0.0f) || !f_finite(seconds))
         return coaster_priv_error(st, COASTER_EINVAL, "morph needs two non-empty tracks and a duration >= 0");
-    memset(morph, 0, sizeof *morph);
-    morph->caps_ = COASTER_CAPS;
     nf = from->count;
     nt = to->count;
-    memcpy(morph->from_, from->cp, sizeof(vec3) * 4 * (size_t)nf);
-    memcpy(morph->to_, to->cp, sizeof(vec3) * 4 * (size_t)nt);
-    memcpy(morph->lift_from_, from->lift, (size_t)nf);
-    memcpy(morph->lift_to_, to->lift, (size_t)nt);
-    memcpy(morph->speed_from_, from->lift_speed, sizeof(float) * (size_t)nf);
-    memcpy(morph->speed_to_, to->lift_speed, sizeof(float) * (size_t)nt);
-    memcpy(morph->bank_from_, from->bank_fixed, (size_t)nf);
-    memcpy(morph->bank_to_, to->bank_fixed, (size_t)nt);
-    memcpy(morph->deg_from_, from->bank_deg, sizeof(float) * (size_t)nf);
-    memcpy(morph->deg_to_, to->bank_deg, sizeof(float) * (size_t)nt);
-    memcpy(morph->sec_from_, from->section, sizeof from->section[0] * (size_t)nf);
-    memcpy(morph->sec_to_, to->section, sizeof to->section[0] * (size_t)nt);
-    {
-        side a = {morph->from_, morph->lift_from_, morph->bank_from_, morph->speed_from_, morph->deg_from_, morph->sec_from_};
-        side b = {morph->to_, morph->lift_to_, morph->bank_to_, morph->speed_to_, morph->deg_to_, morph->sec_to_};
-        while (nf < nt) split_longest(a, &nf);
-        while (nt < nf) split_longest(b, &nt);
-    }
+    need = COASTER_MORPH_BYTES(nf > nt ? nf : nt);
+    if (size < need) return coaster_priv_failn(st, COASTER_ESPACE, coaster_priv_at(0, -1), "morph memory too small: ", (long)need, " bytes needed (coaster_morph_bytes)");
+    memset(morph, 0, sizeof *morph);
+    morph->cap_ = nf > nt ? nf : nt;
+    at = (unsigned char *)mem + ((16u - (size_t)((uintptr_t)mem & 15u)) & 15u);
+    at = lay_side(&morph->from_, at, (size_t)morph->cap_);
+    at = lay_side(&morph->to_, at, (size_t)morph->cap_);
+    lay_side(&morph->target_, at, (size_t)morph->cap_);
+    take(morph->from_, from);
+    take(morph->to_, to);
+    take(morph->target_, to);
+    while (nf < nt) split_longest(morph->from_, &nf);
+    while (nt < nf) split_longest(morph->to_, &nt);
     morph->count_ = nf;
     morph->target_count_ = to->count;
-    memcpy(morph->target_cp_, to->cp, sizeof(vec3) * 4 * (size_t)to->count);
-    memcpy(morph->target_lift_, to->lift, (size_t)to->count);
-    memcpy(morph->target_bank_, to->bank_fixed, (size_t)to->count);
-    memcpy(morph->target_speed_, to->lift_speed, sizeof(float) * (size_t)to->count);
-    memcpy(morph->target_deg_, to->bank_deg, sizeof(float) * (size_t)to->count);
-    memcpy(morph->target_sec_, to->section, sizeof to->section[0] * (size_t)to->count);
     morph->duration_ = seconds;
     morph->active_ = 1;
     return COASTER_OK;
@@ -129,13 +140,14 @@ int coaster_morph_active(const coaster_morph *morph) { return morph && morph->ac
 static coaster_result land(const coaster_morph *m, coaster_track *track, coaster_status *st)
 {
     int s;
+    size_t n = (size_t)m->target_count_;
     track->count = m->target_count_;
-    memcpy(track->cp, m->target_cp_, sizeof(vec3) * 4 * (size_t)m->target_count_);
-    memcpy(track->lift, m->target_lift_, (size_t)m->target_count_);
-    memcpy(track->bank_fixed, m->target_bank_, (size_t)m->target_count_);
-    memcpy(track->lift_speed, m->target_speed_, sizeof(float) * (size_t)m->target_count_);
-    memcpy(track->bank_deg, m->target_deg_, sizeof(float) * (size_t)m->target_count_);
-    memcpy(track->section, m->target_sec_, sizeof track->section[0] * (size_t)m->target_count_);
+    memcpy(track->cp, m->target_.cp, sizeof(vec3) * 4 * n);
+    memcpy(track->lift, m->target_.lift, n);
+    memcpy(track->bank_fixed, m->target_.bank, n);
+    memcpy(track->lift_speed, m->target_.speed, sizeof(float) * n);
+    memcpy(track->bank_deg, m->target_.deg, sizeof(float) * n);
+    memcpy(track->section, m->target_.sec, sizeof track->section[0] * n);
     for (s = 0; s < m->target_count_; s++) track->src_line[s] = 0;
     return coaster_track_build(track, st);
 }
@@ -147,15 +159,15 @@ static coaster_result shape(coaster_morph *m, coaster_track *track, float f, coa
     if (f >= 1.0f) return land(m, track, st);
     track->count = m->count_;
     for (s = 0; s < m->count_; s++) {
-        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(m->from_[s][i], m->to_[s][i], e);
-        track->lift[s] = f < 0.5f ? m->lift_from_[s] : m->lift_to_[s];
-        track->lift_speed[s] = f < 0.5f ? m->speed_from_[s] : m->speed_to_[s];
-        memcpy(track->section[s], f < 0.5f ? m->sec_from_[s] : m->sec_to_[s], sizeof track->section[s]);
+        const side *a = &m->from_, *b = &m->to_, *near = f < 0.5f ? a : b;
+        for (i = 0; i < 4; i++) track->cp[s][i] = v_lerp(a->cp[s][i], b->cp[s][i], e);
+        track->lift[s] = near->lift[s];
+        track->lift_speed[s] = near->speed[s];
+        memcpy(track->section[s], near->sec[s], sizeof track->section[s]);
         track->src_line[s] = 0;
         /* a fixed roll on both sides is lerped; one fixed on one side only holds until halfway */
-        track->bank_fixed[s] = m->bank_from_[s] && m->bank_to_[s] ? 1 : f < 0.5f ? m->bank_from_[s] : m->bank_to_[s];
-        track->bank_deg[s] = m->bank_from_[s] && m->bank_to_[s] ? m->deg_from_[s] + (m->deg_to_[s] - m->deg_from_[s]) * e
-                             : f < 0.5f ? m->deg_from_[s] : m->deg_to_[s];
+        track->bank_fixed[s] = a->bank[s] && b->bank[s] ? 1 : near->bank[s];
+        track->bank_deg[s] = a->bank[s] && b->bank[s] ? a->deg[s] + (b->deg[s] - a->deg[s]) * e : near->deg[s];
     }
     return coaster_track_build(track, st);
 }
@@ -168,7 +180,7 @@ coaster_result coaster_morph_advance(coaster_morph *morph, coaster_track *track,
     if ((r = coaster_priv_check_track(track, 0, st)) != COASTER_OK) return r;
     if (!morph || !(dt >= 0.0f) || !f_finite(dt)) return coaster_priv_error(st, COASTER_EINVAL, "NULL morph or dt not >= 0");
     if (!morph->active_) { if (done) *done = 1; return COASTER_OK; } /* also a zeroed, never started one */
-    if (morph->caps_ != COASTER_CAPS) return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
+    if (track->cap_ < morph->cap_ || !track->work_) return coaster_priv_full(track, -1, st);
     f0 = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;
     morph->elapsed_ += dt;
     f = morph->duration_ > 0.0f ? morph->elapsed_ / morph->duration_ : 1.0f;

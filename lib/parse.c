@@ -54,7 +54,7 @@ static const char texts[] =
     "bank angle must be within +-3600 degrees\0section speed must be in (0, 100] m/s\0"
     "a section's t must be in [0, 1]\0a section's 'from' must be before its 'to'\0"
     "more than %d sections in one segment (COASTER_SECTIONS)\0"
-    "more than %d segments in the track (COASTER_MAX_SEGMENTS)\0no control points";
+    "the track holds %d segments at most\0no control points";
 
 /* The token in quotes at out[k], k - mark counted as in a 40-byte buffer (a message is one
  * line: control bytes as '?'); returns the new k. */
@@ -307,7 +307,7 @@ static int finish(const pending *pd, int any_point, perr *e)
 
 /* One pass over the text. With track == NULL it only validates and counts. Returns 0 or an
  * error (e says where and what). */
-static int pass(coaster_track *track, int base, const char *text, size_t len, perr *e, int *segments)
+static int pass(coaster_track *track, int base, int cap, const char *text, size_t len, perr *e, int *segments)
 {
     size_t at = 0;
     int nseg = 0, any_point = 0, id = 0;
@@ -333,9 +333,9 @@ static int pass(coaster_track *track, int base, const char *text, size_t len, pe
         } else if ((id = point(&pd, kw, tok, toklen, ntok, e)) == 0) {
             any_point = 1;
             if (pd.npts < 4) continue;
-            if (base + nseg >= COASTER_MAX_SEGMENTS) {
+            if (base + nseg >= cap) {
                 e->line = pd.line;
-                return with_n(e, E_SEGMENTS, COASTER_MAX_SEGMENTS);
+                return with_n(e, E_SEGMENTS, cap);
             }
             if (track) store(track, base + nseg, &pd);
             nseg++;
@@ -355,8 +355,8 @@ coaster_result coaster_track_parse(coaster_track *track, const char *name, const
     (void)name; /* the status's line says where; the program that read the file names it */
     if ((r = coaster_priv_check_track(track, 0, st)) != COASTER_OK) return r;
     if (!text && len) return coaster_priv_error(st, COASTER_EINVAL, "NULL text with a length");
-    if ((id = pass(NULL, track->count, text ? text : "", len, &e, &nseg)) != 0) return report(st, id, &e);
-    pass(track, track->count, text, len, &e, &nseg);
+    if ((id = pass(NULL, track->count, track->cap_, text ? text : "", len, &e, &nseg)) != 0) return report(st, id, &e);
+    pass(track, track->count, track->cap_, text, len, &e, &nseg);
     track->count += nseg;
     track->built_ = 0;
     if (st) { st->code = COASTER_OK; st->line = 0; st->segment = -1; st->message[0] = '\0'; }

@@ -42,13 +42,13 @@ static int into_next(coaster_ride *ride, const coaster_track *tr, int s)
     const float *arc;
     int i;
     if (s >= tr->count || !(d >= tr->seg_start_[s] && d < tr->seg_start_[s + 1])) return 0;
-    arc = tr->arc_[s];
+    arc = coaster_priv_arc(tr, s);
     local = d - tr->seg_start_[s];
-    if (!(local > 0.0f && local < arc[COASTER_STEPS - 1])) return 0;
-    i = coaster_priv_span_from(arc, 0, local);
+    if (!(local > 0.0f && local < arc[tr->steps_ - 1])) return 0;
+    i = coaster_priv_span_from(arc, tr->steps_ - 1, 0, local);
     ride->cursor_.segment = ride->segment_ = s;
     ride->cursor_.sample = i;
-    ride->t_ = coaster_priv_span_t(arc, i, local);
+    ride->t_ = coaster_priv_span_t(tr, arc, i, local);
     return 1;
 }
 
@@ -56,20 +56,21 @@ static int into_next(coaster_ride *ride, const coaster_track *tr, int s)
  * the common case (a few samples per tick); anything else takes the general walk. */
 COASTER_HOT_INLINE void locate(coaster_ride *ride, const coaster_track *tr)
 {
-    int seg = ride->cursor_.segment, i = ride->cursor_.sample;
-    if (seg >= 0 && seg < tr->count && i >= 0 && i < COASTER_STEPS - 1) {
-        const float *arc = tr->arc_[seg];
+    int seg = ride->cursor_.segment, i = ride->cursor_.sample, last = tr->steps_ - 1;
+    if (seg >= 0 && seg < tr->count && i >= 0 && i < last) {
+        const float *arc = coaster_priv_arc(tr, seg);
         float local = (ride->distance_ - tr->seg_start_[seg]) + ride->distance_lo_;
-        if (local >= arc[i] && local < arc[COASTER_STEPS - 1]) {
-            if (arc[i + 1] <= local && arc[++i + 1] <= local) i = coaster_priv_span_from(arc, i + 1, local);
+        if (local >= arc[i] && local < arc[last]) {
+            if (arc[i + 1] <= local && arc[++i + 1] <= local) i = coaster_priv_span_from(arc, last, i + 1, local);
             ride->cursor_.sample = i;
             ride->segment_ = seg;
-            ride->t_ = coaster_priv_span_t(arc, i, local);
+            ride->t_ = coaster_priv_span_t(tr, arc, i, local);
             return;
         }
-        if (local >= arc[COASTER_STEPS - 1] && into_next(ride, tr, seg + 1)) return;
+        if (local >= arc[last] && into_next(ride, tr, seg + 1)) return;
     }
-    coaster_cursor_find(tr, &ride->cursor_, ride->distance_ + ride->distance_lo_, &ride->segment_, &ride->t_, NULL);
+    coaster_priv_cursor_find(tr, &ride->cursor_.segment, &ride->cursor_.sample, ride->distance_ + ride->distance_lo_,
+                             &ride->segment_, &ride->t_);
 }
 
 void coaster_priv_tick_constant(coaster_ride *ride, const coaster_track *tr)
@@ -178,7 +179,7 @@ static void turn_round(coaster_ride *ride, const coaster_track *tr, const before
     ride->distance_ = b->distance; ride->distance_lo_ = b->distance_lo;
     ride->energy_ = b->energy; ride->energy_lo_ = b->energy_lo;
     ride->laps_ = b->laps;
-    coaster_cursor_find(tr, &ride->cursor_, ride->distance_ + ride->distance_lo_, &ride->segment_, &ride->t_, NULL);
+    coaster_priv_cursor_find(tr, &ride->cursor_.segment, &ride->cursor_.sample, ride->distance_ + ride->distance_lo_, &ride->segment_, &ride->t_);
     sense(ride, tr);
     set_dir(ride, -ride->dir_);
     ride->reversed_ = 1;

@@ -62,7 +62,7 @@ static inline float coaster_priv_powered_v2(const coaster_track *tr, int seg, fl
  * float position has 6 cm steps; the difference from the start is exact). */
 static inline float coaster_priv_height(const coaster_track *tr, int seg, float t)
 {
-    const float(*c)[4] = tr->coef_[seg];
+    const float(*c)[4] = (const float(*)[4])tr->coef_[seg];
     return (c[0][1] - tr->cp[0][0].y) + t * (c[1][1] + t * (c[2][1] + t * c[3][1]));
 }
 

@@ -118,9 +118,8 @@ static void draw_layout(layout *L, family fam, coaster_rng *r)
     /* enough brake run for the speed a drop from the top gives (0.5 g, about 2 m a metre of drop) */
     L->brakes = L->top < 16.0f ? 1 : L->top < 34.0f ? 2 : L->top < 45.0f ? 3 : 4;
     L->n = (int)(len / SPACING);
-    if (L->loop) nmax = COASTER_MAX_SEGMENTS + 1 - LOOP_PTS;
+    if (L->loop) nmax = COASTER_RANDOM_SEGMENTS + 1 - LOOP_PTS;
     if (nmax > NMAX) nmax = NMAX;
-    if (nmax > COASTER_MAX_SEGMENTS) nmax = COASTER_MAX_SEGMENTS;
     if (L->n > nmax) L->n = nmax;
     if (L->n < NMIN) L->n = NMIN;
     L->lift_pts = fam == F_TERRAIN || fam == F_FAMILY ? 2 : 3;
@@ -252,7 +251,7 @@ static coaster_result place_brakes(coaster_track *tr, const layout *L)
 static void to_bezier(coaster_track *tr, const vec3 *q, const layout *L, int n)
 {
     int i, r = n - L->lift_pts - 2;
-    coaster_track_init(tr);
+    coaster_priv_clear(tr);
     for (i = 0; i < n; i++) {
         int k = (i + r) % n;
         vec3 a = q[(k + n - 1) % n], b = q[k], c = q[(k + 1) % n], d = q[(k + 2) % n], cp[4];
@@ -276,7 +275,7 @@ static int crowded(const coaster_track *tr)
     step = tr->length_ / (float)m;
     for (i = 0; i < m; i++) {
         coaster_point pt;
-        coaster_track_at_distance(tr, (float)i * step, &pt, NULL);
+        coaster_priv_point_at_distance(tr, (float)i * step, COASTER_POINT_ALL, &pt);
         p[i] = pt.pos;
     }
     for (i = 0; i < m; i++)
@@ -328,7 +327,7 @@ static int rides_well(const coaster_track *tr)
 
 static coaster_result attempt(coaster_track *tr, const layout *L, coaster_rng *r, float scale)
 {
-    vec3 q[COASTER_MAX_SEGMENTS + LOOP_PTS];
+    vec3 q[COASTER_RANDOM_SEGMENTS + LOOP_PTS];
     float y[NMAX];
     int k, n = L->n;
     heights(L, r, scale, y);
@@ -362,21 +361,19 @@ static family pick_family(coaster_rng *rng)
     return k >= (uint32_t)F_COUNT ? (k == 10u ? F_LOOPER : F_LOOP_OUT_BACK) : (family)k;
 }
 
-coaster_result coaster_track_random_for(coaster_track *track, size_t size, uint32_t caps, uint64_t seed,
-                                        coaster_status *st)
+coaster_result coaster_track_random(coaster_track *track, uint64_t seed, coaster_status *st)
 {
     coaster_rng rng;
     layout L;
     family fam;
     int a, k;
-    if (!track) return coaster_priv_error(st, COASTER_EINVAL, "NULL track");
-    if (size != sizeof *track || caps != COASTER_CAPS)
-        return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
-    if (COASTER_MAX_SEGMENTS < NMIN)
-        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(0, -1), "random tracks need COASTER_MAX_SEGMENTS >= ", NMIN, "");
+    coaster_result r = coaster_priv_check_track(track, 0, st);
+    if (r != COASTER_OK) return r;
+    if (track->cap_ < COASTER_RANDOM_SEGMENTS || !track->work_)
+        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(0, -1), "random tracks need room for ",
+                                  COASTER_RANDOM_SEGMENTS, " segments (COASTER_RANDOM_SEGMENTS)");
     coaster_rng_seed(&rng, seed);
     fam = pick_family(&rng);
-    if (COASTER_MAX_SEGMENTS < NMIN + LOOP_PTS && (fam == F_LOOPER || fam == F_LOOP_OUT_BACK)) fam = F_RING;
     for (a = 0; a < ATTEMPTS; a++) {
         /* the last few failures fall back to a plainer family: a ring always fits */
         draw_layout(&L, a < ATTEMPTS - 3 ? fam : F_RING, &rng);

@@ -35,7 +35,7 @@ static void clock_start(coaster_ride *ride)
 static void place(coaster_ride *ride, const coaster_track *tr)
 {
     ride->cursor_.segment = -1;
-    coaster_cursor_find(tr, &ride->cursor_, ride->distance_, &ride->segment_, &ride->t_, NULL);
+    coaster_priv_cursor_find(tr, &ride->cursor_.segment, &ride->cursor_.sample, ride->distance_, &ride->segment_, &ride->t_);
     ride->track_length_ = tr->length_;
     ride->track_count_ = tr->count;
     if (ride->place_) ride->place_(ride, tr); /* physics: the energy; classic: its rule */
@@ -118,7 +118,7 @@ coaster_result coaster_ride_init_physics(coaster_ride *ride, const coaster_track
  * count was checked when it was placed there); anything else takes the full check. */
 static int same_track(const coaster_ride *ride, const coaster_track *tr)
 {
-    return ride && tr && ride->ok_ && tr->caps_ == COASTER_CAPS && tr->built_ >= COASTER_BUILT_TABLE &&
+    return ride && tr && ride->ok_ && tr->magic_ == COASTER_PRIV_MAGIC && tr->built_ >= COASTER_BUILT_TABLE &&
            !track_changed(ride, tr);
 }
 
@@ -209,7 +209,7 @@ coaster_result coaster_ride_set_mode(coaster_ride *ride, const coaster_track *tr
     ride->ticks_ = 0;
     if (mode == COASTER_MODE_CLASSIC && ride->desc_.mode != COASTER_MODE_CLASSIC) {
         /* carry the speed over as a parameter step */
-        float seglen = track->arc_[ride->segment_][COASTER_STEPS - 1];
+        float seglen = coaster_priv_arc(track, ride->segment_)[track->steps_ - 1];
         ride->step_ = seglen > 0.0f ? ride->speed_ / COASTER_CLASSIC_RATE / seglen : COASTER_CLASSIC_START_STEP;
         if (!(ride->step_ > 1e-6f)) ride->step_ = 1e-6f;
         if (ride->step_ > 0.01f) ride->step_ = 0.01f;

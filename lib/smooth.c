@@ -12,6 +12,7 @@
  * error at least each time: 80 of them leave it far below a float's resolution. In float, as
  * the rest of the library (a core without an FPU links no double arithmetic for it). Equal
  * derivatives in u make the tangent (C1) and the curvature vector (G2) continuous. */
+#include <string.h>
 #include "curve.h"
 
 #define C2_SWEEPS 80
@@ -54,12 +55,16 @@ static vec3 handle(vec3 p, const c2_point *m, float scale)
 
 coaster_result coaster_track_make_c2(coaster_track *track, coaster_status *st)
 {
-    float h[COASTER_MAX_SEGMENTS];
-    c2_point m[COASTER_MAX_SEGMENTS] = {{{0, 0, 0}}};
+    float *h;
+    c2_point *m;
     int i, n;
     coaster_result r = coaster_track_close(track, st);
     if (r != COASTER_OK) return r;
     n = track->count;
+    if (!track->work_) return coaster_priv_error(st, COASTER_EINVAL, "a prebuilt track cannot be written");
+    h = track->work_; /* the build's working rows: 16 bytes a segment here, 96 at least are there */
+    m = (c2_point *)(void *)(h + n);
+    memset(m, 0, (size_t)n * sizeof *m);
     if (n < 2) return coaster_priv_error(st, COASTER_EINVAL, "C2 joints need two segments at least");
     for (i = 0; i < n; i++)
         if (!((h[i] = interval(track->cp[i])) > 1e-6f))

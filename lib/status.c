@@ -42,9 +42,9 @@ coaster_result coaster_priv_failn_text(coaster_status *st, coaster_result code, 
 coaster_result coaster_priv_track_fail(const coaster_track *t, int need, coaster_status *st)
 {
     if (!t) return coaster_priv_error(st, COASTER_EINVAL, "NULL track");
-    if (t->caps_ != COASTER_CAPS) return coaster_priv_error(st, COASTER_EMISMATCH, COASTER_MISMATCH_TEXT);
-    if (t->count < 0 || t->count > COASTER_MAX_SEGMENTS) /* a caller may have written anything there */
-        return coaster_priv_error(st, COASTER_EINVAL, "track count outside 0..COASTER_MAX_SEGMENTS (written by the caller?)");
+    if (t->magic_ != COASTER_PRIV_MAGIC) return coaster_priv_error(st, COASTER_EINVAL, "track not set up by coaster_track_init");
+    if (t->count < 0 || t->count > t->cap_) /* a caller may have written anything there */
+        return coaster_priv_error(st, COASTER_EINVAL, "track count outside 0..its capacity (written by the caller?)");
     if (need >= COASTER_BUILT_TABLE && (t->built_ < need || t->count < 1))
         return coaster_priv_error(st, COASTER_EINVAL, need == COASTER_BUILT_FRAMES
                                   ? "track not built with its frames (coaster_track_build)"

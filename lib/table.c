@@ -2,7 +2,6 @@
 #include <math.h>
 #include "curve.h"
 
-#define LAST (COASTER_STEPS - 1)
 
 /* What was wrong with a query's arguments, once the inline check below found something. */
 static coaster_result check_fail(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
@@ -19,16 +18,16 @@ static coaster_result check_fail(const coaster_track *tr, int seg, int need, int
 COASTER_HOT_INLINE coaster_result check(const coaster_track *tr, int seg, int need, int ok, const char *bad, coaster_status *st)
 {
     /* the capacities first: nothing else of a struct of other capacities may be read */
-    if (tr && tr->caps_ == COASTER_CAPS &&
-        ((tr->built_ >= need) & (tr->count <= COASTER_MAX_SEGMENTS) & (seg >= 0) & (seg < tr->count) & (ok != 0)))
+    if (tr && tr->magic_ == COASTER_PRIV_MAGIC &&
+        ((tr->built_ >= need) & (tr->count <= tr->cap_) & (seg >= 0) & (seg < tr->count) & (ok != 0)))
         return COASTER_OK;
     return check_fail(tr, seg, need, ok, bad, st);
 }
 #define FRAMES COASTER_BUILT_FRAMES
 #define TABLE COASTER_BUILT_TABLE
-#define BAD_T COASTER_TEXT("NULL output or t outside [0, 1]")
-#define BAD_I COASTER_TEXT("NULL output or sample index outside 0..COASTER_STEPS-1")
-#define BAD_D COASTER_TEXT("NULL output or a distance that is not finite")
+#define BAD_T COASTER_TEXT("NULL output, t outside [0, 1] or unknown parts")
+#define BAD_D COASTER_TEXT("NULL output, a distance that is not finite or unknown parts")
+#define PARTS (COASTER_POINT_ALL | COASTER_POINT_FAST)
 
 /* The cascade's tangent, or where the derivative vanishes the limit's direction; a segment
  * that is a single point borrows the one before it. */
@@ -65,59 +64,49 @@ static void fill_parts(const coaster_track *tr, int seg, float t, unsigned parts
     }
 }
 
-void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out)
+/* Position and tangent by the power basis (Horner), the tangent as point_at's where it vanishes. */
+COASTER_HOT_INLINE vec3 horner(const coaster_track *tr, int seg, float t, vec3 *pos)
+{
+    vec3 d1;
+    float l2;
+    coaster_priv_eval_raw(tr, seg, t, pos, &d1, NULL);
+    l2 = v_dot(d1, d1);
+    if (l2 > 1e-30f) return v_scale(d1, 1.0f / COASTER_SQRTF(l2));
+    return point_at(tr, seg, t, &d1);
+}
+
+/* The point at (seg, t) whose loop distance is d. */
+COASTER_HOT_INLINE void fill(const coaster_track *tr, int seg, float t, float d, unsigned parts, coaster_point *out)
 {
     out->segment = seg;
     out->t = t;
-    out->distance = coaster_priv_distance_of(tr, seg, t);
-    out->tangent = point_at(tr, seg, t, &out->pos);
+    out->distance = d;
+    out->tangent = parts & COASTER_POINT_FAST ? horner(tr, seg, t, &out->pos) : point_at(tr, seg, t, &out->pos);
     fill_parts(tr, seg, t, parts, out);
 }
 
-coaster_result coaster_track_eval_parts(const coaster_track *track, int segment, float t, unsigned parts,
-                                        coaster_point *out, coaster_status *st)
+void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out)
 {
-    coaster_result r = check(track, segment, parts & COASTER_POINT_FRAME ? FRAMES : TABLE,
-                             out && t >= 0.0f && t <= 1.0f && !(parts & ~COASTER_POINT_ALL), COASTER_TEXT("NULL output, t outside [0, 1] or unknown parts"), st);
+    fill(tr, seg, t, coaster_priv_distance_of(tr, seg, t), parts, out);
+}
+
+static float find(const coaster_track *tr, float distance, int *seg, float *t);
+
+coaster_result coaster_track_point(const coaster_track *track, int segment, float t, unsigned parts, coaster_point *out,
+                                   coaster_status *st)
+{
+    int need = parts & COASTER_POINT_FRAME ? FRAMES : TABLE, seg;
+    float u, d;
+    coaster_result r;
+    if (segment != COASTER_BY_DISTANCE) {
+        r = check(track, segment, need, out && t >= 0.0f && t <= 1.0f && !(parts & ~PARTS), BAD_T, st);
+        if (r == COASTER_OK) fill(track, segment, t, coaster_priv_distance_of(track, segment, t), parts, out);
+        return r;
+    }
+    r = check(track, 0, need, out && f_finite(t) && !(parts & ~PARTS), BAD_D, st);
     if (r != COASTER_OK) return r;
-    coaster_priv_fill_point(track, segment, t, parts, out);
-    return COASTER_OK;
-}
-
-coaster_result coaster_track_eval(const coaster_track *track, int segment, float t, coaster_point *out, coaster_status *st)
-{
-    return coaster_track_eval_parts(track, segment, t, COASTER_POINT_ALL, out, st);
-}
-
-static inline void read_sample(const coaster_track *tr, int seg, int i, coaster_sample *out)
-{
-    out->pos = v3(tr->pos_[seg][0][i], tr->pos_[seg][1][i], tr->pos_[seg][2][i]);
-    out->tangent = v3(tr->tan_[seg][0][i], tr->tan_[seg][1][i], tr->tan_[seg][2][i]);
-    out->distance = tr->seg_start_[seg] + tr->arc_[seg][i];
-}
-
-coaster_result coaster_track_read(const coaster_track *track, int segment, int i, coaster_sample *out, coaster_status *st)
-{
-    coaster_result r = check(track, segment, TABLE, out && i >= 0 && i <= LAST, BAD_I, st);
-    if (r != COASTER_OK) return r;
-    read_sample(track, segment, i, out);
-    return COASTER_OK;
-}
-
-coaster_result coaster_track_sample(const coaster_track *track, int segment, int i, coaster_point *out, coaster_status *st)
-{
-    coaster_sample s;
-    float t = (float)i / (float)LAST;
-    coaster_result r = check(track, segment, FRAMES, out && i >= 0 && i <= LAST, BAD_I, st);
-    if (r != COASTER_OK) return r;
-    read_sample(track, segment, i, &s);
-    out->segment = segment;
-    out->t = t;
-    out->distance = s.distance;
-    out->pos = s.pos;
-    out->tangent = s.tangent;
-    if (v_dot(s.tangent, s.tangent) == 0.0f) out->tangent = point_at(track, segment, t, &s.pos);
-    fill_parts(track, segment, t, COASTER_POINT_ALL, out);
+    d = find(track, t, &seg, &u);
+    fill(track, seg, u, d, parts, out);
     return COASTER_OK;
 }
 
@@ -125,66 +114,24 @@ coaster_result coaster_track_table(const coaster_track *track, int segment, coas
 {
     coaster_result r = check(track, segment, TABLE, out != NULL, COASTER_TEXT("NULL output"), st);
     if (r != COASTER_OK) return r;
-    out->x = track->pos_[segment][0];
-    out->y = track->pos_[segment][1];
-    out->z = track->pos_[segment][2];
-    out->tx = track->tan_[segment][0];
-    out->ty = track->tan_[segment][1];
-    out->tz = track->tan_[segment][2];
-    out->arc = track->arc_[segment];
+    out->x = coaster_priv_pos(track, segment, 0);
+    out->y = coaster_priv_pos(track, segment, 1);
+    out->z = coaster_priv_pos(track, segment, 2);
+    out->tx = coaster_priv_tan(track, segment, 0);
+    out->ty = coaster_priv_tan(track, segment, 1);
+    out->tz = coaster_priv_tan(track, segment, 2);
+    out->arc = coaster_priv_arc(track, segment);
     out->start = track->seg_start_[segment];
-    out->count = COASTER_STEPS;
-    return COASTER_OK;
-}
-
-static void lean(const coaster_track *tr, int seg, float t, coaster_sample *out)
-{
-    out->tangent = point_at(tr, seg, t, &out->pos);
-    out->distance = coaster_priv_distance_of(tr, seg, t);
-}
-
-coaster_result coaster_track_eval_lean(const coaster_track *track, int segment, float t, coaster_sample *out, coaster_status *st)
-{
-    coaster_result r = check(track, segment, TABLE, out && t >= 0.0f && t <= 1.0f, BAD_T, st);
-    if (r != COASTER_OK) return r;
-    lean(track, segment, t, out);
-    return COASTER_OK;
-}
-
-/* Position and tangent by the power basis (Horner), the tangent as point_at's where it vanishes. */
-COASTER_HOT_INLINE void horner(const coaster_track *tr, int seg, float t, coaster_sample *out)
-{
-    vec3 d1;
-    float l2;
-    coaster_priv_eval_raw(tr, seg, t, &out->pos, &d1, NULL);
-    l2 = v_dot(d1, d1);
-    if (l2 > 1e-30f) out->tangent = v_scale(d1, 1.0f / COASTER_SQRTF(l2));
-    else { vec3 p; out->tangent = point_at(tr, seg, t, &p); }
-}
-
-coaster_result coaster_track_eval_fast(const coaster_track *track, int segment, float t, coaster_sample *out, coaster_status *st)
-{
-    coaster_result r = check(track, segment, TABLE, out && t >= 0.0f && t <= 1.0f, BAD_T, st);
-    if (r != COASTER_OK) return r;
-    horner(track, segment, t, out);
-    out->distance = coaster_priv_distance_of(track, segment, t);
-    return COASTER_OK;
-}
-
-coaster_result coaster_track_distance_of(const coaster_track *track, int segment, float t, float *distance, coaster_status *st)
-{
-    coaster_result r = check(track, segment, TABLE, distance && t >= 0.0f && t <= 1.0f, BAD_T, st);
-    if (r != COASTER_OK) return r;
-    *distance = coaster_priv_distance_of(track, segment, t);
+    out->count = track->steps_;
     return COASTER_OK;
 }
 
 /* The span i with arc[i] <= local < arc[i + 1], given 0 <= local < arc[LAST], from a guess j: the
  * guess bracketed by doubling steps from it, then halved, so the cost follows how wrong the guess
  * was, not how many samples lie between (a car crosses hundreds a tick on a fine table). */
-int coaster_priv_span_near(const float *arc, int j, float local)
+int coaster_priv_span_near(const float *arc, int last, int j, float local)
 {
-    int lo = 0, hi = LAST, step; /* arc[lo] <= local < arc[hi] */
+    int lo = 0, hi = last, step; /* arc[lo] <= local < arc[hi] */
     for (step = 1; j > 0 && arc[j] > local; step *= 2) { /* the guess is past it */
         hi = j;
         j = j > step ? j - step : 0;
@@ -199,31 +146,32 @@ int coaster_priv_span_near(const float *arc, int j, float local)
     return lo;
 }
 
-int coaster_priv_span_from(const float *arc, int from, float local)
+int coaster_priv_span_from(const float *arc, int last, int from, float local)
 {
     int j;
     if (arc[from + 1] > local) return from;
-    j = coaster_priv_span_guess(arc, from + 1, local);
-    return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, j, local);
+    j = coaster_priv_span_guess(arc, last, from + 1, local);
+    return arc[j] <= local && local < arc[j + 1] ? j : coaster_priv_span_near(arc, last, j, local);
 }
 
 /* t for a segment-local arc length; *hint is a sample index to search from (-1: none, then the
  * first guess is as if the arc length grew evenly along the segment, refined by two secant steps). */
 static float local_t(const coaster_track *tr, int seg, float local, int *hint)
 {
-    const float *arc = tr->arc_[seg];
-    int i;
+    const float *arc = coaster_priv_arc(tr, seg);
+    int i, last = tr->steps_ - 1;
     if (local <= 0.0f) { if (hint) *hint = 0; return 0.0f; }
-    if (local >= arc[LAST]) { if (hint) *hint = LAST - 1; return 1.0f; }
-    if (hint && *hint >= 0 && *hint < LAST && arc[*hint] <= local) i = coaster_priv_span_from(arc, *hint, local);
-    else if (hint && *hint > 0 && *hint < LAST) i = coaster_priv_span_near(arc, *hint, local); /* behind it */
+    if (local >= arc[last]) { if (hint) *hint = last - 1; return 1.0f; }
+    if (hint && *hint >= 0 && *hint < last && arc[*hint] <= local) i = coaster_priv_span_from(arc, last, *hint, local);
+    else if (hint && *hint > 0 && *hint < last) i = coaster_priv_span_near(arc, last, *hint, local); /* behind it */
     else {
-        float f = local * ((float)LAST / arc[LAST]);
-        i = f < (float)(LAST - 1) ? (int)f : LAST - 1;
-        i = coaster_priv_span_near(arc, coaster_priv_span_guess(arc, coaster_priv_span_guess(arc, i, local), local), local);
+        float f = local * (tr->last_ / arc[last]);
+        i = f < (float)(last - 1) ? (int)f : last - 1;
+        i = coaster_priv_span_guess(arc, last, coaster_priv_span_guess(arc, last, i, local), local);
+        i = coaster_priv_span_near(arc, last, i, local);
     }
     if (hint) *hint = i;
-    return coaster_priv_span_t(arc, i, local);
+    return coaster_priv_span_t(tr, arc, i, local);
 }
 
 /* d wrapped into [0, len) by whole laps, exactly, as fmodf would but setting no errno (the
@@ -274,62 +222,24 @@ void coaster_priv_point_at_distance(const coaster_track *tr, float distance, uns
     out->distance = d;
 }
 
-coaster_result coaster_track_at_distance(const coaster_track *track, float distance, coaster_point *out, coaster_status *st)
-{
-    coaster_result r = check(track, 0, FRAMES, out && f_finite(distance), BAD_D, st);
-    if (r != COASTER_OK) return r;
-    coaster_priv_point_at_distance(track, distance, COASTER_POINT_ALL, out);
-    return COASTER_OK;
-}
-
-/* The lean outputs at a loop distance, by the cascade or (fast) the power basis. */
-COASTER_HOT_INLINE coaster_result lean_at(const coaster_track *track, float distance, int fast, coaster_sample *out,
-                                          coaster_status *st)
-{
-    int seg;
-    float t, d;
-    coaster_result r = check(track, 0, TABLE, out && f_finite(distance), BAD_D, st);
-    if (r != COASTER_OK) return r;
-    d = find(track, distance, &seg, &t);
-    if (fast) horner(track, seg, t, out);
-    else out->tangent = point_at(track, seg, t, &out->pos);
-    out->distance = d;
-    return COASTER_OK;
-}
-
-coaster_result coaster_track_lean_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
-{
-    return lean_at(track, distance, 0, out, st);
-}
-
-coaster_result coaster_track_fast_at_distance(const coaster_track *track, float distance, coaster_sample *out, coaster_status *st)
-{
-    return lean_at(track, distance, 1, out, st);
-}
-
-coaster_result coaster_cursor_find(const coaster_track *track, coaster_cursor *cur, float distance,
-                                   int *segment, float *t, coaster_status *st)
+/* The cursor's walk (the ride's look-up): from the segment and sample it was at, usually zero or
+ * one segment along; the track is the ride's own, already checked. */
+void coaster_priv_cursor_find(const coaster_track *track, int *cseg, int *csample, float distance, int *segment, float *t)
 {
     int seg, guard;
     float d;
-    coaster_result r = check(track, 0, TABLE, cur && f_finite(distance), COASTER_TEXT("NULL cursor or a distance that is not finite"), st);
-    if (r != COASTER_OK) return r;
+    if (!f_finite(distance)) return;
     d = wrap(track, distance);
-    seg = cur->segment;
-    if (seg < 0 || seg >= track->count) { seg = 0; cur->sample = 0; }
-    /* walk to the segment holding d; normally zero or one step */
+    seg = *cseg;
+    if (seg < 0 || seg >= track->count) { seg = 0; *csample = 0; }
     for (guard = 0; guard <= track->count; guard++) {
         if (d < track->seg_start_[seg]) seg = seg > 0 ? seg - 1 : track->count - 1;
         else if (d >= track->seg_start_[seg + 1] && seg + 1 < track->count) seg++;
         else break;
     }
     if (guard > track->count) seg = find_segment(track, d);
-    if (seg != cur->segment) cur->sample = d >= track->seg_start_[seg] + track->arc_[seg][LAST] * 0.5f ? LAST - 1 : 0;
-    cur->segment = seg;
-    {
-        float tt = local_t(track, seg, d - track->seg_start_[seg], &cur->sample);
-        if (segment) *segment = seg;
-        if (t) *t = tt;
-    }
-    return COASTER_OK;
+    if (seg != *cseg) *csample = d >= track->seg_start_[seg] + coaster_priv_arc(track, seg)[track->steps_ - 1] * 0.5f ? track->steps_ - 2 : 0;
+    *cseg = seg;
+    *t = local_t(track, seg, d - track->seg_start_[seg], csample);
+    *segment = seg;
 }

@@ -3,8 +3,6 @@
 #include <math.h>
 #include "curve.h"
 
-#define LAST (COASTER_STEPS - 1)
-
 /* Power-major (each power's x, y, z and a zero), so the three coordinates' Horner steps are one
  * four-wide step where the core has one. */
 static void build_coefficients(coaster_track *tr, int s)
@@ -31,15 +29,16 @@ static void build_coefficients(coaster_track *tr, int s)
  * because compilers honour restrict there). For the arc length it leaves in arc[] half a step
  * times the speed |p'| and in g[] its rate d|p'|/dt = p'' . tangent, with p''/6 = e0 + (e1 - e0) t.
  * Returns 1 if some sample's derivative vanished. */
-static int points(const vec3 *c, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z, float *restrict tx,
-                  float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
+static int points(const vec3 *c, int n, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z,
+                  float *restrict tx, float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
 {
+    const float half = 1.5f / (float)(n - 1); /* h/2 times the 3 of |p'| = 3 |bccd - abbc| */
     const float ax = c[0].x, bx = c[1].x, cx = c[2].x, dx3 = c[3].x, ay = c[0].y, by = c[1].y, cy = c[2].y,
                 dy3 = c[3].y, az = c[0].z, bz = c[1].z, cz = c[2].z, dz3 = c[3].z;
     const float ex = ax - 2.0f * bx + cx, fx = bx - 2.0f * cx + dx3 - ex, ey = ay - 2.0f * by + cy,
                 fy = by - 2.0f * cy + dy3 - ey, ez = az - 2.0f * bz + cz, fz = bz - 2.0f * cz + dz3 - ez;
     int i, bad = 0;
-    for (i = 0; i < COASTER_STEPS; i++) {
+    for (i = 0; i < n; i++) {
         float t = tt[i], dx, dy, dz, l2, inv;
         x[i] = coaster_priv_cascade(ax, bx, cx, dx3, t, &dx);
         y[i] = coaster_priv_cascade(ay, by, cy, dy3, t, &dy);
@@ -49,7 +48,7 @@ static int points(const vec3 *c, const float *restrict tt, float *restrict x, fl
         tx[i] = dx * inv;
         ty[i] = dy * inv;
         tz[i] = dz * inv;
-        arc[i] = (l2 * inv) * (1.5f / (float)LAST); /* h/2 |p'|, |p'| = 3 |bccd - abbc| */
+        arc[i] = (l2 * inv) * half;
         g[i] = 6.0f * (((ex + fx * t) * dx + (ey + fy * t) * dy + (ez + fz * t) * dz) * inv);
         bad |= !(l2 > 1e-30f);
     }
@@ -61,15 +60,17 @@ static int points(const vec3 *c, const float *restrict tt, float *restrict x, fl
 static void mend_points(coaster_track *tr, int s, float *g)
 {
     int i;
-    for (i = 0; i < COASTER_STEPS; i++) {
+    float *tx = coaster_priv_tan(tr, s, 0), *arc = coaster_priv_arc(tr, s);
+    for (i = 0; i < tr->steps_; i++) {
         vec3 p, tan;
-        coaster_priv_point(tr, s, (float)i / (float)LAST, &p, &tan);
+        float t = (float)i / tr->last_;
+        coaster_priv_point(tr, s, t, &p, &tan);
         if (v_dot(tan, tan) != 0.0f) continue;
-        tan = coaster_priv_unit_tangent(tr, s, (float)i / (float)LAST);
-        tr->tan_[s][0][i] = tan.x;
-        tr->tan_[s][1][i] = tan.y;
-        tr->tan_[s][2][i] = tan.z;
-        tr->arc_[s][i] = g[i] = 0.0f;
+        tan = coaster_priv_unit_tangent(tr, s, t);
+        tx[i] = tan.x;
+        tx[i + tr->steps_] = tan.y;
+        tx[i + 2 * tr->steps_] = tan.z;
+        arc[i] = g[i] = 0.0f;
     }
 }
 
@@ -80,10 +81,9 @@ static void mend_points(coaster_track *tr, int s, float *g)
  * eight: 1.27 -> 1.10 ns a sample against four), so the float error is about the last rounding;
  * held non-decreasing. */
 #define BLOCK 8
-static inline void arc_block(float *restrict arc, const float *restrict g, int i, int n, float *hi, float *lo,
+static inline void arc_block(float *restrict arc, const float *restrict g, int i, int n, float corr, float *hi, float *lo,
                              float *prev, float *last)
 {
-    const float corr = (float)(1.0 / (12.0 * LAST * LAST)); /* h^2 / 12, folded by the compiler */
     float part[BLOCK], p = 0.0f;
     int k;
     for (k = 0; k < n; k++) {
@@ -98,27 +98,28 @@ static inline void arc_block(float *restrict arc, const float *restrict g, int i
     coaster_priv_pair_add(hi, lo, p);
 }
 
-static void integrate_arc(float *restrict arc, const float *restrict g)
+/* corr: h^2 / 12 in float (as the double's rounding below 2365 steps, and no double code linked) */
+static void integrate_arc(float *restrict arc, const float *restrict g, int n)
 {
-    float hi = 0.0f, lo = 0.0f, prev = arc[0], last = 0.0f;
+    float hi = 0.0f, lo = 0.0f, prev = arc[0], last = 0.0f, l = (float)(n - 1), corr = 1.0f / (12.0f * l * l);
     int i;
     arc[0] = 0.0f;
-    for (i = 1; i + BLOCK <= COASTER_STEPS; i += BLOCK) arc_block(arc, g, i, BLOCK, &hi, &lo, &prev, &last);
-    if (i < COASTER_STEPS) arc_block(arc, g, i, COASTER_STEPS - i, &hi, &lo, &prev, &last);
+    for (i = 1; i + BLOCK <= n; i += BLOCK) arc_block(arc, g, i, BLOCK, corr, &hi, &lo, &prev, &last);
+    if (i < n) arc_block(arc, g, i, n - i, corr, &hi, &lo, &prev, &last);
 }
 
-void coaster_priv_sample_ts(float tt[COASTER_STEPS])
+void coaster_priv_sample_ts(float *tt, int steps)
 {
     int i;
-    for (i = 0; i < COASTER_STEPS; i++) tt[i] = (float)i / (float)LAST; /* the report's t, exactly */
+    for (i = 0; i < steps; i++) tt[i] = (float)i / (float)(steps - 1); /* the report's t, exactly */
 }
 
 /* g: room for d|p'|/dt at each sample, for the arc length's end correction. */
 void coaster_priv_build_segment(coaster_track *tr, int s, const float *tt, float *g)
 {
     build_coefficients(tr, s);
-    if (points(tr->cp[s], tt, tr->pos_[s][0], tr->pos_[s][1], tr->pos_[s][2], tr->tan_[s][0], tr->tan_[s][1],
-               tr->tan_[s][2], tr->arc_[s], g))
+    if (points(tr->cp[s], tr->steps_, tt, coaster_priv_pos(tr, s, 0), coaster_priv_pos(tr, s, 1), coaster_priv_pos(tr, s, 2),
+               coaster_priv_tan(tr, s, 0), coaster_priv_tan(tr, s, 1), coaster_priv_tan(tr, s, 2), coaster_priv_arc(tr, s), g))
         mend_points(tr, s, g);
-    integrate_arc(tr->arc_[s], g);
+    integrate_arc(coaster_priv_arc(tr, s), g, tr->steps_);
 }

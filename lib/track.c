@@ -4,23 +4,6 @@
 #include <string.h>
 #include "curve.h"
 
-coaster_result coaster_track_init_for(coaster_track *track, size_t size, uint32_t caps)
-{
-    if (!track) return COASTER_EINVAL;
-    if (size != sizeof *track || caps != COASTER_CAPS) return COASTER_EMISMATCH; /* never write past it */
-    /* only what is not per segment: a segment's fields are all written when it is added and its
-     * tables when it is built, so the cost does not grow with the capacities (a whole default
-     * track is 906 KiB) */
-    track->caps_ = COASTER_CAPS;
-    track->count = 0;
-    track->bank_mode_ = COASTER_BANK_AUTO;
-    memset(&track->bank_ride_, 0, sizeof track->bank_ride_);
-    track->built_ = 0;
-    track->seg_start_[0] = track->length_ = track->twist_ = 0.0f;
-    track->bbox_min_ = track->bbox_max_ = v3(0, 0, 0);
-    return COASTER_OK;
-}
-
 coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec3 cp[4], int lift,
                                          float lift_speed, coaster_status *st)
 {
@@ -28,9 +11,7 @@ coaster_result coaster_track_add_segment(coaster_track *track, const coaster_vec
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
     if (!cp) return coaster_priv_error(st, COASTER_EINVAL, "NULL control points");
-    if (track->count >= COASTER_MAX_SEGMENTS)
-        return coaster_priv_failn(st, COASTER_ECAPACITY, coaster_priv_at(0, track->count), "more than ",
-                                  COASTER_MAX_SEGMENTS, " segments (COASTER_MAX_SEGMENTS)");
+    if (track->count >= track->cap_) return coaster_priv_full(track, track->count, st);
     for (i = 0; i < 4; i++)
         if (!coaster_priv_point_ok(cp[i]))
             return coaster_priv_fail(st, COASTER_ERANGE, coaster_priv_at(0, track->count),

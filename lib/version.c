@@ -14,7 +14,7 @@ const char *coaster_result_name(coaster_result r)
     case COASTER_EEMPTY: return "empty track";
     case COASTER_EZEROLEN: return "zero-length track";
     case COASTER_ESPACE: return "buffer too small";
-    case COASTER_EMISMATCH: return "compiled with other capacities than the library (COASTER_MAX_SEGMENTS, COASTER_STEPS, COASTER_FRAME_KEYS: use pkg-config --cflags coaster)";
+    case COASTER_EMISMATCH: return "mismatch (unused since 0.4)";
     case COASTER_EOPEN: return "the track is not closed (its segments do not join)";
     }
     return "unknown";

@@ -27,7 +27,7 @@ static float plan_curvature(const coaster_track *t, float d)
 {
     coaster_point p;
     coaster_vec3 n;
-    coaster_track_at_distance(t, d, &p, NULL);
+    coaster_track_point(t, COASTER_BY_DISTANCE, d, COASTER_POINT_ALL, &p, NULL);
     n = vcross(V(0, 1, 0), p.tangent);
     return vlen(n) > 1e-3f ? fabsf(vdot(p.curvature, n)) / vlen(n) : 0.0f;
 }
@@ -37,7 +37,7 @@ static int straight_at(const coaster_track *t, float d)
 {
     float x;
     for (x = -2.5f; x <= 2.5f; x += 0.25f)
-        if (plan_curvature(t, d + x < 0 ? d + x + t->length_ : d + x) > 0.002f) return 0;
+        if (plan_curvature(t, d + x < 0 ? d + x + coaster_track_length(t) : d + x) > 0.002f) return 0;
     return 1;
 }
 
@@ -113,7 +113,7 @@ static void default_ride_banks_into_its_turns(void **state)
     {
         coaster_point p;
         load_default(&tr);
-        coaster_track_eval(&tr, 2, 0.5f, &p, NULL);    /* the U-turn's apex, turning left */
+        coaster_track_point(&tr, 2, 0.5f, COASTER_POINT_ALL, &p, NULL);    /* the U-turn's apex, turning left */
         assert_true(vdot(p.curvature, p.lateral) < 0); /* the centre is on the left */
         assert_true(vdot(p.up, p.curvature) > 0.5f * vlen(p.curvature)); /* up leans into it, > 30 deg */
     }
@@ -165,7 +165,7 @@ static void bank_lines_fix_the_roll(void **state)
     coaster_point p;
     size_t n;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_parse(&tr, "b.txt", text, sizeof text - 1, &st), COASTER_OK);
     assert_int_equal(tr.bank_fixed[0], 1);
     assert_float_equal(tr.bank_deg[1], -45, 0);
@@ -173,16 +173,16 @@ static void bank_lines_fix_the_roll(void **state)
     assert_int_equal(tr.src_line[1], 8); /* its first point, after the lift and bank lines */
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
-    coaster_track_eval(&tr, 0, 0.0f, &p, NULL); /* +30: up leans to the rider's right */
+    coaster_track_point(&tr, 0, 0.0f, COASTER_POINT_ALL, &p, NULL); /* +30: up leans to the rider's right */
     assert_float_equal(asin(-p.lateral.y) * DEG, 30, 0.2);
-    coaster_track_eval(&tr, 0, 0.5f, &p, NULL); /* smoothstep half-way to -45 */
+    coaster_track_point(&tr, 0, 0.5f, COASTER_POINT_ALL, &p, NULL); /* smoothstep half-way to -45 */
     assert_float_equal(asin(-p.lateral.y) * DEG, -7.5, 0.5);
-    coaster_track_eval(&tr, 1, 0.0f, &p, NULL);
+    coaster_track_point(&tr, 1, 0.0f, COASTER_POINT_ALL, &p, NULL);
     assert_float_equal(asin(-p.lateral.y) * DEG, -45, 0.2);
     /* formatted and parsed again: the same rolls */
     assert_int_equal(coaster_track_format(&tr, buf, sizeof buf, &n, NULL), COASTER_OK);
     assert_non_null(strstr(buf, "bank 30\n"));
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_parse(&tr, "again", buf, n, &st), COASTER_OK);
     assert_true(tr.bank_fixed[0] && tr.bank_fixed[1] && tr.bank_deg[0] == 30 && tr.bank_deg[1] == -45);
 }
@@ -202,7 +202,7 @@ static void bank_line_errors(void **state)
     (void)state;
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         coaster_status st;
-        coaster_track_init(&tr);
+        track_new(&tr, 0);
         assert_int_not_equal(coaster_track_parse(&tr, "t.txt", bad[i].text, strlen(bad[i].text), &st), COASTER_OK);
         if (!strstr(st.message, bad[i].what) || st.line != bad[i].line)
             fail_msg("case %d: '%s' (line %d)", (int)i, st.message, st.line);
@@ -218,7 +218,7 @@ static int plan_turns(const coaster_track *t)
     for (i = 0; i <= n; i++) {
         coaster_point p;
         double h;
-        coaster_track_at_distance(t, t->length_ * (float)(i % n) / (float)n, &p, NULL);
+        coaster_track_point(t, COASTER_BY_DISTANCE, coaster_track_length(t) * (float)(i % n) / (float)n, COASTER_POINT_ALL, &p, NULL);
         h = atan2(p.tangent.z, p.tangent.x);
         if (i > 0) {
             double dh = h - prev;
@@ -235,18 +235,18 @@ static int plan_turns(const coaster_track *t)
 static float self_clearance(const coaster_track *t)
 {
     static coaster_vec3 p[4000];
-    int n = (int)(t->length_ / 0.5f), i, j;
-    float best = 1e9f, step = t->length_ / (float)n;
-    if (n > 4000) n = 4000, step = t->length_ / (float)n;
+    int n = (int)(coaster_track_length(t) / 0.5f), i, j;
+    float best = 1e9f, step = coaster_track_length(t) / (float)n;
+    if (n > 4000) n = 4000, step = coaster_track_length(t) / (float)n;
     for (i = 0; i < n; i++) {
         coaster_point pt;
-        coaster_track_at_distance(t, (float)i * step, &pt, NULL);
+        coaster_track_point(t, COASTER_BY_DISTANCE, (float)i * step, COASTER_POINT_ALL, &pt, NULL);
         p[i] = pt.pos;
     }
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n; j++) {
             float along = (float)(j - i) * step;
-            if (along < 12 || t->length_ - along < 12) continue;
+            if (along < 12 || coaster_track_length(t) - along < 12) continue;
             best = fminf(best, vlen(vsub(p[i], p[j])));
         }
     return best;
@@ -316,6 +316,7 @@ static void random_layouts(void **state)
     for (seed = 1; seed <= 100; seed++) {
         int turns, j;
         ride_facts f;
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seed, NULL), COASTER_OK);
         turns = plan_turns(&tr);
         assert_true(turns >= -4 && turns <= 4);
@@ -353,6 +354,7 @@ static void random_tracks_are_pinned(void **state)
     for (k = 0; k < 3; k++) {
         const float *f;
         int j, b;
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seeds[k], NULL), COASTER_OK);
         f = &tr.cp[0][0].x;
         h = 1469598103934665603ULL;
@@ -385,6 +387,7 @@ static void classic_never_sticks(void **state)
     for (seed = 1; seed <= 20; seed++) {
         long lifts = 0, i;
         coaster_ride_state s;
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seed, NULL), COASTER_OK);
         d.classic = COASTER_CLASSIC_AUTO;
         coaster_ride_init(&ride, &tr, &d, NULL);
@@ -434,7 +437,7 @@ static void high_rates_neither_stall_nor_drift(void **state)
     coaster_ride_init(&ride, &tr, &d, NULL);
     n = 400L * 100000;
     for (i = 0; i < n; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
+    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
     assert_float_equal(covered, 4000.0, 0.01);
     /* physics lap time on the default track converges as the rate rises */
     load_default(&tr);

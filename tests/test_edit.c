@@ -39,7 +39,7 @@ static void split_keeps_the_curve(void **state)
         for (k = 0; k < sizeof ts / sizeof ts[0]; k++) {
             float len;
             load_default(&tr);
-            before = tr;
+            track_dup(&before, &tr);
             len = coaster_track_length(&tr);
             assert_int_equal(coaster_track_split_segment(&tr, s, ts[k], &st), COASTER_OK);
             assert_int_equal(tr.count, 4);
@@ -65,7 +65,7 @@ static void split_keeps_the_curve(void **state)
 static void line_track(coaster_track *t, int n)
 {
     int i;
-    coaster_track_init(t);
+    track_new(t, 0);
     for (i = 0; i < n; i++) {
         float x = 10.0f * (float)i, z = i == n - 1 ? -10.0f : 0.0f;
         coaster_vec3 q[4] = {{x, 1, 0}, {x + 3, 1, z}, {x + 7, 1, z}, {x + 10, 1, 0}};
@@ -95,7 +95,7 @@ static void sections_are_remapped(void **state)
     tr.section[1][0] = sec(COASTER_SECTION_STATION, 1.5f, 0.0f, 0.2f);
     tr.section[1][1] = sec(COASTER_SECTION_BRAKE, 3.0f, 0.4f, 1.0f);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_split_segment(&tr, 1, 0.5f, &st), COASTER_OK);
     /* the station lies in the first half, the brake is cut in two: one on each side */
     assert_int_equal(tr.section[1][0].kind, COASTER_SECTION_STATION);
@@ -150,7 +150,7 @@ static void remove_joins_the_neighbours(void **state)
     coaster_vec3 d0, d1;
     (void)state;
     make_circle(&tr, 20.0f, 2.0f);
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_remove_segment(&tr, 1, &st), COASTER_OK);
     assert_int_equal(tr.count, 3);
     /* the previous segment now runs from its start to the next one's */
@@ -166,7 +166,7 @@ static void remove_joins_the_neighbours(void **state)
     assert_true(kink(&tr, 0) < 0.01f && kink(&tr, 1) < 0.01f);
     assert_true(coaster_track_length(&tr) > 0.0f);
     /* segment 0's previous is the last one: it takes segment 0 in, across the seam */
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_remove_segment(&tr, 0, &st), COASTER_OK);
     assert_int_equal(tr.count, 2);
     assert_memory_equal(tr.cp[0], before.cp[1], sizeof tr.cp[0]);
@@ -183,7 +183,7 @@ static void split_then_remove_restores_the_points(void **state)
     for (s = 0; s < 3; s++)
         for (k = 0; k < sizeof ts / sizeof ts[0]; k++) {
             load_default(&tr);
-            before = tr;
+            track_dup(&before, &tr);
             assert_int_equal(coaster_track_split_segment(&tr, s, ts[k], NULL), COASTER_OK);
             assert_int_equal(coaster_track_remove_segment(&tr, s + 1, NULL), COASTER_OK);
             assert_int_equal(tr.count, before.count);
@@ -210,7 +210,7 @@ static void refused(coaster_result got, coaster_result want, const coaster_statu
     assert_int_equal(st->code, want);
     assert_true(st->message[0] != '\0');
     if (needle && !strstr(st->message, needle)) fail_msg("'%s' not in '%s'", needle, st->message);
-    assert_memory_equal(&tr, &before, sizeof tr);
+    assert_same_track(&tr, &before);
 }
 
 static void refusals_fill_the_status(void **state)
@@ -220,7 +220,7 @@ static void refusals_fill_the_status(void **state)
     int i;
     (void)state;
     load_default(&tr);
-    before = tr;
+    track_dup(&before, &tr);
     refused(coaster_track_split_segment(&tr, -1, 0.5f, &st), COASTER_EINVAL, &st, "no such segment");
     assert_int_equal(st.segment, -1);
     refused(coaster_track_split_segment(&tr, 3, 0.5f, &st), COASTER_EINVAL, &st, "no such segment");
@@ -235,12 +235,13 @@ static void refusals_fill_the_status(void **state)
     make_circle(&tr, 10.0f, 1.0f);
     assert_int_equal(coaster_track_remove_segment(&tr, 0, NULL), COASTER_OK);
     assert_int_equal(coaster_track_remove_segment(&tr, 0, NULL), COASTER_OK);
-    before = tr;
+    track_dup(&before, &tr);
     refused(coaster_track_remove_segment(&tr, 1, &st), COASTER_EINVAL, &st, "2 segments");
-    /* full: COASTER_MAX_SEGMENTS */
-    line_track(&tr, COASTER_MAX_SEGMENTS);
-    before = tr;
-    refused(coaster_track_split_segment(&tr, 4, 0.5f, &st), COASTER_ECAPACITY, &st, "COASTER_MAX_SEGMENTS");
+    /* full: the track holds as many segments as it was set up for */
+    line_track(&tr, TEST_DEFAULT_SEGMENTS);
+    assert_int_equal(coaster_track_sizes(&tr).segments, TEST_DEFAULT_SEGMENTS);
+    track_dup(&before, &tr);
+    refused(coaster_track_split_segment(&tr, 4, 0.5f, &st), COASTER_ECAPACITY, &st, "holds 32 segments at most");
     assert_int_equal(st.segment, 4);
     /* too many sections for one segment once joined */
     line_track(&tr, 3);
@@ -248,7 +249,7 @@ static void refusals_fill_the_status(void **state)
         tr.section[0][i] = sec(COASTER_SECTION_BRAKE, 0.0f, 0.1f + 0.4f * (float)i, 0.3f + 0.4f * (float)i);
         tr.section[1][i] = sec(COASTER_SECTION_LAUNCH, 9.0f, 0.1f + 0.4f * (float)i, 0.3f + 0.4f * (float)i);
     }
-    before = tr;
+    track_dup(&before, &tr);
     refused(coaster_track_remove_segment(&tr, 1, &st), COASTER_ECAPACITY, &st, "COASTER_SECTIONS");
     assert_int_equal(st.segment, 1);
 }
@@ -262,13 +263,13 @@ static void a_far_handle_is_out_of_range(void **state)
     coaster_vec3 c[4] = {{9e5f, 0, 3e5f}, {8e5f, 0, 3e5f}, {8e5f, 0, 0}, {9e5f, 0, 0}};
     coaster_status st;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_add_segment(&tr, a, 0, 0.0f, NULL), COASTER_OK);
     assert_int_equal(coaster_track_add_segment(&tr, b, 0, 0.0f, NULL), COASTER_OK);
     assert_int_equal(coaster_track_add_segment(&tr, c, 0, 0.0f, NULL), COASTER_OK);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    before = tr;
+    track_dup(&before, &tr);
     refused(coaster_track_remove_segment(&tr, 1, &st), COASTER_ERANGE, &st, "1e6");
     assert_int_equal(st.segment, 1);
     assert_int_equal(coaster_track_remove_segment(&tr, 2, &st), COASTER_OK); /* its other joints are fine */
@@ -278,7 +279,7 @@ static void an_unbuilt_track_stays_unbuilt(void **state)
 {
     coaster_vec3 q[4] = {{0, 1, 0}, {1, 1, 0}, {2, 2, 0}, {3, 1, 0}};
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_add_segment(&tr, q, 1, 3.0f, NULL), COASTER_OK);
     assert_int_equal(coaster_track_split_segment(&tr, 0, 0.5f, NULL), COASTER_OK);
     assert_int_equal(tr.count, 2);

@@ -12,12 +12,12 @@ static float angle(coaster_vec3 a, coaster_vec3 b)
 static void check_track(const coaster_track *t, float max_step_angle)
 {
     coaster_point prev, pt, first, last;
-    float d, step = t->length_ / 5000.0f;
+    float d, step = coaster_track_length(t) / 5000.0f;
     int n = 0;
-    coaster_track_at_distance(t, 0.0f, &first, NULL);
+    coaster_track_point(t, COASTER_BY_DISTANCE, 0.0f, COASTER_POINT_ALL, &first, NULL);
     prev = first;
-    for (d = step; d < t->length_; d += step, n++) {
-        coaster_track_at_distance(t, d, &pt, NULL);
+    for (d = step; d < coaster_track_length(t); d += step, n++) {
+        coaster_track_point(t, COASTER_BY_DISTANCE, d, COASTER_POINT_ALL, &pt, NULL);
         assert_float_equal(vlen(pt.tangent), 1, 1e-5);
         assert_float_equal(vlen(pt.up), 1, 1e-5);
         assert_float_equal(vlen(pt.lateral), 1, 1e-5);
@@ -28,7 +28,7 @@ static void check_track(const coaster_track *t, float max_step_angle)
         prev = pt;
     }
     /* closed at the seam: the frame just before the end meets the start */
-    coaster_track_at_distance(t, t->length_ - 1e-3f, &last, NULL);
+    coaster_track_point(t, COASTER_BY_DISTANCE, coaster_track_length(t) - 1e-3f, COASTER_POINT_ALL, &last, NULL);
     assert_true(angle(last.up, first.up) < 0.01f);
     assert_true(n > 4000);
 }
@@ -48,9 +48,9 @@ static void flat_circle_keeps_world_up(void **state)
     /* the base frame: upright; auto-bank would roll it by the ride's heartline angle */
     coaster_track_set_bank(&tr, COASTER_BANK_NONE, NULL, NULL);
     check_track(&tr, 0.01f);
-    for (d = 0; d < tr.length_; d += 0.5f) {
+    for (d = 0; d < coaster_track_length(&tr); d += 0.5f) {
         coaster_point pt;
-        coaster_track_at_distance(&tr, d, &pt, NULL);
+        coaster_track_point(&tr, COASTER_BY_DISTANCE, d, COASTER_POINT_ALL, &pt, NULL);
         assert_float_equal(pt.up.y, 1.0, 1e-5);
         /* curvature points at the centre with magnitude 1/R */
         /* the four-arc approximation bends within about 2% of 1/R */
@@ -67,7 +67,7 @@ static void twisted_loop_closes(void **state)
     coaster_vec3 c[4] = {{0, 20, 10}, {-10, 10, 0}, {-20, 2, 0}, {0, 2, 0}};
     coaster_vec3 vert[4] = {{0, 20, 10}, {0, 25, 10}, {0, 30, 10}, {0, 35, 10}};
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     coaster_track_add_segment(&tr, a, 0, 0, NULL);
     coaster_track_add_segment(&tr, b, 0, 0, NULL);
     coaster_track_add_segment(&tr, c, 0, 0, NULL);
@@ -75,14 +75,14 @@ static void twisted_loop_closes(void **state)
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
     check_track(&tr, 0.05f);
     /* a vertical straight start: no division by a zero run */
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     coaster_track_add_segment(&tr, vert, 0, 0, NULL);
     coaster_track_add_segment(&tr, c, 0, 0, NULL);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
     {
         coaster_point pt;
-        coaster_track_eval(&tr, 0, 0.2f, &pt, NULL);
+        coaster_track_point(&tr, 0, 0.2f, COASTER_POINT_ALL, &pt, NULL);
         assert_true(isfinite(pt.slope_k) && pt.slope_k >= 1e5f);
         assert_float_equal(pt.pitch, M_PI / 2, 1e-5);
         assert_float_equal(vlen(pt.up), 1, 1e-5);
@@ -103,14 +103,14 @@ static void upright_whatever_the_start(void **state)
         float d, worst = 0, flat_up = 1;
         long n = read_file(files[f], buf, sizeof buf);
         assert_true(n > 0);
-        coaster_track_init(&tr);
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_parse(&tr, files[f], buf, (size_t)n, &st), COASTER_OK);
         coaster_track_close(&tr, NULL);
         assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
         coaster_track_set_bank(&tr, COASTER_BANK_NONE, NULL, NULL);
         for (d = 0; d < coaster_track_length(&tr); d += 0.25f) {
             coaster_point p;
-            coaster_track_at_distance(&tr, d, &p, NULL);
+            coaster_track_point(&tr, COASTER_BY_DISTANCE, d, COASTER_POINT_ALL, &p, NULL);
             if (sqrtf(p.tangent.x * p.tangent.x + p.tangent.z * p.tangent.z) < 0.5f) continue; /* steeper than 60 deg */
             worst = fmaxf(worst, fabsf(p.lateral.y));
             if (fabsf(p.tangent.y) < 0.05f && p.pos.y < 2.5f) flat_up = fminf(flat_up, p.up.y); /* the ground-level flats */

@@ -90,10 +90,12 @@ static void zeroed_ride_is_refused(void **state)
     assert_int_equal(coaster_ride_classic_rule(&zero), COASTER_CLASSIC_AUTO);
     {
         static coaster_morph m;
+        static unsigned char mem[COASTER_MORPH_BYTES(TEST_DEFAULT_SEGMENTS)];
         coaster_status st;
-        assert_int_equal(coaster_morph_start(NULL, &tr, &tr, 1.0f, &st), COASTER_EINVAL);
-        assert_int_equal(coaster_morph_start(&m, NULL, &tr, 1.0f, &st), COASTER_EINVAL);
-        assert_int_equal(coaster_morph_start(&m, &tr, NULL, 1.0f, &st), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(NULL, mem, sizeof mem, &tr, &tr, 1.0f, &st), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(&m, mem, sizeof mem, NULL, &tr, 1.0f, &st), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(&m, mem, sizeof mem, &tr, NULL, 1.0f, &st), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(&m, NULL, sizeof mem, &tr, &tr, 1.0f, &st), COASTER_EINVAL);
     }
 }
 
@@ -144,7 +146,7 @@ static void make_square(coaster_track *t, float a)
         {{0, 2, a}, {0, 2, 2 * a / 3}, {0, 2, a / 3}, {0, 2, 0}},
     };
     int i;
-    coaster_track_init(t);
+    track_new(t, 0);
     for (i = 0; i < 4; i++) coaster_track_add_segment(t, q[i], 0, 0, NULL);
     coaster_track_close(t, NULL);
     assert_int_equal(coaster_track_build(t, NULL), COASTER_OK);
@@ -161,13 +163,13 @@ static void state_does_not_freeze_at_scale(void **state)
     d.rate = 100000;
     coaster_ride_init(&ride, &tr, &d, NULL);
     for (i = 0; i < 300L * 100000; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
+    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
     assert_float_equal(covered, 3000.0, 0.01); /* a float distance froze at 2048 m */
     make_circle(&tr, 127324.0f, 2.0f); /* an 800 km loop */
     d.rate = 0;
     coaster_ride_init(&ride, &tr, &d, NULL);
     for (i = 0; i < 30000L * 120; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * tr.length_ + ride.distance_;
+    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
     assert_float_equal(covered, 300000.0, 1.0); /* a float distance froze at 262144 m */
 }
 
@@ -177,7 +179,7 @@ static void height_of_the_track_does_not_matter(void **state)
     int s, i, t, lap_a[4] = {0}, lap_b[4] = {0};
     (void)state;
     load_default(&tr);
-    lifted = tr;
+    track_dup(&lifted, &tr);
     for (s = 0; s < lifted.count; s++)
         for (i = 0; i < 4; i++) lifted.cp[s][i].y += 999900.0f;
     assert_int_equal(coaster_track_build(&lifted, NULL), COASTER_OK);
@@ -208,17 +210,18 @@ static void corrupted_count_is_refused(void **state)
     static coaster_track bad;
     static coaster_ride r;
     static coaster_morph m;
-    const int counts[] = {-5, -1, COASTER_MAX_SEGMENTS + 1, 1000, -2147483647 - 1};
+    static unsigned char mem[COASTER_MORPH_BYTES(1000)]; /* room for any count tried */
+    const int counts[] = {-5, -1, TEST_DEFAULT_SEGMENTS + 1, 1000, -2147483647 - 1};
     coaster_vec3 cp[4] = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {3, 1, 0}};
     size_t k;
     char buf[256];
     (void)state;
+    load_default(&tr); /* the good track beside the bad */
     for (k = 0; k < sizeof counts / sizeof counts[0]; k++) {
         coaster_point p;
-        coaster_sample sm;
+        coaster_point sm;
         coaster_table tb;
         coaster_joint j;
-        coaster_cursor cur = {0, 0};
         float d;
         int seg;
         load_default(&bad);
@@ -238,16 +241,22 @@ static void corrupted_count_is_refused(void **state)
         bad.count = counts[k];
         seg = counts[k] > 0 ? counts[k] - 1 : 0;
         assert_int_equal(coaster_track_joint(&bad, seg, &j, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_eval(&bad, seg, 0.5f, &p, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_eval_parts(&bad, seg, 0.5f, COASTER_POINT_ALL, &p, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_sample(&bad, seg, 3, &p, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_read(&bad, seg, 3, &sm, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_eval_lean(&bad, seg, 0.5f, &sm, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, seg, 0.5f, COASTER_POINT_ALL, &p, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, seg, 0.5f, COASTER_POINT_ALL, &p, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, seg, 3.0f / (float)(COASTER_STEPS - 1), COASTER_POINT_ALL, &p, NULL), COASTER_EINVAL);
+        assert_int_equal(table_read(&bad, seg, 3, &sm, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, seg, 0.5f, 0, &sm, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_table(&bad, seg, &tb, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_distance_of(&bad, seg, 0.5f, &d, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_at_distance(&bad, 10.0f, &p, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_lean_at_distance(&bad, 10.0f, &sm, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_cursor_find(&bad, &cur, 10.0f, NULL, NULL, NULL), COASTER_EINVAL);
+        assert_int_equal(distance_of(&bad, seg, 0.5f, &d, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, COASTER_BY_DISTANCE, 10.0f, COASTER_POINT_ALL, &p, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, COASTER_BY_DISTANCE, 10.0f, 0, &sm, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_point(&bad, COASTER_BY_DISTANCE, 10.0f, COASTER_POINT_FAST, &sm, NULL), COASTER_EINVAL);
+        {
+            coaster_track_desc dz = coaster_track_sizes(&bad);
+            assert_true(dz.segments == 0 && dz.steps == 0 && dz.frame_keys == 0);
+            assert_int_equal(coaster_track_copy(&tr, &bad, NULL), COASTER_EINVAL);
+            assert_int_equal(coaster_track_copy(&bad, &tr, NULL), COASTER_EINVAL);
+        }
         assert_int_equal(coaster_track_move_point(&bad, seg, 1, cp[1], NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_split_segment(&bad, seg, 0.5f, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_remove_segment(&bad, seg, NULL), COASTER_EINVAL);
@@ -257,7 +266,8 @@ static void corrupted_count_is_refused(void **state)
         assert_int_equal(coaster_track_section_at(&bad, seg, 0.5f, NULL), COASTER_SECTION_NONE);
         assert_int_equal(coaster_track_is_default(&bad), 0);
         assert_int_equal(coaster_ride_init(&r, &bad, NULL, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_morph_start(&m, &bad, &tr, 1.0f, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(&m, mem, sizeof mem, &bad, &tr, 1.0f, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_morph_start(&m, mem, sizeof mem, &tr, &bad, 1.0f, NULL), COASTER_EINVAL);
         /* a ride started on the good track, then the count corrupted under it */
         load_default(&bad);
         assert_int_equal(coaster_ride_init(&r, &bad, NULL, NULL), COASTER_OK);

@@ -2,9 +2,9 @@
  * random seeds 1..20 exported at the default step and imported at the default tolerance come
  * back within the tolerance at every one of the original's table samples, roll within 1 degree
  * there, and a lap within 1% of the original's time (both ridden as bare curves: the CSV holds
- * no lifts or sections, so both are stripped of them and ridden over a floor speed). Where the
- * default capacity (32 segments) is too small, the import must say so and how to raise it; built
- * with -DCOASTER_MAX_SEGMENTS=128 (make check does), every track must come back. */
+ * no lifts or sections, so both are stripped of them and ridden over a floor speed). Since 0.4 the
+ * import sizes its track at run time: every track must come back (0.3 needed a build with
+ * -DCOASTER_MAX_SEGMENTS=128 for that). */
 #include <stdlib.h>
 #include <unistd.h>
 #include "helpers.h"
@@ -71,13 +71,13 @@ static double distance_at(const double q[3], float d, float lo, coaster_vec3 up,
     coaster_point p;
     double best = 1e30, bu = 0;
     int ds, bs = 0, n = imp.count;
-    coaster_track_at_distance(&imp, d * coaster_track_length(&imp) / lo, &p, NULL);
+    coaster_track_point(&imp, COASTER_BY_DISTANCE, d * coaster_track_length(&imp) / lo, COASTER_POINT_ALL, &p, NULL);
     for (ds = -1; ds <= 1; ds++) {
         int s = (p.segment + ds + n) % n;
         double u = ds == 0 ? p.t : ds < 0 ? 1.0 : 0.0, e = nearest_on(&imp, s, q, &u);
         if (e < best) { best = e; bs = s; bu = u; }
     }
-    coaster_track_eval(&imp, bs, (float)bu, &p, NULL);
+    coaster_track_point(&imp, bs, (float)bu, COASTER_POINT_ALL, &p, NULL);
     *roll = fabs(atan2(vdot(up, p.lateral), vdot(up, p.up))) * 180.0 / M_PI;
     return best;
 }
@@ -92,7 +92,7 @@ static void compare_samples(trip *t)
         for (i = 0; i < tab.count; i++) {
             double q[3] = {tab.x[i], tab.y[i], tab.z[i]}, roll, e;
             coaster_point op;
-            coaster_track_eval(&orig, s, (float)i / (float)(tab.count - 1), &op, NULL);
+            coaster_track_point(&orig, s, (float)i / (float)(tab.count - 1), COASTER_POINT_ALL, &op, NULL);
             e = distance_at(q, tab.start + tab.arc[i], lo, op.up, &roll);
             if (e > t->pos_err) t->pos_err = e;
             if (roll > t->roll_err) t->roll_err = roll;
@@ -106,7 +106,7 @@ static double lap_time(const coaster_track *tr)
     static coaster_ride ride;
     coaster_ride_desc d;
     int s, k;
-    memcpy(&bare, tr, sizeof bare);
+    track_dup(&bare, tr); /* a copy with memory of its own: tr keeps its lifts and sections */
     for (s = 0; s < bare.count; s++) {
         bare.lift[s] = 0;
         for (k = 0; k < COASTER_SECTIONS; k++) bare.section[s][k].kind = COASTER_SECTION_NONE;
@@ -140,15 +140,6 @@ static void round_trip(const char *what, trip *t)
                   t->lap_orig, t->lap_imp, 100.0 * (t->lap_imp / t->lap_orig - 1.0), t->rep.max_kink);
 }
 
-/* Refused for want of capacity, saying so and how to raise it (a build with 128 segments takes
- * every one of these tracks: make check runs this test in one too). */
-static int refused_for_capacity(const trip *t, const char *err)
-{
-    const char *c = strstr(err, "rebuild with make CAPS=-DCOASTER_MAX_SEGMENTS=");
-    return t->segments < 0 && c && atoi(c + strlen("rebuild with make CAPS=-DCOASTER_MAX_SEGMENTS=")) > COASTER_MAX_SEGMENTS &&
-           COASTER_MAX_SEGMENTS < 128;
-}
-
 static int check(const trip *t)
 {
     return t->segments > 0 && t->pos_err <= NL2_TOLERANCE_DEFAULT && t->roll_err <= ROLL_LIMIT_DEG &&
@@ -161,7 +152,7 @@ static void default_track(void **state)
     int i;
     trip t;
     (void)state;
-    coaster_track_init(&orig);
+    track_new(&orig, 0);
     for (i = 1; i <= 3; i++) {
         char path[64];
         long n;
@@ -173,26 +164,24 @@ static void default_track(void **state)
     assert_int_equal(coaster_track_close(&orig, NULL), COASTER_OK);
     assert_int_equal(coaster_track_build(&orig, NULL), COASTER_OK);
     round_trip("default", &t);
-    assert_true(check(&t) || refused_for_capacity(&t, err));
+    if (!check(&t)) fail_msg("default: %s", t.segments < 0 ? err : "outside the tolerances");
 }
 
 static void random_seeds(void **state)
 {
-    int seed, bad = 0, refused = 0;
+    int seed, bad = 0;
     (void)state;
     for (seed = 1; seed <= SEEDS; seed++) {
         char what[24];
         trip t;
+        track_new(&orig, 0);
         assert_int_equal(coaster_track_random(&orig, (uint64_t)seed, NULL), COASTER_OK);
         snprintf(what, sizeof what, "seed %d", seed);
         round_trip(what, &t);
-        if (refused_for_capacity(&t, err)) refused++;
-        else bad += !check(&t);
+        bad += !check(&t); /* a refusal (segments -1) fails too */
     }
-    print_message("%d of %d seeds round-trip at COASTER_MAX_SEGMENTS %d, %d refused for want of capacity\n",
-                  SEEDS - bad - refused, SEEDS, COASTER_MAX_SEGMENTS, refused);
+    print_message("%d of %d seeds round-trip\n", SEEDS - bad, SEEDS);
     assert_int_equal(bad, 0);
-    if (COASTER_MAX_SEGMENTS >= 128) assert_int_equal(refused, 0);
 }
 
 int main(void)

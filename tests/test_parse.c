@@ -24,7 +24,7 @@ static void accepts_variants(void **state)
         "3 1 0\n4 1 1\n5 1 2\n0 1 0";
     coaster_status st;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(PARSE(text, &st), COASTER_OK);
     assert_int_equal(tr.count, 2);
     assert_int_equal(tr.lift[0], 1);
@@ -49,7 +49,7 @@ typedef struct bad { const char *text; size_t len; int line; coaster_result code
 static void rejects_with_line(void **state)
 {
     static char longline[COASTER_MAX_LINE + 20];
-    static char toomany[COASTER_MAX_SEGMENTS * 4 * 8 + 64];
+    static char toomany[TEST_DEFAULT_SEGMENTS * 4 * 8 + 64];
     static const char nul[] = "0 0 0\n1 1\0 1\n";
     bad cases[40];
     int n = 0, i;
@@ -58,7 +58,7 @@ static void rejects_with_line(void **state)
     memcpy(longline, "0 0 0\n1", 7);
     longline[sizeof longline - 1] = '\0';
     toomany[0] = '\0';
-    for (i = 0; i < (COASTER_MAX_SEGMENTS + 1) * 4; i++) strcat(toomany, "1 2 3\n");
+    for (i = 0; i < (TEST_DEFAULT_SEGMENTS + 1) * 4; i++) strcat(toomany, "1 2 3\n");
 #define CASE(t, l, c, s) do { cases[n].text = t; cases[n].len = strlen(t); cases[n].line = l; cases[n].code = c; cases[n].needle = s; n++; } while (0)
     CASE("0 0 0\n1 x 1\n", 2, COASTER_EPARSE, "not a number");
     CASE("0 0 0\n\n1 nan 1\n", 3, COASTER_EPARSE, "not a number");
@@ -91,12 +91,12 @@ static void rejects_with_line(void **state)
     CASE("0 0 0\nbrake\n1 1 1\n", 2, COASTER_EPARSE, "inside a segment");
     CASE("0 0 0\n1 1 1\n2 2 2\n3 3 3\nstation\n", 5, COASTER_EPARSE, "not followed by a segment");
     CASE(longline, 2, COASTER_EPARSE, "longer than");
-    /* the destination already holds the default track's 3 segments */
-    CASE(toomany, 4 * (COASTER_MAX_SEGMENTS - 3) + 1, COASTER_ECAPACITY, "more than");
+    /* the destination (32 segments at most: load_default's) already holds the default track's 3 */
+    CASE(toomany, 4 * (TEST_DEFAULT_SEGMENTS - 3) + 1, COASTER_ECAPACITY, "the track holds 32 segments at most");
     for (i = 0; i < n; i++) {
         coaster_status st;
         load_default(&tr);
-        before = tr;
+        track_dup(&before, &tr);
         assert_int_equal(parse(cases[i].text, cases[i].len, &st), cases[i].code);
         if (st.line != cases[i].line || !strstr(st.message, cases[i].needle))
             fail_msg("case %d: line %d (want %d), message '%s' (want '%s')", i, st.line, cases[i].line,
@@ -104,16 +104,16 @@ static void rejects_with_line(void **state)
         assert_null(strstr(st.message, "t.txt")); /* the place is st.line; the program names its file */
         assert_int_equal(st.what, 0);
         assert_null(strchr(st.message, '\n'));
-        assert_memory_equal(&tr, &before, sizeof tr); /* untouched */
+        assert_same_track(&tr, &before); /* untouched */
     }
     {
         coaster_status st;
         load_default(&tr);
-        before = tr;
+        track_dup(&before, &tr);
         assert_int_equal(parse(nul, sizeof nul - 1, &st), COASTER_EPARSE);
         assert_int_equal(st.line, 2);
         assert_non_null(strstr(st.message, "NUL"));
-        assert_memory_equal(&tr, &before, sizeof tr);
+        assert_same_track(&tr, &before);
     }
 }
 
@@ -123,7 +123,7 @@ static void long_names_keep_their_end(void **state)
     static const char name[] = "/a/very/long/directory/name/that/goes/on/and/on/for/ever/and/ever/my-track.txt";
     coaster_status st;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_parse(&tr, name, "0 0 0\n1 2\n", 10, &st), COASTER_EPARSE);
     assert_int_equal(st.line, 2);
     assert_int_equal(st.what, 0);
@@ -134,7 +134,7 @@ static void rejects_zero_length_track(void **state)
 {
     coaster_status st;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(PARSE("\n5 5 5\n5 5 5\n5 5 5\n5 5 5\n", &st), COASTER_OK);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_EZEROLEN);
@@ -149,7 +149,7 @@ static void round_trip_exact(void **state)
     size_t n;
     int i, k;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 0; i < 10; i++) {
         coaster_vec3 cp[4];
         for (k = 0; k < 4; k++) {
@@ -161,7 +161,7 @@ static void round_trip_exact(void **state)
     }
     assert_int_equal(coaster_track_format(&tr, buf, sizeof buf, &n, NULL), COASTER_OK);
     assert_int_equal(strlen(buf), n);
-    coaster_track_init(&back);
+    track_new(&back, 0);
     assert_int_equal(coaster_track_parse(&back, "fmt", buf, n, NULL), COASTER_OK);
     assert_int_equal(back.count, tr.count);
     for (i = 0; i < tr.count; i++) {
@@ -199,7 +199,7 @@ static void line_limit_ignores_line_ends(void **state)
     snprintf(lf, sizeof lf, "%s\n0 0 1\n0 1 1\n1 1 1\n", line);
     snprintf(crlf, sizeof crlf, "%s\r\n0 0 1\r\n0 1 1\r\n1 1 1\r\n", line);
     snprintf(over, sizeof over, "%s \r\n0 0 1\r\n0 1 1\r\n1 1 1\r\n", line);
-    coaster_track_init(&t);
+    track_new(&t, 0);
     assert_int_equal(coaster_track_parse(&t, "lf", lf, strlen(lf), &st), COASTER_OK);
     assert_int_equal(coaster_track_parse(&t, "crlf", crlf, strlen(crlf), &st), COASTER_OK);
     assert_int_equal(coaster_track_parse(&t, "over", over, strlen(over), &st), COASTER_EPARSE);
@@ -221,14 +221,14 @@ static void sections_parse_format_and_morph(void **state)
     float sp;
     int k;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_parse(&tr, "s.txt", text, sizeof text - 1, NULL), COASTER_OK);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
     assert_int_equal(tr.section[0][0].kind, COASTER_SECTION_STATION);
     { /* keywords in any case */
         static const char upper[] = "LIFT\nStation 2 TO 0.5\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n";
-        coaster_track_init(&back);
+        track_new(&back, 0);
         assert_int_equal(coaster_track_parse(&back, "u.txt", upper, sizeof upper - 1, NULL), COASTER_OK);
         assert_int_equal(back.lift[0], 1);
         assert_int_equal(back.section[0][0].kind, COASTER_SECTION_STATION);
@@ -258,7 +258,7 @@ static void sections_parse_format_and_morph(void **state)
     assert_int_equal(coaster_track_format(&tr, buf, sizeof buf, NULL, NULL), COASTER_OK);
     assert_non_null(strstr(buf, "brake 3.5 from 0.5\n"));
     assert_non_null(strstr(buf, "launch 20 from 0.1 to 0.9\n"));
-    coaster_track_init(&back);
+    track_new(&back, 0);
     assert_int_equal(coaster_track_parse(&back, "b.txt", buf, strlen(buf), NULL), COASTER_OK);
     assert_memory_equal(back.section, tr.section, sizeof(tr.section[0]) * 3);
     /* a morph onto a 6-segment track splits this one: each half keeps its part of the sections */
@@ -269,8 +269,8 @@ static void sections_parse_format_and_morph(void **state)
     }
     coaster_track_close(&other, NULL);
     assert_int_equal(coaster_track_build(&other, NULL), COASTER_OK);
-    assert_int_equal(coaster_morph_start(&m, &other, &tr, 1.0f, NULL), COASTER_OK);
-    back = tr;
+    assert_int_equal(morph_start(&m, &other, &tr, 1.0f, NULL), COASTER_OK);
+    track_dup(&back, &tr);
     assert_int_equal(coaster_morph_advance(&m, &back, 0.9f, NULL, NULL), COASTER_OK);
     for (k = 0; k < back.count; k++) {
         int j;

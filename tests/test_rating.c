@@ -93,6 +93,7 @@ static void terms_add_up(void **state)
     assert_true(s.lap_time > 30.0 && s.lap_time < 60.0);
     assert_true(r.excitement.total > 2.0f && r.intensity.total > 2.0f && r.intensity.total < 8.0f);
     for (seed = 1; seed <= 20; seed++) {
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seed, NULL), COASTER_OK);
         snprintf(name, sizeof name, "seed %d", (int)seed);
         ride_and_rate(NULL, 120, &s, &r);
@@ -136,9 +137,10 @@ static void deterministic(void **state)
     same_rating(&r1.intensity, &r2.intensity);
     same_rating(&r1.nausea, &r2.nausea);
     for (k = 0; k < 2; k++) {
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seeds[k], NULL), COASTER_OK);
         ride_and_rate(NULL, 90, &s1, &r1);
-        assert_int_equal(coaster_track_random(&tr, seeds[k], NULL), COASTER_OK);
+        assert_int_equal(coaster_track_random(&tr, seeds[k], NULL), COASTER_OK); /* over the track just ridden */
         ride_and_rate(NULL, 90, &s2, &r2);
         same_stats(&s1, &s2);
         same_rating(&r1.excitement, &r2.excitement);
@@ -168,7 +170,7 @@ static void make_hill(float crest)
         {{0, 1, -40}, {-25, 1, -40}, {-25, 1, 0}, {0, 1, 0}},
     };
     int i;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 0; i < 8; i++)
         assert_int_equal(coaster_track_add_segment(&tr, q[i], i == 0 || i >= 5, i >= 5 ? 5.0f : 0.0f, NULL), COASTER_OK);
     tr.section[4][0].kind = COASTER_SECTION_BRAKE;
@@ -199,6 +201,7 @@ static void order_is_sensible(void **state)
     assert_int_equal(s.inversions, 0);
     assert_true(ring.intensity.total < 1.0f && ring.nausea.total < 1.0f);
     for (seed = 1; seed <= 20; seed++) {
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seed, NULL), COASTER_OK);
         ride_and_rate(NULL, 120, &s, &r);
         if (s.inversions == 0) continue;
@@ -351,7 +354,7 @@ static void table_only_track(void **state)
     char buf[8192], path[64];
     int i;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 1; i <= 3; i++) {
         long n;
         snprintf(path, sizeof path, DATA_DIR "/track-%d.txt", i);
@@ -383,7 +386,7 @@ static void errors(void **state)
     memset(&st, 0, sizeof st);
     assert_int_equal(coaster_stats_init(&s, NULL, &st), COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
-    coaster_track_init(&tr); /* no segments, not built */
+    track_new(&tr, 0); /* no segments, not built */
     memset(&st, 0, sizeof st);
     memset(&s, 0x5a, sizeof s);
     assert_int_equal(coaster_stats_init(&s, &tr, &st), COASTER_EINVAL);

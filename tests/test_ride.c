@@ -27,7 +27,7 @@ static void make_hills(coaster_track *t)
         {{-30, 8, 20}, {-30, 13, 0}, {-20, 20, 0}, {0, 20, 0}},
     };
     int i;
-    coaster_track_init(t);
+    track_new(t, 0);
     for (i = 0; i < 4; i++) coaster_track_add_segment(t, s[i], 0, 0, NULL);
     coaster_track_make_c1(t, NULL);
     assert_int_equal(coaster_track_build(t, NULL), COASTER_OK);
@@ -134,7 +134,7 @@ static void friction_and_drag_only_lose_energy(void **state)
         assert_float_equal(coaster_ride_speed(&ride), 0, 0);
         { /* at rest where rolling friction (0.015) holds it, in a valley below its start */
             coaster_point b;
-            coaster_track_at_distance(&tr, v.rest_at, &b, NULL);
+            coaster_track_point(&tr, COASTER_BY_DISTANCE, v.rest_at, COASTER_POINT_ALL, &b, NULL);
             assert_true(fabsf(b.tangent.y) < 0.02f);
             assert_true(b.pos.y < 8.0f);
         }
@@ -158,7 +158,7 @@ static void constant_speed_is_constant(void **state)
         coaster_ride_query(&ride, &tr, 0, &b, NULL);
         moved = vlen(vsub(b.pos, a.pos)); /* the real distance in space */
         dd = b.distance - a.distance;
-        if (dd < 0) dd += tr.length_;
+        if (dd < 0) dd += coaster_track_length(&tr);
         assert_float_equal(b.speed, 12.0, 12.0 * 0.005);
         assert_float_equal(moved, 12.0 / 120, 0.1 * 0.005);
         assert_float_equal(dd, 12.0 / 120, 0.1 * 0.005);
@@ -175,7 +175,7 @@ static void g_forces(void **state)
     coaster_ride_state s;
     int i;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     coaster_track_add_segment(&tr, out, 0, 0, NULL);
     coaster_track_add_segment(&tr, back, 0, 0, NULL);
     coaster_track_close(&tr, NULL);
@@ -245,7 +245,7 @@ static void classic_matches_report(void **state)
     for (tick = 0; tick < 60 * 240; tick++) {
         coaster_point p;
         int seg = ride.segment_, idx = (int)(ride.t_ * (COASTER_STEPS - 1));
-        coaster_track_sample(&tr, seg, idx, &p, NULL);
+        coaster_track_point(&tr, seg, sample_t(&tr, idx), COASTER_POINT_ALL, &p, NULL);
         step = report_check_slope(step, p.slope_k, dt);
         coaster_ride_tick(&ride, &tr, NULL);
         assert_float_equal(ride.step_, step, 1e-9);
@@ -301,7 +301,7 @@ static void vertical_loop_is_finite(void **state)
     coaster_ride_state s;
     int i, mode;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 0; i < 4; i++) coaster_track_add_segment(&tr, q[i], 0, 0, NULL);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
@@ -362,11 +362,13 @@ static void random_tracks(void **state)
     uint64_t seed;
     int i, j;
     (void)state;
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_random(&tr, 42, &st), COASTER_OK);
+    track_new(&tr2, 0);
     assert_int_equal(coaster_track_random(&tr2, 42, &st), COASTER_OK);
     assert_int_equal(tr.count, tr2.count);
     assert_memory_equal(tr.cp, tr2.cp, sizeof(coaster_vec3) * 4 * (size_t)tr.count);
-    assert_int_equal(coaster_track_random(&tr2, 43, &st), COASTER_OK);
+    assert_int_equal(coaster_track_random(&tr2, 43, &st), COASTER_OK); /* over a random track */
     assert_true(tr.count != tr2.count || memcmp(tr.cp, tr2.cp, sizeof(coaster_vec3) * 4 * (size_t)tr.count) != 0);
     {
         /* a known value pins the generator across platforms */
@@ -377,6 +379,7 @@ static void random_tracks(void **state)
     for (seed = 1; seed <= 100; seed++) {
         coaster_ride_desc d = {0};
         float top = -1;
+        track_new(&tr, 0);
         assert_int_equal(coaster_track_random(&tr, seed, &st), COASTER_OK);
         assert_int_equal(coaster_track_section_at(&tr, 0, 0.0f, NULL), COASTER_SECTION_STATION); /* rides start there */
         assert_int_equal(tr.lift[0], 1);
@@ -391,7 +394,7 @@ static void random_tracks(void **state)
         assert_float_equal(tr.cp[i][3].y, top, 0); /* the lift climbs to the highest point */
         coaster_ride_init(&ride, &tr, &d, NULL);
         coaster_ride_advance(&ride, &tr, 180.0, NULL, NULL);
-        if (ride.laps_ < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance_, tr.length_);
+        if (ride.laps_ < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance_, coaster_track_length(&tr));
     }
 }
 
@@ -416,11 +419,13 @@ static void morph_storm_stays_finite_and_smooth(void **state)
     coaster_ride_advance(&ride, &tr, 5.0, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev, NULL);
     for (m = 0; m < 300; m++) {
-        coaster_vec3 before[COASTER_MAX_SEGMENTS][4];
+        coaster_vec3 before[TEST_DEFAULT_SEGMENTS][4];
+        track_new(&tr2, 0);
         assert_int_equal(coaster_track_random(&tr2, (uint64_t)m * 7919u + 1u, NULL), COASTER_OK);
-        assert_int_equal(coaster_morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
+        assert_int_equal(morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
         assert_int_equal(morph.count_, tr.count > tr2.count ? tr.count : tr2.count);
-        memcpy(before, morph.from_, sizeof before);
+        assert_true(morph.count_ <= TEST_DEFAULT_SEGMENTS);
+        memcpy(before, morph.from_.cp, sizeof before[0] * (size_t)morph.count_);
         for (f = 0, done = 0; !done; f++) {
             assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 60, &done, NULL), COASTER_OK);
             coaster_ride_advance(&ride, &tr, 1.0 / 60, NULL, NULL);
@@ -432,7 +437,7 @@ static void morph_storm_stays_finite_and_smooth(void **state)
             if (vlen(vsub(s.pos, prev.pos)) > 1.0f + 2.0f * moved_most(&tr, before, tr.count))
                 fail_msg("morph %d frame %d: car jumped %.2f m (track moved %.2f m)", m, f, vlen(vsub(s.pos, prev.pos)),
                          moved_most(&tr, before, tr.count));
-            memcpy(before, tr.cp, sizeof before);
+            memcpy(before, tr.cp, sizeof before[0] * (size_t)tr.count);
             prev = s;
             assert_true(f < 100);
         }
@@ -457,9 +462,10 @@ static void morph_keeps_every_mode_in_place(void **state)
         coaster_ride_init(&ride, &tr, &d, NULL);
         coaster_ride_advance(&ride, &tr, 30.0, NULL, NULL);
         coaster_ride_query(&ride, &tr, 0, &before, NULL);
+        track_new(&tr2, 0);
         assert_int_equal(coaster_track_random(&tr2, 5, NULL), COASTER_OK);
         assert_true(tr2.count > tr.count);
-        coaster_morph_start(&morph, &tr, &tr2, 10.0f, NULL);
+        morph_start(&morph, &tr, &tr2, 10.0f, NULL);
         /* the first step splits the default track's segments but barely moves them */
         coaster_morph_advance(&morph, &tr, 1e-4f, &done, NULL);
         assert_int_equal(tr.count, tr2.count);
@@ -482,14 +488,14 @@ static void editing_while_riding(void **state)
     load_default(&tr);
     coaster_ride_init(&ride, &tr, &d, NULL);
     coaster_ride_advance(&ride, &tr, 8.0, NULL, NULL);
-    frac = ride.distance_ / tr.length_;
+    frac = ride.distance_ / coaster_track_length(&tr);
     p = tr.cp[1][2];
     p.y += 3;
     assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, NULL), COASTER_OK);
     coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     assert_true(state_finite(&s));
-    assert_float_equal(ride.distance_ / tr.length_, frac, 0.01);
+    assert_float_equal(ride.distance_ / coaster_track_length(&tr), frac, 0.01);
 }
 
 int main(void)

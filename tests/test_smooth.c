@@ -32,7 +32,7 @@ static void default_track_becomes_c2(void **state)
     load_default(&tr);
     assert_int_equal(coaster_track_joint(&tr, 1, &jt, NULL), COASTER_OK);
     assert_true(jt.curvature_jump > 0.05f); /* it was only C1 */
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_make_c2(&tr, &st), COASTER_OK);
     assert_int_equal(coaster_track_build(&tr, &st), COASTER_OK);
     joints_kept(&before, &tr);
@@ -47,14 +47,14 @@ static void a_circle_stays_round_and_twice_moves_nothing(void **state)
     int s, i;
     (void)state;
     make_circle(&tr, 20.0f, 5.0f);
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_make_c2(&tr, NULL), COASTER_OK);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
     for (s = 0; s < 4; s++)
         for (i = 0; i < 4; i++) assert_true(vlen(vsub(tr.cp[s][i], before.cp[s][i])) < 1.1f);
     assert_c2(&tr);
     /* done twice, nothing moves beyond rounding */
-    before = tr;
+    track_dup(&before, &tr);
     assert_int_equal(coaster_track_make_c2(&tr, NULL), COASTER_OK);
     for (s = 0; s < 4; s++)
         for (i = 0; i < 4; i++) assert_true(vlen(vsub(tr.cp[s][i], before.cp[s][i])) < 1e-4f);
@@ -66,7 +66,7 @@ static void random_kinked_tracks_become_c2(void **state)
     int k, s;
     (void)state;
     for (k = 0; k < 20; k++) {
-        coaster_track_init(&tr);
+        track_new(&tr, 0);
         for (s = 0; s < 3 + k % 6; s++) {
             coaster_vec3 q[4];
             float a = (float)s * 6.2831853f / (float)(3 + k % 6);
@@ -76,7 +76,7 @@ static void random_kinked_tracks_become_c2(void **state)
             assert_int_equal(coaster_track_add_segment(&tr, q, 0, 0, NULL), COASTER_OK);
         }
         coaster_track_close(&tr, NULL);
-        before = tr;
+        track_dup(&before, &tr);
         assert_int_equal(coaster_track_make_c2(&tr, NULL), COASTER_OK);
         assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
         joints_kept(&before, &tr);
@@ -89,7 +89,7 @@ static void refusals_fill_the_status(void **state)
     coaster_status st;
     coaster_vec3 q[4] = {{0, 1, 0}, {10, 1, 0}, {10, 1, 10}, {0, 1, 0}}, z[4] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     assert_int_equal(coaster_track_make_c2(&tr, &st), COASTER_EEMPTY);
     coaster_track_add_segment(&tr, q, 0, 0, NULL);
     assert_int_equal(coaster_track_make_c2(&tr, &st), COASTER_EINVAL);

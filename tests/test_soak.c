@@ -15,6 +15,14 @@ static int finite_state(const coaster_ride_state *s)
            s->t >= 0 && s->t < 1;
 }
 
+/* The track's highest point (its bounds' top). */
+static float track_top(const coaster_track *t)
+{
+    coaster_vec3 lo, hi;
+    coaster_track_bounds(t, &lo, &hi);
+    return hi.y;
+}
+
 static void ten_hours_each_mode(void **state)
 {
     const double hours = 10 * 3600.0;
@@ -29,7 +37,7 @@ static void ten_hours_each_mode(void **state)
         d.mode = (coaster_mode)mode;
         coaster_ride_init(&ride, &tr, &d, NULL);
         n = (long)(hours / coaster_ride_tick_seconds(&ride) + 0.5);
-        elimit = 9.8 * tr.bbox_max_.y + 0.5 * 16.0 * 16.0; /* the top, plus lift / floor speed, per kg */
+        elimit = 9.8 * track_top(&tr) + 0.5 * 16.0 * 16.0; /* the top, plus lift / floor speed, per kg */
         for (i = 0; i < n; i++) {
             coaster_ride_tick(&ride, &tr, NULL);
             if (i % 997 == 0) {
@@ -41,7 +49,7 @@ static void ten_hours_each_mode(void **state)
         coaster_ride_query(&ride, &tr, 0, &s, NULL);
         assert_float_equal(s.time_s, hours, 1e-6);
         if (mode == COASTER_MODE_CONSTANT) {
-            double expect = floor(10.0 * hours / tr.length_);
+            double expect = floor(10.0 * hours / coaster_track_length(&tr));
             assert_true(fabs((double)s.lap - expect) <= 1.0);
         } else {
             assert_true(s.lap > 100);
@@ -60,14 +68,16 @@ static void thousand_morphs_while_riding(void **state)
     coaster_ride_init(&ride, &tr, &d, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev, NULL);
     for (m = 0; m < 1000; m++) {
+        track_new(&tr2, 0);
         coaster_track_random(&tr2, (uint64_t)m + 1000u, NULL);
-        assert_int_equal(coaster_morph_start(&morph, &tr, &tr2, 0.5f, NULL), COASTER_OK);
+        assert_int_equal(morph_start(&morph, &tr, &tr2, 0.5f, NULL), COASTER_OK);
         do {
             /* the car may move by its own motion plus the track's motion under it, no more */
             float shape = 0, moved, allowed;
             int k, j;
-            coaster_vec3 before[COASTER_MAX_SEGMENTS][4];
-            memcpy(before, tr.cp, sizeof before);
+            coaster_vec3 before[TEST_DEFAULT_SEGMENTS][4];
+            assert_true(tr.count <= TEST_DEFAULT_SEGMENTS);
+            memcpy(before, tr.cp, sizeof before[0] * (size_t)tr.count);
             assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 30, &done, NULL), COASTER_OK);
             for (k = 0; k < tr.count; k++)
                 for (j = 0; j < 4; j++) shape = fmaxf(shape, vlen(vsub(tr.cp[k][j], before[k][j])));
@@ -102,14 +112,22 @@ static void ride_all_modes(const coaster_track *t)
 static void check_tables(const coaster_track *t)
 {
     int s, i;
-    assert_true(isfinite(t->length_) && t->length_ > 0);
+    assert_true(isfinite(coaster_track_length(t)) && coaster_track_length(t) > 0);
     for (s = 0; s < t->count; s++) {
-        for (i = 0; i < COASTER_STEPS; i++) assert_true(isfinite(t->arc_[s][i]));
-        for (i = 0; i < COASTER_FRAME_KEYS; i++) assert_true(isfinite(t->up_key_[s][i].x) && isfinite(t->up_key_[s][i].y));
+        coaster_table tab;
+        coaster_track_desc d = coaster_track_sizes(t);
+        assert_int_equal(coaster_track_table(t, s, &tab, NULL), COASTER_OK);
+        assert_int_equal(tab.count, d.steps);
+        for (i = 0; i < tab.count; i++) assert_true(isfinite(tab.arc[i]));
+        for (i = 0; i < d.frame_keys; i++) { /* the frame at each key's t */
+            coaster_point p;
+            assert_int_equal(coaster_track_point(t, s, (float)i / (float)(d.frame_keys - 1), COASTER_POINT_FRAME, &p, NULL), COASTER_OK);
+            assert_true(isfinite(p.up.x) && isfinite(p.up.y) && isfinite(p.up.z));
+        }
     }
     for (i = 0; i <= 400; i++) {
         coaster_point p;
-        coaster_track_at_distance(t, t->length_ * (float)i / 400, &p, NULL);
+        coaster_track_point(t, COASTER_BY_DISTANCE, coaster_track_length(t) * (float)i / 400, COASTER_POINT_ALL, &p, NULL);
         assert_true(isfinite(p.pos.x) && isfinite(p.up.y) && isfinite(p.curvature.x) && isfinite(p.slope_k));
         assert_float_equal(vlen(p.up), 1, 1e-3);
     }
@@ -135,14 +153,14 @@ static void hostile_shapes_stay_finite(void **state)
     };
     int i;
     (void)state;
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 0; i < 3; i++) assert_int_equal(coaster_track_add_segment(&tr, huge[i], i == 0, 0, NULL), COASTER_OK);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
     check_tables(&tr);
     ride_all_modes(&tr);
 
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     for (i = 0; i < 3; i++) coaster_track_add_segment(&tr, coincident[i], 0, 0, NULL);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
@@ -150,13 +168,17 @@ static void hostile_shapes_stay_finite(void **state)
     ride_all_modes(&tr);
 
     /* a zero-length segment between two good ones */
-    coaster_track_init(&tr);
+    track_new(&tr, 0);
     coaster_track_add_segment(&tr, good[0], 0, 0, NULL);
     coaster_track_add_segment(&tr, dot, 0, 0, NULL);
     coaster_track_add_segment(&tr, good[1], 0, 0, NULL);
     coaster_track_close(&tr, NULL);
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
-    assert_float_equal(tr.arc_[1][COASTER_STEPS - 1], 0, 0);
+    {
+        coaster_table tab;
+        assert_int_equal(coaster_track_table(&tr, 1, &tab, NULL), COASTER_OK);
+        assert_float_equal(tab.arc[tab.count - 1], 0, 0);
+    }
     check_tables(&tr);
     ride_all_modes(&tr);
     /* and coordinates past the limit are refused, not ridden */

@@ -36,8 +36,8 @@ static void sample_line(const coaster_track *tr, centreline *c)
     c->n = n < 1.0f ? 1 : n > (float)SAMPLES_MAX ? SAMPLES_MAX : (int)n;
     c->step = c->length / (float)c->n;
     for (i = 0; i < c->n; i++) {
-        coaster_sample s;
-        coaster_track_lean_at_distance(tr, (float)i * c->step, &s, NULL);
+        coaster_point s;
+        coaster_track_point(tr, COASTER_BY_DISTANCE, (float)i * c->step, 0, &s, NULL);
         c->p[i] = s.pos;
     }
 }
@@ -83,7 +83,7 @@ static int clear_of_track(const centreline *c, const support *s)
 /* The point at loop distance d, if a post may carry it: high, facing up. */
 static int carriable(const coaster_track *tr, float d, coaster_point *p)
 {
-    return coaster_track_at_distance(tr, d, p, NULL) == COASTER_OK && p->pos.y > HIGH_Y && p->up.y > UP_Y;
+    return coaster_track_point(tr, COASTER_BY_DISTANCE, d, COASTER_POINT_ALL, p, NULL) == COASTER_OK && p->pos.y > HIGH_Y && p->up.y > UP_Y;
 }
 
 /* A support for p: straight down (reach 0), or standing `reach` m to its right (> 0) or

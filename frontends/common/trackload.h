@@ -3,6 +3,7 @@
 #define COASTER_TRACKLOAD_H
 #include <stddef.h>
 #include "cli.h"
+#include "trackmem.h"
 
 /* The data directory: $COASTER_DATA, the source tree beside the program, or the installed one. */
 const char *trackload_data_dir(void);
@@ -15,6 +16,8 @@ const char *trackload_data_path(const char *name);
 int trackload_files(const cli_track_opts *o, const char **files);
 /* Read a whole file (at most cap-1 bytes) into buf; 0 on success, else errno-style message in err. */
 int trackload_read(const char *path, char *buf, size_t cap, size_t *len, char *err, size_t errlen);
+/* coaster_track_parse, the track (set up by trackmem) grown while it is full. */
+coaster_result trackload_parse(coaster_track *t, const char *name, const char *text, size_t len, coaster_status *st);
 /* Build `out` from the options: files in order, or a random seed, or the default track.
  * Returns 0, or EXIT_USAGE with a one-line "file:line: what" message in err.
  * `out` is written only on success (a failed reload keeps the running track). The track is

@@ -42,7 +42,7 @@ static void rails(const coaster_track *tr, const trackmesh_sink *s)
                 coaster_point p;
                 coaster_vec3 c, d1, d2;
                 float a0 = (float)k * 1.5707963f + 0.7853982f, a1 = a0 + 1.5707963f;
-                coaster_track_at_distance(tr, (float)(i % n) * coaster_track_length(tr) / (float)n, &p, NULL);
+                coaster_track_point(tr, COASTER_BY_DISTANCE, (float)(i % n) * coaster_track_length(tr) / (float)n, COASTER_POINT_ALL, &p, NULL);
                 c = vec_add(vec_add(p.pos, vec_scale(p.lateral, side * TRACKMESH_RAIL_HALF)), vec_scale(p.up, TRACKMESH_RAIL_RISE));
                 d1 = vec_add(vec_scale(p.up, cosf(a0) * TRACKMESH_RAIL_SIZE), vec_scale(p.lateral, sinf(a0) * TRACKMESH_RAIL_SIZE));
                 d2 = vec_add(vec_scale(p.up, cosf(a1) * TRACKMESH_RAIL_SIZE), vec_scale(p.lateral, sinf(a1) * TRACKMESH_RAIL_SIZE));
@@ -62,7 +62,7 @@ static void ties(const coaster_track *tr, const trackmesh_sink *s)
     s->part(s->ctx, TRACKMESH_TIES);
     for (i = 0; i < nties; i++) {
         coaster_point p;
-        coaster_track_at_distance(tr, (float)i * len / (float)nties, &p, NULL);
+        coaster_track_point(tr, COASTER_BY_DISTANCE, (float)i * len / (float)nties, COASTER_POINT_ALL, &p, NULL);
         trackmesh_box(s, vec_add(p.pos, vec_scale(p.up, TRACKMESH_TIE_RISE)), vec_scale(p.lateral, TRACKMESH_TIE_HALF_LONG),
                       vec_scale(p.up, TRACKMESH_TIE_HALF_THICK), vec_scale(p.tangent, TRACKMESH_TIE_HALF_WIDE));
     }

@@ -130,6 +130,7 @@ void tracksave_free(tracksave *ts)
         free(ts->file[i].now);
         free(ts->file[i].line);
     }
+    free(ts->seg);
     memset(ts, 0, sizeof *ts);
 }
 
@@ -147,7 +148,7 @@ static int read_one(tracksave *ts, int i, const char *path, coaster_track *scrat
     if (trackload_read(path, f->text, TRACKLOAD_MAX_FILE + 1, &f->len, err, errlen) != 0) return -1;
     if ((fit = realloc(f->text, f->len + 1)) != NULL) f->text = fit; /* the megabyte back */
     f->first_seg = scratch->count;
-    if (coaster_track_parse(scratch, path, f->text, f->len, &st) != COASTER_OK) {
+    if (trackload_parse(scratch, path, f->text, f->len, &st) != COASTER_OK) {
         snprintf(err, errlen, "%s:%d: %s (changed since it was read)", cli_shown(path), st.line, st.message);
         return -1;
     }
@@ -166,7 +167,7 @@ int tracksave_load(tracksave *ts, const cli_track_opts *o, const coaster_track *
     int n, i;
     tracksave_free(ts);
     n = trackload_files(o, files);
-    coaster_track_init(scratch);
+    trackmem_init_or_die(scratch, 32);
     for (i = 0; i < n; i++) {
         ts->nfiles = i + 1;
         if (read_one(ts, i, files[i], scratch, err, errlen) != 0) return -1;
@@ -180,6 +181,10 @@ int tracksave_load(tracksave *ts, const cli_track_opts *o, const coaster_track *
     if (n > 0) coaster_track_close(scratch, NULL);
     if (n > 0 && !same_track(scratch, loaded)) {
         snprintf(err, errlen, "%s: the track files changed since they were read", cli_shown(files[0]));
+        return -1;
+    }
+    if (!(ts->seg = malloc(sizeof *ts->seg * (size_t)(loaded->count ? loaded->count : 1)))) {
+        snprintf(err, errlen, "%s: out of memory", n > 0 ? cli_shown(files[0]) : "track");
         return -1;
     }
     ts->count = loaded->count;
@@ -351,10 +356,10 @@ static int file_text(const tracksave *ts, int f, const coaster_track *tr, const 
 static int parses_to(const sbuf *parts, int n, const coaster_track *tr, coaster_track *scratch)
 {
     int i;
-    coaster_track_init(scratch);
+    trackmem_init_or_die(scratch, 32);
     for (i = 0; i < n; i++)
         if (parts[i].n > TRACKLOAD_MAX_FILE ||
-            coaster_track_parse(scratch, "saved", parts[i].p ? parts[i].p : "", parts[i].n, NULL) != COASTER_OK)
+            trackload_parse(scratch, "saved", parts[i].p ? parts[i].p : "", parts[i].n, NULL) != COASTER_OK)
             return 0;
     coaster_track_close(scratch, NULL);
     return same_track(scratch, tr);
@@ -374,13 +379,16 @@ static int write_text(const char *path, const sbuf *b, char *err, size_t errlen)
 static int one_text(const tracksave *ts, const coaster_track *tr, const signed char *origin, coaster_track *scratch,
                     sbuf *b)
 {
-    int file_of[COASTER_MAX_SEGMENTS], f;
-    if (!ts->ok || !origin || assign(ts, tr, origin, file_of) <= 0) return -1;
-    for (f = 0; f < ts->nfiles; f++) {
-        if (b->n > 0 && b->p[b->n - 1] != '\n') put(b, "\n", 1);
-        if (file_text(ts, f, tr, origin, file_of, scratch, b, b->n == 0) != 0) return -1;
+    int *file_of = malloc(sizeof(int) * (size_t)(tr->count + 1)), f, r = -1;
+    if (file_of && ts->ok && origin && assign(ts, tr, origin, file_of) > 0) {
+        for (f = 0; f < ts->nfiles; f++) {
+            if (b->n > 0 && b->p[b->n - 1] != '\n') put(b, "\n", 1);
+            if (file_text(ts, f, tr, origin, file_of, scratch, b, b->n == 0) != 0) break;
+        }
+        r = f == ts->nfiles && parses_to(b, 1, tr, scratch) ? 0 : -1;
     }
-    return parses_to(b, 1, tr, scratch) ? 0 : -1;
+    free(file_of);
+    return r;
 }
 
 int tracksave_write_one(const tracksave *ts, const coaster_track *tr, const signed char *origin, coaster_track *scratch,
@@ -403,9 +411,9 @@ static int refuse(char *err, size_t errlen, const char *what, const char *path)
 
 /* Every file's new text into parts: 0, or -1 with why in err. */
 static int each_text(const tracksave *ts, const coaster_track *tr, const signed char *origin, coaster_track *scratch,
-                     sbuf *parts, char *err, size_t errlen)
+                     sbuf *parts, int *file_of, char *err, size_t errlen)
 {
-    int file_of[COASTER_MAX_SEGMENTS], count[CLI_MAX_TRACKS] = {0}, f, s;
+    int count[CLI_MAX_TRACKS] = {0}, f, s;
     if (!ts->nfiles) return refuse(err, errlen, "no track files to write back (a random track)", NULL);
     if (!ts->ok) return refuse(err, errlen, "the track files changed since they were read: not written back", ts->file[0].path);
     if (assign(ts, tr, origin, file_of) < 0) return refuse(err, errlen, "the track's segments are out of order", NULL);
@@ -426,11 +434,12 @@ int tracksave_write_each(tracksave *ts, const coaster_track *tr, const signed ch
                          char *wrote, size_t wrotelen, char *err, size_t errlen)
 {
     static sbuf parts[CLI_MAX_TRACKS];
-    int f, r;
+    int f, r, *file_of = malloc(sizeof(int) * (size_t)(tr->count + 1));
     size_t at = 0;
     memset(parts, 0, sizeof parts);
     wrote[0] = '\0';
-    r = each_text(ts, tr, origin, scratch, parts, err, errlen);
+    r = file_of ? each_text(ts, tr, origin, scratch, parts, file_of, err, errlen) : refuse(err, errlen, "out of memory", NULL);
+    free(file_of);
     for (f = 0; f < ts->nfiles && r == 0; f++) {
         tracksave_file *fl = &ts->file[f];
         char *now;

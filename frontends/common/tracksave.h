@@ -44,7 +44,7 @@ typedef struct tracksave {
     int ok;                     /* the texts read are the track loaded (else saves write it whole) */
     int count;                  /* loaded segments */
     tracksave_file file[CLI_MAX_TRACKS];
-    tracksave_seg seg[COASTER_MAX_SEGMENTS];
+    tracksave_seg *seg;         /* count of them */
 } tracksave;
 
 /* Read the files `loaded` was made from (trackload_files(o)) and check that they parse to it, closed

@@ -68,8 +68,8 @@ void camera_frame(camera *c, const coaster_track *track, float aspect)
     r = vec_unit(vec_cross(f, vec_make(0, 1, 0)));
     u = vec_cross(r, f);
     for (i = 0; i < FRAME_POINTS && len > 0.0f; i++) {
-        coaster_sample s;
-        if (coaster_track_lean_at_distance(track, len * (float)i / FRAME_POINTS, &s, NULL) != COASTER_OK) continue;
+        coaster_point s;
+        if (coaster_track_point(track, COASTER_BY_DISTANCE, len * (float)i / FRAME_POINTS, 0, &s, NULL) != COASTER_OK) continue;
         dist = fmaxf(dist, fit_distance(s.pos, mid, f, r, u, tx, ty));
         s.pos.y = fminf(lo.y, 0.0f);
         dist = fmaxf(dist, fit_distance(s.pos, mid, f, r, u, tx, ty));
@@ -102,9 +102,9 @@ static coaster_vec3 ride_eye(const camera *c, const coaster_ride_state *s)
  * at a crest the head drops with the track instead of staring at the sky. */
 static coaster_vec3 ride_goal(const camera *c, const coaster_ride_state *s)
 {
-    coaster_sample ahead;
+    coaster_point ahead;
     float d = fminf(fmaxf(s->speed * RIDE_AHEAD_S, RIDE_AHEAD_MIN), RIDE_AHEAD_MAX);
-    if (!c->track || coaster_track_lean_at_distance(c->track, s->distance + d, &ahead, NULL) != COASTER_OK) return s->tangent;
+    if (!c->track || coaster_track_point(c->track, COASTER_BY_DISTANCE, s->distance + d, 0, &ahead, NULL) != COASTER_OK) return s->tangent;
     /* mostly the track ahead, a little the way the car points: a head leads the body */
     return vec_unit(vec_add(vec_scale(vec_unit(vec_sub(ahead.pos, ride_eye(c, s))), 3.0f), s->tangent));
 }

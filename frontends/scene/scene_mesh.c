@@ -81,12 +81,10 @@ void mesh_curve(const coaster_track *tr)
     int s, i;
     glColor3f(1.0f, 0.9f, 0.2f);
     for (s = 0; s < tr->count; s++) { /* as the report drew it: the table's 1000 steps per segment */
+        coaster_table tab;
+        if (coaster_track_table(tr, s, &tab, NULL) != COASTER_OK) continue;
         glBegin(GL_LINE_STRIP);
-        for (i = 0; i < COASTER_STEPS; i++) {
-            coaster_point p;
-            coaster_track_sample(tr, s, i, &p, NULL);
-            vtx(p.pos);
-        }
+        for (i = 0; i < tab.count; i++) glVertex3f(tab.x[i], tab.y[i], tab.z[i]);
         glEnd();
     }
 }

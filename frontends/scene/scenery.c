@@ -98,13 +98,11 @@ void scenery_ground(void)
 static float lift_foot(const coaster_track *tr)
 {
     int s, n = tr->count;
-    float d = 0.0f;
+    coaster_point p;
     for (s = 0; s < n; s++)
-        if (tr->lift[s] && !tr->lift[(s + n - 1) % n]) {
-            coaster_track_distance_of(tr, s, 0.0f, &d, NULL);
-            break;
-        }
-    return d;
+        if (tr->lift[s] && !tr->lift[(s + n - 1) % n] && coaster_track_point(tr, s, 0.0f, 0, &p, NULL) == COASTER_OK)
+            return p.distance;
+    return 0.0f;
 }
 
 #define PILLAR_CLEAR 1.8f /* metres from a pillar's axis to the track's centreline: the car passes */
@@ -120,8 +118,8 @@ static void sample_centre(const coaster_track *tr)
     float len = coaster_track_length(tr), step = len > 10000.0f ? len / 10000.0f : 1.0f, d;
     centre.n = 0;
     for (d = 0.0f; d < len && centre.n < CENTRE_MAX; d += step) {
-        coaster_sample s;
-        if (coaster_track_lean_at_distance(tr, d, &s, NULL) == COASTER_OK) centre.p[centre.n++] = s.pos;
+        coaster_point s;
+        if (coaster_track_point(tr, COASTER_BY_DISTANCE, d, 0, &s, NULL) == COASTER_OK) centre.p[centre.n++] = s.pos;
     }
 }
 
@@ -156,9 +154,9 @@ void scenery_station(const coaster_track *tr)
     coaster_vec3 side, along, up = vec_make(0, 1, 0);
     float half, y;
     sample_centre(tr);
-    coaster_track_at_distance(tr, foot - len, &a, NULL);
-    coaster_track_at_distance(tr, foot - 1.0f, &b, NULL);
-    coaster_track_at_distance(tr, foot - 0.5f * len, &m, NULL);
+    coaster_track_point(tr, COASTER_BY_DISTANCE, foot - len, COASTER_POINT_ALL, &a, NULL);
+    coaster_track_point(tr, COASTER_BY_DISTANCE, foot - 1.0f, COASTER_POINT_ALL, &b, NULL);
+    coaster_track_point(tr, COASTER_BY_DISTANCE, foot - 0.5f * len, COASTER_POINT_ALL, &m, NULL);
     along = vec_sub(b.pos, a.pos);
     along.y = 0.0f;
     half = 0.5f * vec_len(along);

@@ -63,7 +63,7 @@ float train_distance(float lead, int i)
 
 void train_place(const coaster_track *tr, float lead, int i, coaster_point *out)
 {
-    coaster_track_at_distance(tr, train_distance(lead, i), out, NULL);
+    coaster_track_point(tr, COASTER_BY_DISTANCE, train_distance(lead, i), COASTER_POINT_ALL, out, NULL);
 }
 
 void train_transform(const coaster_point *p)

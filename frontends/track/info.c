@@ -46,10 +46,12 @@ static void print_track(FILE *f, const cli_track_opts *o, const coaster_track *t
             coaster_track_length(t), t->count, t->count == 1 ? "" : "s", lo.x, hi.x, lo.y, hi.y, lo.z, hi.z);
     for (s = 0; s < t->count; s++) {
         coaster_joint j;
+        coaster_point pa, pb;
         float a, b;
-        coaster_track_distance_of(t, s, 0.0f, &a, NULL);
-        b = s + 1 < t->count ? 0.0f : coaster_track_length(t);
-        if (s + 1 < t->count) coaster_track_distance_of(t, s + 1, 0.0f, &b, NULL);
+        coaster_track_point(t, s, 0.0f, 0, &pa, NULL);
+        a = pa.distance;
+        b = s + 1 < t->count && coaster_track_point(t, s + 1, 0.0f, 0, &pb, NULL) == COASTER_OK ? pb.distance
+                                                                                               : coaster_track_length(t);
         coaster_track_joint(t, s, &j, NULL);
         fprintf(f, "segment %d  %s: %.1f m from %.1f m; joint: kink %.2f deg, curvature jump %.4f 1/m%s", s,
                 where_segment(o, t, s), b - a, a, j.kink_deg, j.curvature_jump,

@@ -7,9 +7,10 @@
 #include "fit.h"
 #include "nl2.h"
 #include "nl2csv.h"
+#include "trackmem.h"
 
 #define PI 3.14159265358979323846
-#define CAP COASTER_MAX_SEGMENTS
+#define CAP (NL2_MAX_ROWS + 1) /* a piece holds a row at least: the fit never needs more */
 #define ROLL_PASSES 40 /* splits where the banked track misses the rows' roll, then measured again */
 /* The rows are fitted within this part of the tolerance: the curve between rows strays a little
  * further (measured: up to 5% at 0.5 m rows). */
@@ -36,7 +37,7 @@ int nl2_export(const coaster_track *tr, float step, outfile *o, char *err, size_
     for (i = 0; i < rows; i++) { /* the loop's length divided evenly; NL2 closes the circuit itself */
         coaster_point p;
         coaster_vec3 a, f, u;
-        if (coaster_track_at_distance(tr, (float)((double)i * len / rows), &p, &st) != COASTER_OK) {
+        if (coaster_track_point(tr, COASTER_BY_DISTANCE, (float)((double)i * len / rows), COASTER_POINT_ALL, &p, &st) != COASTER_OK) {
             snprintf(err, errlen, "export --nl2: %s", st.message);
             return -1;
         }
@@ -59,7 +60,10 @@ static int fit_start[CAP + 1];
 static int make_track(coaster_track *out, int count, const double *bank_deg, coaster_bank mode, coaster_status *st)
 {
     int s, i, k;
-    coaster_track_init(out);
+    if (trackmem_init(out, count) != 0) {
+        snprintf(st->message, sizeof st->message, "out of memory for %d segments", count);
+        return -1;
+    }
     for (s = 0; s < count; s++) {
         coaster_vec3 v[4];
         for (i = 0; i < 4; i++) {
@@ -90,7 +94,7 @@ static double roll_at(const coaster_track *tr, int j)
 {
     coaster_point p;
     const double *u = row_up[j];
-    if (coaster_track_eval(tr, row_seg[j], (float)row_u[j], &p, NULL) != COASTER_OK) return 0.0;
+    if (coaster_track_point(tr, row_seg[j], (float)row_u[j], COASTER_POINT_ALL, &p, NULL) != COASTER_OK) return 0.0;
     return atan2(u[0] * p.lateral.x + u[1] * p.lateral.y + u[2] * p.lateral.z, u[0] * p.up.x + u[1] * p.up.y + u[2] * p.up.z);
 }
 
@@ -108,47 +112,10 @@ static int row_rolls(const coaster_track *tr, int n)
     return (int)floor((row_roll[n] - row_roll[0]) / (2.0 * PI) + 0.5);
 }
 
-/* Round up to three significant digits (a tolerance to suggest that does fit). */
-static double round_up3(double x)
+/* More pieces than rows (which a fit cannot make): said, not assumed. */
+static void too_many(const char *name, int need, char *err, size_t errlen)
 {
-    double e = pow(10.0, floor(log10(x)) - 2.0);
-    return ceil(x / e - 1e-9) * e;
-}
-
-/* A capacity to suggest for a track that needed at least `need` segments when the fit stopped:
- * its later passes may still split (measured: up to a fifth more), so a margin, to a multiple of 8. */
-static int suggest_cap(int need) { return (need * 13 / 10 + 7) / 8 * 8; }
-
-/* The curve alone needs more segments than the capacity: how many, and about what tolerance
- * would fit (bisection in log scale between the one asked for and 1 km). */
-static void too_many_curve(const char *name, fit_rows fr, int need, char *err, size_t errlen)
-{
-    static int start[CAP];
-    static double cp[CAP][4][3];
-    double lo = fr.tol, hi = 1000.0;
-    int i;
-    for (i = 0; i < 10; i++) {
-        fr.tol = sqrt(lo * hi);
-        if (fit_partition(&fr, CAP, start, cp, row_u) <= CAP) hi = fr.tol; else lo = fr.tol;
-    }
-    if (hi / NL2_FIT_MARGIN > NL2_TOLERANCE_MAX)
-        snprintf(err, errlen, "%s: the fit needs %d segments, more than COASTER_MAX_SEGMENTS (%d): rebuild with make "
-                 "CAPS=-DCOASTER_MAX_SEGMENTS=%d (no --tolerance up to %g m fits)", cli_shown(name), need, CAP,
-                 suggest_cap(need), NL2_TOLERANCE_MAX);
-    else
-        snprintf(err, errlen, "%s: the fit needs %d segments, more than COASTER_MAX_SEGMENTS (%d): rebuild with make "
-                 "CAPS=-DCOASTER_MAX_SEGMENTS=%d, or try a larger --tolerance (about %g m)", cli_shown(name), need, CAP,
-                 suggest_cap(need), round_up3(hi / NL2_FIT_MARGIN));
-}
-
-/* The roll needs more: at least `need` (each split may call for more: a half again, to a multiple
- * of 32); a larger tolerance leaves the roll fewer pieces to split, so it may help. */
-static void too_many_roll(const char *name, int need, int curve, char *err, size_t errlen)
-{
-    snprintf(err, errlen, "%s: the fit needs at least %d segments (the curve alone %d, the roll within %.2g degrees "
-             "the rest), more than COASTER_MAX_SEGMENTS (%d): rebuild with make CAPS=-DCOASTER_MAX_SEGMENTS=%d, or try "
-             "a larger --tolerance (fewer pieces for the curve)", cli_shown(name), need, curve, NL2_ROLL_FIT_DEG, CAP,
-             (need * 3 / 2 + 31) / 32 * 32);
+    snprintf(err, errlen, "%s: the fit needs %d segments, more than the %d it may make", cli_shown(name), need, CAP);
 }
 
 /* Each segment's bank line: the rows' roll against the upright track at its first row (the
@@ -204,7 +171,7 @@ static int build_or_fail(const char *name, coaster_track *out, int count, const 
 static int fit_roll(const char *name, fit_rows *fr, coaster_track *out, int count, double *bank, int *turns,
                     char *err, size_t errlen)
 {
-    int pass, s, curve = count, split;
+    int pass, s, split;
     for (pass = 0;; pass++) {
         assign_rows(fr->n, count);
         if (build_or_fail(name, out, count, NULL, err, errlen)) return -1;
@@ -216,7 +183,7 @@ static int fit_roll(const char *name, fit_rows *fr, coaster_track *out, int coun
             double miss;
             int m = worst_roll_row(out, s, fr->n, &miss);
             if (m < 0 || miss <= NL2_ROLL_FIT_DEG * PI / 180.0) continue;
-            if (count >= CAP) { too_many_roll(name, count + still_missing(out, s, fr->n), curve, err, errlen); return -1; }
+            if (count >= CAP) { too_many(name, count + still_missing(out, s, fr->n), err, errlen); return -1; }
             count = fit_split(fr, count, s, m, fit_start, fit_cp, row_u);
             split = 1;
         }
@@ -250,7 +217,7 @@ int nl2_import(const char *name, const char *text, size_t len, float tolerance, 
 {
     nl2_rows rows;
     fit_rows fr;
-    double bank[CAP];
+    static double bank[CAP];
     int r, count, turns = 0;
     rows.pos = row_pos; rows.front = row_front; rows.up = row_up;
     if (!(tolerance > 0.0f) || !isfinite(tolerance)) { snprintf(err, errlen, "import --nl2: the tolerance must be a positive number of metres"); return EXIT_USAGE; }
@@ -261,7 +228,7 @@ int nl2_import(const char *name, const char *text, size_t len, float tolerance, 
     fr.p = (const double (*)[3])row_pos; fr.t = (const double (*)[3])row_front;
     fr.n = rows.n; fr.tol = NL2_FIT_MARGIN * tolerance;
     count = fit_partition(&fr, CAP, fit_start, fit_cp, row_u);
-    if (count > CAP) { too_many_curve(name, fr, count, err, errlen); return EXIT_USAGE; }
+    if (count > CAP) { too_many(name, count, err, errlen); return EXIT_USAGE; }
     if ((count = fit_roll(name, &fr, out, count, bank, &turns, err, errlen)) < 0) return EXIT_USAGE;
     memset(rep, 0, sizeof *rep);
     rep->rows = rows.n; rep->segments = count; rep->repeated = rows.repeated; rep->net_turns = turns;

@@ -36,7 +36,7 @@ int nl2_export(const coaster_track *tr, float step, outfile *o, char *err, size_
  * last row within 0.1 mm of the first repeats it and is dropped; the last segment joins the last
  * row to the first):
  * `out` is set up (coaster_track_init), closed, given a bank line per segment and built. 0, or
- * EXIT_USAGE with one line in err (bad row, or more segments needed than COASTER_MAX_SEGMENTS:
+ * EXIT_USAGE with one line in err (bad row, or more segments needed than the fit may make:
  * the message says how many and how to raise it). */
 int nl2_import(const char *name, const char *text, size_t len, float tolerance, coaster_track *out,
                nl2_fit_report *rep, char *err, size_t errlen);

@@ -1,6 +1,7 @@
 /* smooth.c - see smooth.h. */
 #include <math.h>
 #include <stdio.h>
+#include "trackmem.h"
 #include "smooth.h"
 #include "trackload.h"
 #include "where.h"
@@ -83,7 +84,7 @@ void smooth_run(const cli_track_opts *o, int c2, coaster_track *t)
     float kink, jump;
     int rc = trackload_load(t, o, err, sizeof err);
     if (rc) cli_die(rc, "%s", err);
-    before = *t;
+    trackmem_assign_or_die(&before, t);
     worst_joint(t, &kink, &jump);
     if (kink <= SMOOTH_KINK && (!c2 || jump <= SMOOTH_C2_JUMP)) {
         fprintf(stderr, "coaster-track: the joints are %s already (largest kink %.3f deg, curvature jump %.5f 1/m): "

@@ -24,9 +24,9 @@ static const char *file_of(const cli_track_opts *o, int segment)
             snprintf(defaults[i], sizeof defaults[i], "%s", trackload_data_path(name));
             f = defaults[i];
         }
-        coaster_track_init(&scratch);
+        trackmem_init_or_die(&scratch, 32);
         if (trackload_read(f, text, sizeof text, &len, err, sizeof err) != 0 ||
-            coaster_track_parse(&scratch, f, text, len, NULL) != COASTER_OK)
+            trackload_parse(&scratch, f, text, len, NULL) != COASTER_OK)
             return f; /* it was read a moment ago: a file changed meanwhile is named, not counted */
         before += scratch.count;
         if (segment < before) return f;

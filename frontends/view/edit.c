@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "edit.h"
+#include "trackmem.h"
 #include "vec.h"
 
 /* The track's editable part (the padding zeroed, so that equal shapes compare equal). */
@@ -33,6 +34,7 @@ static void take(edit_snap *s, const coaster_track *tr, const signed char *origi
 static void put(const edit_snap *s, coaster_track *tr, signed char *origin)
 {
     int n = s->count;
+    if (trackmem_grow(tr, n) != 0) return; /* out of memory: the track stays as it is */
     tr->count = n;
     memcpy(tr->cp, s->cp, (size_t)n * sizeof tr->cp[0]);
     memcpy(tr->lift, s->lift, (size_t)n);
@@ -52,15 +54,27 @@ void edit_init(edit *ed, const coaster_track *tr, int from_files)
 {
     int i;
     memset(ed, 0, sizeof *ed);
-    for (i = 0; i < COASTER_MAX_SEGMENTS; i++) ed->origin[i] = (signed char)(from_files && i < tr->count ? i : -1);
+    if ((ed->off = tr->count > EDIT_MAX_SEGMENTS) != 0) return;
+    for (i = 0; i < EDIT_MAX_SEGMENTS; i++) ed->origin[i] = (signed char)(from_files && i < tr->count ? i : -1);
     memcpy(ed->base_origin, ed->origin, sizeof ed->origin);
     take(&ed->ring[0], tr, ed->origin);
     memcpy(&ed->saved, &ed->ring[0], sizeof ed->saved);
 }
 
+/* 1 (and st filled) if the editor does not keep a track this large. */
+static int too_large(edit *ed, const coaster_track *tr, int more, coaster_status *st)
+{
+    ed->off = tr->count + more > EDIT_MAX_SEGMENTS;
+    if (!ed->off || !st) return ed->off;
+    st->code = COASTER_ECAPACITY;
+    snprintf(st->message, sizeof st->message, "the editor keeps tracks of up to %d segments", EDIT_MAX_SEGMENTS);
+    return 1;
+}
+
 int edit_commit(edit *ed, const coaster_track *tr)
 {
     int next = (ed->cur + 1) % EDIT_RING;
+    if (too_large(ed, tr, 0, NULL)) return 0;
     take(&ed->tmp, tr, ed->origin);
     if (same(&ed->tmp, &ed->ring[ed->cur])) return 0;
     memcpy(&ed->ring[next], &ed->tmp, sizeof ed->tmp); /* over the oldest step once the ring is full */
@@ -120,8 +134,9 @@ static void move_points(const edit *ed, coaster_track *tr, int s, int pt, coaste
 
 int edit_move(edit *ed, coaster_track *tr, int s, int pt, coaster_vec3 pos, coaster_status *st)
 {
-    coaster_vec3 saved[COASTER_MAX_SEGMENTS][4];
+    coaster_vec3 saved[EDIT_MAX_SEGMENTS][4];
     int n = tr->count, i, k, ok = 1;
+    if (too_large(ed, tr, 0, st)) return -1;
     if (s < 0 || s >= n || pt < 0 || pt > 2) {
         st->code = COASTER_EINVAL;
         snprintf(st->message, sizeof st->message, "no such control point");
@@ -144,8 +159,11 @@ int edit_move(edit *ed, coaster_track *tr, int s, int pt, coaster_vec3 pos, coas
 int edit_insert(edit *ed, coaster_track *tr, int s, coaster_status *st)
 {
     int n = tr->count;
+    coaster_result r;
+    if (too_large(ed, tr, 1, st)) return -1;
     edit_commit(ed, tr);
-    if (coaster_track_split_segment(tr, s, 0.5f, st) != COASTER_OK) return -1;
+    while ((r = coaster_track_split_segment(tr, s, 0.5f, st)) == COASTER_ECAPACITY && trackmem_grow(tr, n + 1) == 0) {}
+    if (r != COASTER_OK) return -1;
     memmove(&ed->origin[s + 2], &ed->origin[s + 1], (size_t)(n - s - 1));
     ed->origin[s + 1] = -1; /* no line of the files holds it */
     edit_commit(ed, tr);
@@ -155,6 +173,7 @@ int edit_insert(edit *ed, coaster_track *tr, int s, coaster_status *st)
 int edit_delete(edit *ed, coaster_track *tr, int s, coaster_status *st)
 {
     int n = tr->count;
+    if (too_large(ed, tr, 0, st)) return -1;
     edit_commit(ed, tr);
     if (coaster_track_remove_segment(tr, s, st) != COASTER_OK) return -1;
     memmove(&ed->origin[s], &ed->origin[s + 1], (size_t)(n - s - 1)); /* the joined one keeps its own */
@@ -205,7 +224,7 @@ void edit_drag_end(edit *ed, const coaster_track *tr)
 void edit_morph_start(edit *ed, const signed char *origin, int count)
 {
     int i;
-    for (i = 0; i < COASTER_MAX_SEGMENTS; i++) ed->morph_origin[i] = (signed char)(origin && i < count ? origin[i] : -1);
+    for (i = 0; i < EDIT_MAX_SEGMENTS; i++) ed->morph_origin[i] = (signed char)(origin && i < count ? origin[i] : -1);
     ed->morph_count = count;
     ed->morphing = 1;
 }
@@ -215,7 +234,7 @@ void edit_morph_end(edit *ed, const coaster_track *tr)
     int i;
     if (!ed->morphing) return;
     ed->morphing = 0;
-    for (i = 0; i < COASTER_MAX_SEGMENTS; i++) ed->origin[i] = tr->count == ed->morph_count ? ed->morph_origin[i] : -1;
+    for (i = 0; i < EDIT_MAX_SEGMENTS; i++) ed->origin[i] = tr->count == ed->morph_count ? ed->morph_origin[i] : -1;
     edit_commit(ed, tr);
 }
 
@@ -233,7 +252,7 @@ void edit_files_reread(edit *ed, int count)
     int i;
     for (i = 0; i < EDIT_RING; i++) memset(ed->ring[i].origin, -1, sizeof ed->ring[i].origin);
     memset(ed->origin, -1, sizeof ed->origin);
-    for (i = 0; i < COASTER_MAX_SEGMENTS; i++) ed->base_origin[i] = (signed char)(i < count ? i : -1);
+    for (i = 0; i < EDIT_MAX_SEGMENTS; i++) ed->base_origin[i] = (signed char)(i < count ? i : -1);
     edit_morph_start(ed, ed->base_origin, count); /* the files' track morphs in */
 }
 

@@ -10,26 +10,30 @@
 #include "coaster.h"
 
 #define EDIT_RING 128 /* snapshots kept: the track now and EDIT_RING - 1 steps back */
+/* The editor keeps tracks of up to this many segments (an origin is a signed char); a larger
+ * track is ridden and shown but not edited (edit_off says why). */
+#define EDIT_MAX_SEGMENTS 127
 
 /* The editable part of a track (not its ~900 KiB of tables), and its segments' origins. */
 typedef struct edit_snap {
     int count;
-    coaster_vec3 cp[COASTER_MAX_SEGMENTS][4];
-    unsigned char lift[COASTER_MAX_SEGMENTS], bank_fixed[COASTER_MAX_SEGMENTS];
-    float lift_speed[COASTER_MAX_SEGMENTS], bank_deg[COASTER_MAX_SEGMENTS];
-    int src_line[COASTER_MAX_SEGMENTS];
-    coaster_section section[COASTER_MAX_SEGMENTS][COASTER_SECTIONS];
-    signed char origin[COASTER_MAX_SEGMENTS]; /* last: a shape is what comes before it */
+    coaster_vec3 cp[EDIT_MAX_SEGMENTS][4];
+    unsigned char lift[EDIT_MAX_SEGMENTS], bank_fixed[EDIT_MAX_SEGMENTS];
+    float lift_speed[EDIT_MAX_SEGMENTS], bank_deg[EDIT_MAX_SEGMENTS];
+    int src_line[EDIT_MAX_SEGMENTS];
+    coaster_section section[EDIT_MAX_SEGMENTS][COASTER_SECTIONS];
+    signed char origin[EDIT_MAX_SEGMENTS]; /* last: a shape is what comes before it */
 } edit_snap;
 
 typedef struct edit {
     edit_snap ring[EDIT_RING], tmp;
     edit_snap saved;            /* the shape last saved (or read) */
     int cur, back, fwd;         /* the ring's entry the track is in; steps to undo; to redo */
-    signed char origin[COASTER_MAX_SEGMENTS];      /* the running track's segments' */
-    signed char base_origin[COASTER_MAX_SEGMENTS]; /* those of the track T goes back to */
-    signed char morph_origin[COASTER_MAX_SEGMENTS];
+    signed char origin[EDIT_MAX_SEGMENTS];      /* the running track's segments' */
+    signed char base_origin[EDIT_MAX_SEGMENTS]; /* those of the track T goes back to */
+    signed char morph_origin[EDIT_MAX_SEGMENTS];
     int morph_count, morphing;  /* a morph runs to a track of these origins and count */
+    int off;                    /* 1: the track has more than EDIT_MAX_SEGMENTS: no edits */
     int broken;                 /* joints broken: a handle moves alone (a deliberate kink) */
     int dragging, vertical;     /* a drag runs: on the ground plane or up and down */
     coaster_vec3 anchor, offset, normal; /* its plane's point and the point's offset from the cursor's hit */

@@ -9,6 +9,7 @@
 #include "camera.h"
 #include "cli.h"
 #include "edit.h"
+#include "trackmem.h"
 #include "glut.h"
 #include "png_write.h"
 #include "scene.h"
@@ -99,6 +100,7 @@ struct app {
     coaster_track target;       /* R's random track (the morph keeps its own copy), then tracksave's work track */
     coaster_track fresh;        /* O reads the files into this, and morphs in only if they were good */
     coaster_morph morph;
+    void *morph_mem;            /* the morph's memory, sized for the larger track */
     coaster_ride ride;
     camera cam;
     scene sc;
@@ -194,7 +196,7 @@ static void rebank(struct app *a, coaster_bank mode)
 static void point_edited(struct app *a)
 {
     track_edited(a);
-    a->base = a->track;
+    trackmem_assign_or_die(&a->base, &a->track);
     edit_mark_base(&a->ed);
     a->unsaved = !edit_is_saved(&a->ed, &a->track);
     a->seeded = a->base_seeded = 0;
@@ -248,14 +250,27 @@ static void frame_track(struct app *a, const coaster_track *tr)
     camera_frame(&a->cam, tr, (float)a->fb_w / (float)(a->fb_h > 0 ? a->fb_h : 1));
 }
 
+/* The running track morphs into `to`: the track given room for the larger of the two, the morph
+ * its memory. 0, or -1 (out of memory, or the library refused: nothing changed). */
+static int morph_to(struct app *a, const coaster_track *to)
+{
+    int n = a->track.count > to->count ? a->track.count : to->count;
+    size_t bytes = coaster_morph_bytes(n);
+    void *mem = realloc(a->morph_mem, bytes);
+    if (!mem || trackmem_grow(&a->track, n) != 0) return -1;
+    a->morph_mem = mem;
+    return coaster_morph_start(&a->morph, mem, bytes, &a->track, to, MORPH_SECONDS, NULL) == COASTER_OK ? 0 : -1;
+}
+
 /* R: the next seed's random track morphs in; the seed goes to stdout and the HUD, so that
  * --random SEED rides it again. */
 static void random_track(struct app *a)
 {
     char line[160];
     uint64_t seed = a->next_seed++;
+    trackmem_init_or_die(&a->target, COASTER_RANDOM_SEGMENTS);
     if (coaster_track_random(&a->target, seed, NULL) != COASTER_OK ||
-        coaster_morph_start(&a->morph, &a->track, &a->target, MORPH_SECONDS, NULL) != COASTER_OK)
+        morph_to(a, &a->target) != 0)
         return;
     edit_morph_start(&a->ed, NULL, a->target.count); /* no line of the files holds it */
     frame_track(a, &a->target);
@@ -397,11 +412,11 @@ static void reload_files(struct app *a)
     }
     if (tracksave_load(&a->ts, &a->c.track, &a->fresh, &a->target, err, sizeof err) != 0)
         fprintf(stderr, "coaster-view: warning: %s: Ctrl+S writes the track whole\n", err);
-    a->base = a->fresh;
+    trackmem_assign_or_die(&a->base, &a->fresh);
     a->unsaved = 0;
     a->base_seeded = a->c.track.random;
     a->base_seed = a->c.track.seed;
-    if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
+    if (morph_to(a, &a->base) == 0) {
         edit_files_reread(&a->ed, a->c.track.random ? 0 : a->base.count);
         edit_mark_saved(&a->ed, &a->base);
         frame_track(a, &a->base);
@@ -417,7 +432,7 @@ static void track_key(struct app *a, int key)
     switch (key) {
     case 'R': random_track(a); return;
     case 'T':
-        if (coaster_morph_start(&a->morph, &a->track, &a->base, MORPH_SECONDS, NULL) == COASTER_OK) {
+        if (morph_to(a, &a->base) == 0) {
             edit_morph_start(&a->ed, edit_base_origins(&a->ed), a->base.count);
             a->seeded = a->base_seeded;
             a->seed = a->base_seed;
@@ -841,7 +856,7 @@ static void setup(struct app *a, int argc, char **argv)
     if (a->c.script && script_load(&a->scr, a->c.script, &hooks, err, sizeof err) != 0) cli_die(EXIT_USAGE, "%s", err);
     check_outputs_or_die(&a->c, &a->scr);
     trackload_save_or_die(&a->base, &a->c.track);
-    a->track = a->base;
+    trackmem_assign_or_die(&a->track, &a->base);
     edit_init(&a->ed, &a->track, !a->c.track.random);
     if (teapot_load(&a->pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     coaster_ride_init(&a->ride, &a->track, &a->c.track.desc, NULL);

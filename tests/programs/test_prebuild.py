@@ -16,16 +16,45 @@ FILES = [os.path.join(ROOT, "data", f"track-{i}.txt") for i in (1, 2, 3)]
 
 CHECK = r"""
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "coaster.h"
 extern const coaster_track coaster_prebuilt_track;
 static coaster_track t;
 static char buf[65536];
+/* The built track's contents against the prebuilt one's, bit for bit: every public field and table. */
+static int same(const coaster_track *a, const coaster_track *b)
+{
+    int s, n = a->count, i;
+    coaster_track_desc da = coaster_track_sizes(a), db = coaster_track_sizes(b);
+    if (n != b->count || da.steps != db.steps || da.frame_keys != db.frame_keys) return 0;
+    if (memcmp(a->cp, b->cp, sizeof a->cp[0] * n) || memcmp(a->lift, b->lift, n) || memcmp(a->bank_fixed, b->bank_fixed, n) ||
+        memcmp(a->lift_speed, b->lift_speed, 4u * n) || memcmp(a->bank_deg, b->bank_deg, 4u * n) ||
+        memcmp(a->src_line, b->src_line, sizeof(int) * n) || memcmp(a->section, b->section, sizeof a->section[0] * n))
+        return 0;
+    for (s = 0; s < n; s++) {
+        coaster_table x, y;
+        if (coaster_track_table(a, s, &x, 0) || coaster_track_table(b, s, &y, 0) || x.start != y.start) return 0;
+        if (memcmp(x.x, y.x, 4u * x.count) || memcmp(x.y, y.y, 4u * x.count) || memcmp(x.z, y.z, 4u * x.count) ||
+            memcmp(x.tx, y.tx, 4u * x.count) || memcmp(x.ty, y.ty, 4u * x.count) || memcmp(x.tz, y.tz, 4u * x.count) ||
+            memcmp(x.arc, y.arc, 4u * x.count))
+            return 0;
+        for (i = 0; i <= 16; i++) {
+            coaster_point p, q;
+            if (coaster_track_point(a, s, (float)i / 16.0f, COASTER_POINT_ALL, &p, 0) ||
+                coaster_track_point(b, s, (float)i / 16.0f, COASTER_POINT_ALL, &q, 0) || memcmp(&p, &q, sizeof p))
+                return 0;
+        }
+    }
+    return coaster_track_length(a) == coaster_track_length(b);
+}
 int main(int argc, char **argv)
 {
     int i;
     coaster_ride r;
-    coaster_track_init(&t);
+    coaster_track_desc d = {3, 0, 0};
+    size_t bytes = coaster_track_bytes(&d);
+    if (coaster_track_init(&t, malloc(bytes), bytes, &d, 0) != COASTER_OK) return 2;
     for (i = 1; i < argc; i++) {
         FILE *f = fopen(argv[i], "rb");
         size_t n = fread(buf, 1, sizeof buf, f);
@@ -35,7 +64,7 @@ int main(int argc, char **argv)
     coaster_track_close(&t, NULL);
     if (coaster_track_build(&t, 0) != COASTER_OK) return 4;
     if (coaster_ride_init(&r, &coaster_prebuilt_track, 0, NULL) != COASTER_OK) return 5;
-    return memcmp(&t, &coaster_prebuilt_track, sizeof t) != 0;
+    return !same(&t, &coaster_prebuilt_track);
 }
 """
 
@@ -55,10 +84,27 @@ def test_the_c_file_is_the_built_track():
     subprocess.run([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", *san, "-I" + os.path.join(ROOT, "lib"),
                     "-o", exe, main_c, out, lib, "-lm"], check=True)
     assert subprocess.run([exe] + FILES).returncode == 0
-    # another capacity refuses to compile, naming the one it was built for
-    r = subprocess.run([cc, "-std=c99", "-DCOASTER_STEPS=200", "-I" + os.path.join(ROOT, "lib"), "-c", out, "-o",
-                        os.path.join(d, "x.o")], capture_output=True, text=True)
-    assert r.returncode != 0 and "COASTER_STEPS=1000" in r.stderr, r.stderr
+    # exactly the storage the track needs: its 3 segments' arrays, no more (0.3 emitted 32)
+    obj = os.path.join(d, "track.o")
+    subprocess.run([cc, "-std=c99", "-I" + os.path.join(ROOT, "lib"), "-c", out, "-o", obj], check=True)
+    sizes = {}
+    for line in subprocess.run(["nm", "-S", obj], capture_output=True, text=True, check=True).stdout.splitlines():
+        f = line.split()
+        if len(f) == 4:
+            sizes[f[3]] = int(f[1], 16)
+    assert sizes["coaster_prebuilt_track__pos_"] == 3 * 3 * 1000 * 4, sizes
+    assert sizes["coaster_prebuilt_track__cp"] == 3 * 4 * 12, sizes
+    assert sizes["coaster_prebuilt_track__up_key_"] == 3 * 64 * 12, sizes
+    # a header of another release (its COASTER_VERSION_NUM) refuses to compile it, saying what to do
+    inc = os.path.join(d, "other")
+    os.mkdir(inc)
+    with open(os.path.join(ROOT, "lib", "coaster.h")) as f:
+        text = f.read()
+    assert "#define COASTER_VERSION_NUM 400" in text
+    with open(os.path.join(inc, "coaster.h"), "w") as f:
+        f.write(text.replace("#define COASTER_VERSION_NUM 400", "#define COASTER_VERSION_NUM 500"))
+    r = subprocess.run([cc, "-std=c99", "-I" + inc, "-c", out, "-o", os.path.join(d, "x.o")], capture_output=True, text=True)
+    assert r.returncode != 0 and "run coaster-prebuild again" in r.stderr, r.stderr
 
 
 def test_bad_input_keeps_the_old_output():

@@ -6,20 +6,18 @@
 #include <string.h>
 #include "baseline.h"
 
-float base_x[COASTER_MAX_SEGMENTS][COASTER_STEPS], base_y[COASTER_MAX_SEGMENTS][COASTER_STEPS],
-    base_z[COASTER_MAX_SEGMENTS][COASTER_STEPS];
-float base_tx[COASTER_MAX_SEGMENTS][COASTER_STEPS], base_ty[COASTER_MAX_SEGMENTS][COASTER_STEPS],
-    base_tz[COASTER_MAX_SEGMENTS][COASTER_STEPS];
-float base_dist[COASTER_MAX_SEGMENTS][COASTER_STEPS];
+float base_x[BASE_SEGMENTS][BASE_STEPS], base_y[BASE_SEGMENTS][BASE_STEPS], base_z[BASE_SEGMENTS][BASE_STEPS];
+float base_tx[BASE_SEGMENTS][BASE_STEPS], base_ty[BASE_SEGMENTS][BASE_STEPS], base_tz[BASE_SEGMENTS][BASE_STEPS];
+float base_dist[BASE_SEGMENTS][BASE_STEPS];
 
-static float arc[COASTER_MAX_SEGMENTS][COASTER_STEPS]; /* segment-local arc length */
-static float start[COASTER_MAX_SEGMENTS + 1], length, y0;
-static float coef[COASTER_MAX_SEGMENTS][3][4];         /* x, y, z: c0 + c1 t + c2 t^2 + c3 t^3 */
-static float dcoef[COASTER_MAX_SEGMENTS][3][4];        /* c1, 2 c2, 3 c3, 6 c3 */
+static float arc[BASE_SEGMENTS][BASE_STEPS]; /* segment-local arc length */
+static float start[BASE_SEGMENTS + 1], length, y0;
+static float coef[BASE_SEGMENTS][3][4];         /* x, y, z: c0 + c1 t + c2 t^2 + c3 t^3 */
+static float dcoef[BASE_SEGMENTS][3][4];        /* c1, 2 c2, 3 c3, 6 c3 */
 static int count;
-static unsigned char lift[COASTER_MAX_SEGMENTS];
-static float lift_speed[COASTER_MAX_SEGMENTS];
-static coaster_section sec[COASTER_MAX_SEGMENTS][COASTER_SECTIONS];
+static unsigned char lift[BASE_SEGMENTS];
+static float lift_speed[BASE_SEGMENTS];
+static coaster_section sec[BASE_SEGMENTS][COASTER_SECTIONS];
 static float g, friction, drag_per_kg, dt, chain_speed, start_speed;
 
 static void coefficients(const coaster_vec3 *p, int s)
@@ -46,7 +44,7 @@ void base_setup(const coaster_track *tr, const coaster_ride_desc *desc)
     for (s = 0; s < count; s++) {
         coaster_table tb;
         coaster_track_table(tr, s, &tb, NULL);
-        for (i = 0; i < COASTER_STEPS; i++) {
+        for (i = 0; i < BASE_STEPS; i++) {
             base_x[s][i] = tb.x[i], base_y[s][i] = tb.y[i], base_z[s][i] = tb.z[i];
             base_tx[s][i] = tb.tx[i], base_ty[s][i] = tb.ty[i], base_tz[s][i] = tb.tz[i];
             arc[s][i] = tb.arc[i];
@@ -66,7 +64,7 @@ void base_setup(const coaster_track *tr, const coaster_ride_desc *desc)
 }
 
 /* Position and unit tangent by Horner. */
-static inline void horner(int s, float t, coaster_sample *out)
+static inline void horner(int s, float t, coaster_point *out)
 {
     float(*c)[4] = coef[s], (*e)[4] = dcoef[s];
     float dx = e[0][0] + t * (e[0][1] + t * e[0][2]), dy = e[1][0] + t * (e[1][1] + t * e[1][2]),
@@ -78,7 +76,7 @@ static inline void horner(int s, float t, coaster_sample *out)
     out->tangent.x = dx * inv, out->tangent.y = dy * inv, out->tangent.z = dz * inv;
 }
 
-BENCH_NOINLINE void base_eval(int seg, float t, coaster_sample *out)
+BENCH_NOINLINE void base_eval(int seg, float t, coaster_point *out)
 {
     float f = t * (float)BASE_LAST, fr;
     int i = (int)f;
@@ -95,7 +93,7 @@ static inline float span_t(int s, int i, float local)
     return ((float)i + (span > 0.0f ? (local - arc[s][i]) / span : 0.0f)) * (1.0f / (float)BASE_LAST);
 }
 
-BENCH_NOINLINE void base_at_distance(float d, coaster_sample *out)
+BENCH_NOINLINE void base_at_distance(float d, coaster_point *out)
 {
     int lo = 0, hi = count, a = 0, b = BASE_LAST;
     float local, t;

@@ -6,7 +6,10 @@
 #define COASTER_BENCH_BASELINE_H
 #include "coaster.h"
 
-#define BASE_LAST (COASTER_STEPS - 1)
+/* The benchmarked track's sizes: the library's default capacity and steps. */
+#define BASE_SEGMENTS 32
+#define BASE_STEPS COASTER_STEPS
+#define BASE_LAST (BASE_STEPS - 1)
 #ifndef BENCH_NOINLINE
 #if defined(__GNUC__)
 #define BENCH_NOINLINE __attribute__((noinline))
@@ -16,14 +19,12 @@
 #endif
 
 /* The table: position, unit tangent and loop distance at each sample, one array each. */
-extern float base_x[COASTER_MAX_SEGMENTS][COASTER_STEPS], base_y[COASTER_MAX_SEGMENTS][COASTER_STEPS],
-    base_z[COASTER_MAX_SEGMENTS][COASTER_STEPS];
-extern float base_tx[COASTER_MAX_SEGMENTS][COASTER_STEPS], base_ty[COASTER_MAX_SEGMENTS][COASTER_STEPS],
-    base_tz[COASTER_MAX_SEGMENTS][COASTER_STEPS];
-extern float base_dist[COASTER_MAX_SEGMENTS][COASTER_STEPS];
+extern float base_x[BASE_SEGMENTS][BASE_STEPS], base_y[BASE_SEGMENTS][BASE_STEPS], base_z[BASE_SEGMENTS][BASE_STEPS];
+extern float base_tx[BASE_SEGMENTS][BASE_STEPS], base_ty[BASE_SEGMENTS][BASE_STEPS], base_tz[BASE_SEGMENTS][BASE_STEPS];
+extern float base_dist[BASE_SEGMENTS][BASE_STEPS];
 
 /* The plain indexed read, inline as anyone would write it. */
-static inline void base_read(int seg, int i, coaster_sample *out)
+static inline void base_read(int seg, int i, coaster_point *out)
 {
     out->pos.x = base_x[seg][i];
     out->pos.y = base_y[seg][i];
@@ -36,10 +37,10 @@ static inline void base_read(int seg, int i, coaster_sample *out)
 
 /* Copy the built track's table and sections, derive the power-basis coefficients. */
 void base_setup(const coaster_track *tr, const coaster_ride_desc *desc);
-/* Position, unit tangent and loop distance at (seg, t): coaster_track_eval_lean's outputs. */
-void base_eval(int seg, float t, coaster_sample *out);
-/* The same at a loop distance in [0, length): coaster_track_lean_at_distance's outputs. */
-void base_at_distance(float d, coaster_sample *out);
+/* Position, unit tangent and loop distance at (seg, t): coaster_track_point's with parts 0 (the other fields left as they are). */
+void base_eval(int seg, float t, coaster_point *out);
+/* The same at a loop distance in [0, length): coaster_track_point's by distance. */
+void base_at_distance(float d, coaster_point *out);
 
 /* A physics ride: energy per unit mass in double, the distance in double, a (segment, sample)
  * cursor; the desc's min_speed is not modelled (the default ride has none). */

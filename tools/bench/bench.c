@@ -33,8 +33,30 @@ int rseg[CALLS], ridx[CALLS];
 float rt[CALLS], rdist[CALLS];
 static coaster_ride ride0;
 static base_ride bride0;
-static GLfloatPoint out_pts[COASTER_MAX_SEGMENTS][COASTER_STEPS];
-coaster_sample ring[64]; /* results land here: no chain of dependent adds between calls */
+static GLfloatPoint out_pts[BASE_SEGMENTS][BASE_STEPS];
+coaster_point ring[64]; /* results land here: no chain of dependent adds between calls */
+/* Every segment's table, read in place (coaster_track_table, once after the build: valid until the
+ * track changes, and a rebuild writes the same memory). */
+static coaster_table tabs[BASE_SEGMENTS];
+
+/* Sample i of a table, as the plain array read gives it: position, unit tangent, loop distance. */
+static inline void table_read(const coaster_table *tb, int i, coaster_point *out)
+{
+    out->pos.x = tb->x[i];
+    out->pos.y = tb->y[i];
+    out->pos.z = tb->z[i];
+    out->tangent.x = tb->tx[i];
+    out->tangent.y = tb->ty[i];
+    out->tangent.z = tb->tz[i];
+    out->distance = tb->start + tb->arc[i];
+}
+
+/* The checked way: the table asked for at every read (0.3's coaster_track_read). */
+static inline void checked_read(int s, int i, coaster_point *out)
+{
+    coaster_table tb;
+    if (coaster_track_table(&track, s, &tb, NULL) == COASTER_OK) table_read(&tb, i, out);
+}
 
 /* ---- the timed loops (named, not static: callgrind toggles on them) ---------------------- */
 /* One loop each, the same shape on both sides: every sample in order, or the CALLS random
@@ -44,7 +66,7 @@ coaster_sample ring[64]; /* results land here: no chain of dependent adds betwee
     {                                                                                              \
         int s, i, k = 0;                                                                           \
         for (s = 0; s < track.count; s++)                                                          \
-            for (i = 0; i < COASTER_STEPS; i++, k++) call;                                         \
+            for (i = 0; i < BASE_STEPS; i++, k++) call;                                            \
         sink = ring[5].pos.x;                                                                      \
     }
 #define RAND_LOOP(name, call)                                                                      \
@@ -55,16 +77,26 @@ coaster_sample ring[64]; /* results land here: no chain of dependent adds betwee
         sink = ring[5].pos.x;                                                                      \
     }
 #define OUT ring[k & 63]
-SEQ_LOOP(read_ours_seq, OUT = coaster_track_peek(&track, s, i))
-SEQ_LOOP(read_checked_seq, coaster_track_read(&track, s, i, &OUT, NULL))
+/* In order, ours asks for each segment's table once and reads it in place. */
+BENCH_NOINLINE void read_ours_seq(void)
+{
+    int s, i, k = 0;
+    for (s = 0; s < track.count; s++) {
+        coaster_table tb;
+        coaster_track_table(&track, s, &tb, NULL);
+        for (i = 0; i < tb.count; i++, k++) table_read(&tb, i, &ring[k & 63]);
+    }
+    sink = ring[5].pos.x;
+}
+SEQ_LOOP(read_checked_seq, checked_read(s, i, &OUT))
 SEQ_LOOP(read_base_seq, base_read(s, i, &OUT))
-RAND_LOOP(read_ours_rand, OUT = coaster_track_peek(&track, rseg[k], ridx[k]))
+RAND_LOOP(read_ours_rand, table_read(&tabs[rseg[k]], ridx[k], &OUT))
 RAND_LOOP(read_base_rand, base_read(rseg[k], ridx[k], &OUT))
-RAND_LOOP(eval_ours, coaster_track_eval_fast(&track, rseg[k], rt[k], &OUT, NULL))
-RAND_LOOP(eval_lean_ours, coaster_track_eval_lean(&track, rseg[k], rt[k], &OUT, NULL))
+RAND_LOOP(eval_ours, coaster_track_point(&track, rseg[k], rt[k], COASTER_POINT_FAST, &OUT, NULL))
+RAND_LOOP(eval_lean_ours, coaster_track_point(&track, rseg[k], rt[k], 0, &OUT, NULL))
 RAND_LOOP(eval_horner, base_eval(rseg[k], rt[k], &OUT))
-RAND_LOOP(dist_ours, coaster_track_fast_at_distance(&track, rdist[k], &OUT, NULL))
-RAND_LOOP(dist_lean_ours, coaster_track_lean_at_distance(&track, rdist[k], &OUT, NULL))
+RAND_LOOP(dist_ours, coaster_track_point(&track, COASTER_BY_DISTANCE, rdist[k], COASTER_POINT_FAST, &OUT, NULL))
+RAND_LOOP(dist_lean_ours, coaster_track_point(&track, COASTER_BY_DISTANCE, rdist[k], 0, &OUT, NULL))
 RAND_LOOP(dist_base, base_at_distance(rdist[k], &OUT))
 #undef OUT
 /* The tables alone: what the report's loop computed (bit for bit), with tangents and arc length. */
@@ -84,19 +116,19 @@ BENCH_NOINLINE void report_decasteljau(void)
     int s, i;
     for (s = 0; s < track.count; s++) {
         const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
-        for (i = 0; i < COASTER_STEPS; i++)
-            ComputeBezier(&out_pts[s][i], &p[0], &p[1], &p[2], &p[3], (float)i / (float)(COASTER_STEPS - 1));
+        for (i = 0; i < BASE_STEPS; i++)
+            ComputeBezier(&out_pts[s][i], &p[0], &p[1], &p[2], &p[3], (float)i / (float)(BASE_STEPS - 1));
     }
-    sink = out_pts[track.count - 1][COASTER_STEPS - 1].x;
+    sink = out_pts[track.count - 1][BASE_STEPS - 1].x;
 }
 BENCH_NOINLINE void report_bernstein(void)
 {
     int s, i;
     for (s = 0; s < track.count; s++) {
         const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
-        for (i = 0; i < COASTER_STEPS; i++) out_pts[s][i] = PointOnSpline(p, (float)i / (float)(COASTER_STEPS - 1));
+        for (i = 0; i < BASE_STEPS; i++) out_pts[s][i] = PointOnSpline(p, (float)i / (float)(BASE_STEPS - 1));
     }
-    sink = out_pts[track.count - 1][COASTER_STEPS - 1].x;
+    sink = out_pts[track.count - 1][BASE_STEPS - 1].x;
 }
 BENCH_NOINLINE void tick_ours(void)
 {
@@ -115,15 +147,18 @@ BENCH_NOINLINE void tick_base(void)
     sink = r.speed;
 }
 
-#define SAMPLES ((double)track.count * COASTER_STEPS)
+#define SAMPLES ((double)track.count * BASE_STEPS)
 typedef bench_loop loop;
 static const loop *find_loop(const char *name, double *per);
 
 /* ---- setup ------------------------------------------------------------------------- */
 static void load_default(void)
 {
-    bench_load_default(&track);
+    int s;
+    bench_load_default(&track, BASE_SEGMENTS, BASE_STEPS);
     if (coaster_track_build(&track, NULL) != COASTER_OK) exit(1);
+    for (s = 0; s < track.count; s++)
+        if (coaster_track_table(&track, s, &tabs[s], NULL) != COASTER_OK || tabs[s].count != BASE_STEPS) exit(1);
 }
 
 static void setup(void)
@@ -135,7 +170,7 @@ static void setup(void)
     coaster_rng_seed(&rng, 14);
     for (k = 0; k < CALLS; k++) {
         rseg[k] = (int)(coaster_rng_next(&rng) % (uint32_t)track.count);
-        ridx[k] = (int)(coaster_rng_next(&rng) % COASTER_STEPS);
+        ridx[k] = (int)(coaster_rng_next(&rng) % BASE_STEPS);
         rt[k] = coaster_rng_float(&rng);
         rdist[k] = coaster_rng_float(&rng) * coaster_track_length(&track);
         if (!(rdist[k] < coaster_track_length(&track))) rdist[k] = 0.0f;
@@ -275,23 +310,23 @@ static void bench_time(void)
 {
     double r, a, b;
     read_load();
-    r = bench_ratio("read_inorder_vs_array", "position, unit tangent, loop distance of every sample in order; coaster_track_peek (inline, unchecked) against a plain array read",
+    r = bench_ratio("read_inorder_vs_array", "position, unit tangent, loop distance of every sample in order; coaster_track_table once a segment, its arrays read in place, against a plain array read",
                     read_ours_seq, "read_ours_seq", read_base_seq, "read_base_seq", SAMPLES);
     bench_goal("read_inorder_vs_array", r, 0.95, 1, "%.2f", 1);
-    r = bench_ratio("read_random_vs_array", "the same at random (seg, i); coaster_track_peek against a plain array read",
+    r = bench_ratio("read_random_vs_array", "the same at random (seg, i); the tables of coaster_track_table read in place against a plain array read",
                     read_ours_rand, "read_ours_rand", read_base_rand, "read_base_rand", CALLS);
     bench_goal("read_random_vs_array", r, 0.95, 1, "%.2f", 1);
-    bench_ratio("read_checked_vs_array", "the same in order through the checked call coaster_track_read (deprecated; its checks cost more than the read)",
+    bench_ratio("read_checked_vs_array", "the same in order, coaster_track_table called for every sample (0.3's checked coaster_track_read; its checks cost more than the read)",
                 read_checked_seq, "read_checked_seq", read_base_seq, "read_base_seq", SAMPLES);
-    r = bench_ratio("eval_horner_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_fast (power basis) against the Horner baseline",
+    r = bench_ratio("eval_horner_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_point COASTER_POINT_FAST (power basis) against the Horner baseline",
                     eval_ours, "eval_ours", eval_horner, "eval_horner", CALLS);
     bench_goal("eval_fast_vs_horner", r, 1.0, 1, "%.2f", 1);
-    bench_ratio("eval_lean_vs_horner", "the same by coaster_track_eval_lean, the report's cascade (the table's values bit for bit at a sample's t), against Horner",
+    bench_ratio("eval_lean_vs_horner", "the same by coaster_track_point, parts 0: the report's cascade (the table's values bit for bit at a sample's t), against Horner",
                 eval_lean_ours, "eval_lean_ours", eval_horner, "eval_horner", CALLS);
-    r = bench_ratio("by_distance_vs_search", "position, unit tangent at random loop distances; coaster_track_fast_at_distance against binary search + Horner",
+    r = bench_ratio("by_distance_vs_search", "position, unit tangent at random loop distances; coaster_track_point COASTER_BY_DISTANCE, COASTER_POINT_FAST against binary search + Horner",
                     dist_ours, "dist_ours", dist_base, "dist_base", CALLS);
     bench_goal("by_distance_vs_search", r, 1.0, 1, "%.2f", 1);
-    bench_ratio("lean_at_distance_vs_search", "the same by coaster_track_lean_at_distance (the cascade) against binary search + Horner",
+    bench_ratio("lean_at_distance_vs_search", "the same by coaster_track_point COASTER_BY_DISTANCE, parts 0 (the cascade) against binary search + Horner",
                 dist_lean_ours, "dist_lean_ours", dist_base, "dist_base", CALLS);
     bench_ratio("physics_tick_vs_baseline", "2000 physics ticks from the start, default track and ride; coaster_ride_tick against the baseline tick",
                 tick_ours, "tick_ours", tick_base, "tick_base", TICKS);
@@ -340,11 +375,11 @@ static double table_error(void)
     double worst = 0.0;
     int s, i;
     for (s = 0; s < track.count; s++)
-        for (i = 0; i < COASTER_STEPS; i++) {
-            coaster_sample p;
+        for (i = 0; i < BASE_STEPS; i++) {
+            coaster_point p;
             long double e[3];
-            coaster_track_read(&track, s, i, &p, NULL);
-            bench_ld_point(s, (long double)i / (COASTER_STEPS - 1), e);
+            table_read(&tabs[s], i, &p);
+            bench_ld_point(s, (long double)i / (BASE_STEPS - 1), e);
             if (dist_ld(&p.pos, e) > worst) worst = dist_ld(&p.pos, e);
         }
     return worst;
@@ -356,12 +391,13 @@ static int agree(const char *what, int kind, double tol)
     double dp = 0.0, dt = 0.0, dd = 0.0, eo = 0.0, eb = 0.0;
     int k;
     for (k = 0; k < CALLS; k++) {
-        coaster_sample o, b;
+        coaster_point o, b;
         long double e[3];
-        if (kind == 0) { o = coaster_track_peek(&track, rseg[k], ridx[k]); base_read(rseg[k], ridx[k], &b); }
-        if (kind == 1) { coaster_track_eval_fast(&track, rseg[k], rt[k], &o, NULL); base_eval(rseg[k], rt[k], &b); }
-        if (kind == 2) { coaster_track_fast_at_distance(&track, rdist[k], &o, NULL); base_at_distance(rdist[k], &b); }
-        if (kind == 3) { coaster_track_eval_lean(&track, rseg[k], rt[k], &o, NULL); base_eval(rseg[k], rt[k], &b); }
+        memset(&o, 0, sizeof o), memset(&b, 0, sizeof b);
+        if (kind == 0) { table_read(&tabs[rseg[k]], ridx[k], &o); base_read(rseg[k], ridx[k], &b); }
+        if (kind == 1) { coaster_track_point(&track, rseg[k], rt[k], COASTER_POINT_FAST, &o, NULL); base_eval(rseg[k], rt[k], &b); }
+        if (kind == 2) { coaster_track_point(&track, COASTER_BY_DISTANCE, rdist[k], COASTER_POINT_FAST, &o, NULL); base_at_distance(rdist[k], &b); }
+        if (kind == 3) { coaster_track_point(&track, rseg[k], rt[k], 0, &o, NULL); base_eval(rseg[k], rt[k], &b); }
         if (vdiff(o.pos, b.pos) > dp) dp = vdiff(o.pos, b.pos);
         if (vdiff(o.tangent, b.tangent) > dt) dt = vdiff(o.tangent, b.tangent);
         if (fabs((double)o.distance - b.distance) > dd) dd = fabs((double)o.distance - b.distance);

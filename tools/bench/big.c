@@ -1,12 +1,14 @@
-/* big.c - the library at other capacities (the Makefile builds it three times: 32x1000, the
- * default, 300x1000 and 300x10000 segments x steps), for the size goals of `make bench`:
- *   big info                  the capacities and the track's size in bytes
+/* big.c - the library with tracks of other sizes (the Makefile builds it three times,
+ * -DBIG_SEGMENTS=S -DBIG_STEPS=N: 32x1000, the default, 300x1000 and 300x10000 segments x steps;
+ * left out, each is the library's default), for the size goals of `make bench`:
+ *   big info                  the sizes and the bytes of the track's memory (coaster_track_bytes)
  *   big tick3 N | tick300 N   N physics ticks (callgrind --toggle-collect=coaster_ride_tick) on
  *                             the default track, or on it split into 300 segments (the same curve
  *                             and sections, each segment cut into 100 equal parts of t)
- *   big init N                N coaster_track_init (--toggle-collect=coaster_track_init_for)
+ *   big init N                N coaster_track_init (--toggle-collect=coaster_track_init)
  *   big build3|table3|build300|table300 N   N builds (coaster_track_build / _build_table)
- *   big stack                 the stack coaster_track_build uses, painted (a thread on our stack) */
+ *   big stack                 the stack coaster_track_build uses, painted (a thread on our stack);
+ *                             its working rows are in the track's memory since 0.4 */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 #include <stdio.h>
@@ -15,13 +17,20 @@
 #include "coaster.h"
 #include "load.h"
 
+#ifndef BIG_SEGMENTS
+#define BIG_SEGMENTS 32
+#endif
+#ifndef BIG_STEPS
+#define BIG_STEPS COASTER_STEPS
+#endif
+
 static coaster_track track;
 static coaster_ride ride;
 volatile float sink;
 
 static void load_default(void)
 {
-    bench_load_default(&track);
+    bench_load_default(&track, BIG_SEGMENTS, BIG_STEPS);
 }
 
 /* The default track with each segment cut into `parts` equal parts of t (last first, so the
@@ -31,7 +40,7 @@ static void load_split(int parts)
     int s, k;
     coaster_status st;
     load_default();
-    if (3 * parts > COASTER_MAX_SEGMENTS) { fprintf(stderr, "big: %d segments do not fit\n", 3 * parts); exit(1); }
+    if (3 * parts > BIG_SEGMENTS) { fprintf(stderr, "big: %d segments do not fit\n", 3 * parts); exit(1); }
     for (s = 2; s >= 0; s--)
         for (k = 0; k < parts - 1; k++)
             if (coaster_track_split_segment(&track, s + k, 1.0f / (float)(parts - k), &st) != COASTER_OK) {
@@ -68,13 +77,9 @@ static void ticks(long n)
 #define STACK_BYTES ((size_t)64 << 20)
 #define PAINT 0xa5
 
-static coaster_build_work work; /* coaster_track_build_with's scratch, in static storage */
-static int build_mode; /* 1: coaster_track_build (its scratch on the stack), 2: _build_with */
-
 static void *run_build(void *arg)
 {
-    if (arg && build_mode == 1) coaster_track_build(&track, NULL);
-    if (arg && build_mode == 2) coaster_track_build_with(&track, &work, NULL);
+    if (arg) coaster_track_build(&track, NULL);
     return NULL;
 }
 
@@ -100,17 +105,16 @@ static size_t touched(int do_build)
 
 static void stack(void)
 {
-    size_t idle = touched(0), b[2][2] = {{0, 0}, {0, 0}};
-    for (build_mode = 1; build_mode <= 2; build_mode++) {
-        load_default();
-        b[build_mode - 1][0] = touched(1) - idle;
-        if (COASTER_MAX_SEGMENTS >= 300) {
-            load_split(100);
-            b[build_mode - 1][1] = touched(1) - idle;
-        }
+    size_t idle = touched(0), b[2] = {0, 0};
+    load_default();
+    touched(1); /* once first: the dynamic linker's first binding of sqrtf and the like takes stack */
+    load_default();
+    b[0] = touched(1) - idle;
+    if (BIG_SEGMENTS >= 300) {
+        load_split(100);
+        b[1] = touched(1) - idle;
     }
-    printf("stack_bytes build3 %lu build300 %lu with3 %lu with300 %lu\n", (unsigned long)b[0][0], (unsigned long)b[0][1],
-           (unsigned long)b[1][0], (unsigned long)b[1][1]);
+    printf("stack_bytes build3 %lu build300 %lu\n", (unsigned long)b[0], (unsigned long)b[1]);
 }
 
 int main(int argc, char **argv)
@@ -119,9 +123,13 @@ int main(int argc, char **argv)
     long n = argc > 2 ? atol(argv[2]) : 1, k;
     int full = m[0] == 'b', seg300 = strstr(m, "300") != NULL;
     if (strcmp(m, "info") == 0) {
-        printf("caps segments %d steps %d track_bytes %lu\n", COASTER_MAX_SEGMENTS, COASTER_STEPS, (unsigned long)sizeof track);
+        coaster_track_desc d;
+        bench_track_init(&track, BIG_SEGMENTS, BIG_STEPS);
+        d = coaster_track_sizes(&track);
+        printf("sizes segments %d steps %d frame_keys %d track_bytes %lu (its memory; the header %lu)\n", d.segments, d.steps,
+               d.frame_keys, (unsigned long)coaster_track_bytes(&d), (unsigned long)sizeof track);
     } else if (strcmp(m, "init") == 0) {
-        for (k = 0; k < n; k++) coaster_track_init(&track);
+        for (k = 0; k < n; k++) bench_track_init(&track, BIG_SEGMENTS, BIG_STEPS);
     } else if (strcmp(m, "stack") == 0) {
         stack();
     } else if (strncmp(m, "tick", 4) == 0) {

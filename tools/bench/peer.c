@@ -11,12 +11,13 @@
 #include <stdlib.h>
 #include <sisl.h>
 #include "bench.h"
+#include "baseline.h"
 
-#define N COASTER_STEPS
+#define N BASE_STEPS
 
-static SISLCurve *curve[COASTER_MAX_SEGMENTS];
-static double sx[COASTER_MAX_SEGMENTS][N][3], stan[COASTER_MAX_SEGMENTS][N][3], sarc[COASTER_MAX_SEGMENTS][N];
-static double sstart[COASTER_MAX_SEGMENTS + 1];
+static SISLCurve *curve[BASE_SEGMENTS];
+static double sx[BASE_SEGMENTS][N][3], stan[BASE_SEGMENTS][N][3], sarc[BASE_SEGMENTS][N];
+static double sstart[BASE_SEGMENTS + 1];
 static double sring[64][10];
 static coaster_point pring[64];
 
@@ -106,7 +107,7 @@ BENCH_NOINLINE void point_sisl(void)
 BENCH_NOINLINE void point_ours(void)
 {
     int k;
-    for (k = 0; k < CALLS; k++) coaster_track_eval_parts(&track, rseg[k], rt[k], COASTER_POINT_CURVATURE, &pring[k & 63], NULL);
+    for (k = 0; k < CALLS; k++) coaster_track_point(&track, rseg[k], rt[k], COASTER_POINT_CURVATURE, &pring[k & 63], NULL);
     sink = pring[5].curvature.y;
 }
 
@@ -121,7 +122,7 @@ void peer_time(void)
                 table_ours, "table_ours", table_sisl, "table_sisl", samples);
     coaster_track_build(&track, NULL); /* the alternation may end on a table-only build */
     bench_note("sample_read: SISL keeps no sample table, so no read ratio against it (read_*_vs_array compare ours with a plain array)");
-    bench_ratio("eval_sisl_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_eval_fast against s1227 + normalise + SISL's table",
+    bench_ratio("eval_sisl_vs_ours", "position, unit tangent, loop distance at random (seg, t); coaster_track_point COASTER_POINT_FAST against s1227 + normalise + SISL's table",
                 eval_ours, "eval_ours", eval_sisl, "eval_sisl", CALLS);
     bench_ratio("point_sisl_vs_ours", "position, unit tangent, curvature vector, loop distance at random (seg, t); frame left out: SISL has none",
                 point_ours, "point_ours", point_sisl, "point_sisl", CALLS);
@@ -175,7 +176,7 @@ static void arc_errors(void)
         s1240(curve[s], 1e-9, &len, &stat);
         s1240_len += len;
         for (i = 0; i < N; i++) {
-            coaster_sample smp;
+            coaster_table tb;
             double a = (double)(i - 1) / (N - 1), b = (double)i / (N - 1);
             if (i > 0) {
                 long double h = (long double)(b - a) / 2;
@@ -186,8 +187,8 @@ static void arc_errors(void)
                 chord += sqrt((sx[s][i][0] - prev[0]) * (sx[s][i][0] - prev[0]) + (sx[s][i][1] - prev[1]) * (sx[s][i][1] - prev[1]) +
                               (sx[s][i][2] - prev[2]) * (sx[s][i][2] - prev[2]));
             for (q = 0; q < 3; q++) prev[q] = sx[s][i][q];
-            coaster_track_read(&track, s, i, &smp, NULL);
-            worst(&e_ours, smp.distance, ref), worst(&e_em, sstart[s] + sarc[s][i], ref);
+            coaster_track_table(&track, s, &tb, NULL);
+            worst(&e_ours, tb.start + tb.arc[i], ref), worst(&e_em, sstart[s] + sarc[s][i], ref);
             worst(&e_g3, g3, ref), worst(&e_chord, chord, ref);
         }
     }
@@ -207,7 +208,7 @@ int peer_accuracy(void)
     for (k = 0; k < CALLS; k++) {
         coaster_point p;
         double o[10], v[10];
-        coaster_track_eval_parts(&track, rseg[k], rt[k], COASTER_POINT_CURVATURE, &p, NULL);
+        coaster_track_point(&track, rseg[k], rt[k], COASTER_POINT_CURVATURE, &p, NULL);
         sisl_query(rseg[k], rt[k], 1, o);
         v[0] = p.pos.x, v[1] = p.pos.y, v[2] = p.pos.z, v[3] = p.tangent.x, v[4] = p.tangent.y, v[5] = p.tangent.z;
         v[6] = p.distance, v[7] = p.curvature.x, v[8] = p.curvature.y, v[9] = p.curvature.z;

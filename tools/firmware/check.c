@@ -3,10 +3,12 @@
  * built track (length, checksums of every table and of the frames) and the ride state after
  * a fixed number of ticks in every mode, all as IEEE bit patterns, so the two outputs can be
  * compared exactly. On a target it then times the library's operations with the board's
- * instruction counter: lines "instructions BOARD OPERATION N", and the stack's high-water mark. */
+ * instruction counter: lines "instructions BOARD OPERATION N", and the stack's high-water mark.
+ * The track's sizes are fwtrack.h's (FW_SEGMENTS, FW_STEPS, FW_KEYS), its memory static. */
 #include <string.h>
 #include "board.h"
 #include "coaster.h"
+#include "fwtrack.h"
 
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
 
@@ -16,9 +18,8 @@ extern const coaster_track coaster_prebuilt_track;
 #define track coaster_prebuilt_track
 #else
 static coaster_track track;
-#if !defined(CHECK_PREBUILT)
-static coaster_build_work work; /* a build's scratch in static storage: the stack stays small */
-#endif
+static const coaster_track_desc desc = FW_TRACK_DESC;
+static unsigned char mem[FW_TRACK_BYTES]; /* the tables and the build's working rows: the stack stays small */
 #endif
 
 /* ---- output without stdio ----------------------------------------------------------- */
@@ -85,11 +86,11 @@ static int load(void)
     const char *files[3] = {coaster_fw_track_1, coaster_fw_track_2, coaster_fw_track_3};
     const char *names[3] = {"track-1.txt", "track-2.txt", "track-3.txt"};
     int i;
-    coaster_track_init(&track);
+    if (coaster_track_init(&track, mem, sizeof mem, &desc, NULL) != COASTER_OK) return 1;
     for (i = 0; i < 3; i++)
         if (coaster_track_parse(&track, names[i], files[i], strlen(files[i]), 0) != COASTER_OK) return 1;
     coaster_track_close(&track, NULL);
-    return coaster_track_build_with(&track, &work, 0) != COASTER_OK;
+    return coaster_track_build(&track, 0) != COASTER_OK;
 }
 #endif
 
@@ -105,7 +106,7 @@ static void print_track(void)
         ha = fnv(ha, tab.arc, tab.count);
         for (i = 0; i < tab.count; i += 7) {
             coaster_point p;
-            coaster_track_sample(&track, s, i, &p, NULL);
+            coaster_track_point(&track, s, (float)i / (float)(tab.count - 1), COASTER_POINT_ALL, &p, NULL);
             hf = fnv(hf, &p.up.x, 3);
             hf = fnv(hf, &p.lateral.x, 3);
             hf = fnv(hf, &p.curvature.x, 3);
@@ -228,9 +229,9 @@ static uint32_t run(void (*fn)(void), uint32_t reps)
 }
 
 #if !defined(CHECK_PREBUILT)
-static void do_init(void) { coaster_track_init(&track); }
+static void do_init(void) { coaster_track_init(&track, mem, sizeof mem, &desc, NULL); }
 static void do_load(void) { load(); }
-static void do_build(void) { coaster_track_build_with(&track, &work, 0); }
+static void do_build(void) { coaster_track_build(&track, 0); }
 static void do_build_table(void) { coaster_track_build_table(&track, 0); }
 #endif
 static void do_tick(void) { coaster_ride_tick(&ride, &track, NULL); }

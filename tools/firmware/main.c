@@ -9,6 +9,10 @@ static const char track_text[] =
     "40 12 0\n 60 12 0\n 40 1 -40\n 20 1 -40\n"
     "20 1 -40\n 0 1 -40\n -20 1 0\n 0 1 0\n";
 
+/* The track's arrays in static storage, sized for its three segments at the default steps and
+ * frame keys (about 94 KB; the build's working rows included). */
+static const coaster_track_desc sizes = {3, COASTER_STEPS, COASTER_FRAME_KEYS};
+static unsigned char mem[COASTER_TRACK_BYTES(3, COASTER_STEPS, COASTER_FRAME_KEYS)];
 static coaster_track track;
 static coaster_ride ride;
 volatile float coaster_fw_speed; /* visible to a debugger */
@@ -17,7 +21,7 @@ int main(void)
 {
     coaster_ride_desc desc = {COASTER_MODE_PHYSICS, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, COASTER_CLASSIC_AUTO};
     coaster_ride_state s;
-    coaster_track_init(&track);
+    if (coaster_track_init(&track, mem, sizeof mem, &sizes, NULL) != COASTER_OK) return 4;
     if (coaster_track_parse(&track, "fw", track_text, sizeof track_text - 1, 0) != COASTER_OK) return 1;
     coaster_track_close(&track, NULL);
     if (coaster_track_build(&track, 0) != COASTER_OK) return 2;

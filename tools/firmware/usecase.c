@@ -3,10 +3,12 @@
  *   USECASE_PREBUILT  ride a track built on the host and kept in flash (tools/prebuild)
  *   USECASE_PARSE     parse the report's three files, build, ride in physics, drive the LED
  *   USECASE_ALL       everything: every mode, random tracks, morphing, the formatter, envelope
- * The LED is software PWM: the duty is the speed over 20 m/s, in 1/16 steps, one step a tick. */
+ * The LED is software PWM: the duty is the speed over 20 m/s, in 1/16 steps, one step a tick.
+ * The parsed track's sizes are fwtrack.h's, its memory (tables and the build's rows) static. */
 #include <string.h>
 #include "board.h"
 #include "coaster.h"
+#include "fwtrack.h"
 
 static coaster_ride ride;
 
@@ -41,13 +43,22 @@ int main(void) { return ride_for(&coaster_prebuilt_track, COASTER_MODE_PHYSICS, 
 extern const char coaster_fw_track_1[], coaster_fw_track_2[], coaster_fw_track_3[];
 extern const unsigned long coaster_fw_track_len[3]; /* no strlen linked */
 static coaster_track track;
+#if defined(USECASE_PARSE)
+/* A firmware that rides for speed alone builds no frames: two frame keys (the least) keep the
+ * working rows to the table's 8 bytes a sample. */
+static const coaster_track_desc desc = {FW_SEGMENTS, FW_STEPS, 2};
+static unsigned char mem[COASTER_TRACK_BYTES(FW_SEGMENTS, FW_STEPS, 2)];
+#else
+static const coaster_track_desc desc = FW_TRACK_DESC;
+static unsigned char mem[FW_TRACK_BYTES];
+#endif
 
 /* Builds only the tables when the firmware rides for speed alone (no frame code linked). */
 static int load(int frames)
 {
     const char *files[3] = {coaster_fw_track_1, coaster_fw_track_2, coaster_fw_track_3};
     int i;
-    coaster_track_init(&track);
+    if (coaster_track_init(&track, mem, sizeof mem, &desc, NULL) != COASTER_OK) return 1;
     for (i = 0; i < 3; i++)
         if (coaster_track_parse(&track, "track", files[i], coaster_fw_track_len[i], 0) != COASTER_OK) return 1;
     coaster_track_close(&track, NULL);
@@ -58,8 +69,19 @@ static int load(int frames)
 int main(void) { return load(0) || ride_for(&track, COASTER_MODE_PHYSICS, 1200, 1); }
 
 #else /* USECASE_ALL */
+/* Linked to be measured, not run: a random track needs a track of COASTER_RANDOM_SEGMENTS (32)
+ * segments, which at the small sizes (64 KiB) the micro:bit's 16 KiB cannot hold, so `other` holds
+ * the firmware's segments and coaster_track_random refuses it (COASTER_ECAPACITY), as it refused
+ * 0.3's 3-segment capacity; the code linked is the same either way. It has the fewest steps and
+ * keys (2), so that with the track (whose memory now holds the build's working rows) and the
+ * morph it fits the micro:bit's RAM beside its 2 KiB of stack. */
+#define OTHER_STEPS 2
+#define OTHER_KEYS 2
+static const coaster_track_desc other_desc = {FW_SEGMENTS, OTHER_STEPS, OTHER_KEYS};
 static coaster_track other;
+static unsigned char other_mem[COASTER_TRACK_BYTES(FW_SEGMENTS, OTHER_STEPS, OTHER_KEYS)];
 static coaster_morph morph;
+static unsigned char morph_mem[COASTER_MORPH_BYTES(FW_SEGMENTS)];
 static char text[512];
 
 int main(void)
@@ -73,8 +95,9 @@ int main(void)
     coaster_ride_query(&ride, &track, 0.5f, &s, NULL);
     coaster_envelope_add(&env, &s, 1.0 / 120.0);
     if (coaster_track_format(&track, text, sizeof text, 0, NULL) != COASTER_OK) return 2;
+    if (coaster_track_init(&other, other_mem, sizeof other_mem, &other_desc, &st) != COASTER_OK) return 3;
     if (coaster_track_random(&other, 3, &st) != COASTER_OK) return 3;
-    if (coaster_morph_start(&morph, &track, &other, 1.0f, &st) != COASTER_OK) return 4;
+    if (coaster_morph_start(&morph, morph_mem, sizeof morph_mem, &track, &other, 1.0f, &st) != COASTER_OK) return 4;
     coaster_morph_advance(&morph, &track, 0.5f, 0, &st);
     return ride_for(&track, COASTER_MODE_PHYSICS, 600, 0);
 }

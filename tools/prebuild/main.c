@@ -1,9 +1,11 @@
 /* coaster-prebuild - turn track files into a C source file holding the built track, so a
  * microcontroller keeps it in flash and rides it without building it (docs/embedded.md).
- *   coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] TRACK...
- * Build it, and the firmware, with the firmware's capacities (CAPS=...): the output refuses to
- * compile with others. Exit 0, 1 on a write error, 2 on a bad track or usage; killed by a
- * signal, it removes its temporary and dies by that signal (man/coaster-prebuild.1). */
+ *   coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] [--steps N] [--keys N] TRACK...
+ * The track is sized at run time to what the files hold (since 0.4 the library takes its sizes
+ * at run time: nothing to build the firmware with), and the C it writes holds exactly that track:
+ * its segments, at the steps and frame keys asked for (default COASTER_STEPS, COASTER_FRAME_KEYS).
+ * Exit 0, 1 on a write error (or no memory), 2 on a bad track or usage; killed by a signal, it
+ * removes its temporary and dies by that signal (man/coaster-prebuild.1). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <getopt.h>
@@ -21,11 +23,13 @@
 /* The largest track file, as for the other programs (trackload.c's MAX_TRACK_FILE). */
 #define MAX_TRACK_FILE (1 << 20)
 #define DEFAULT_NAME "coaster_prebuilt_track"
-#define USAGE "usage: coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] TRACK...\n"
+#define USAGE "usage: coaster-prebuild [-n NAME] [-o OUT.c] [--bank auto|none] [--steps N] [--keys N] TRACK...\n"
+#define FIRST_SEGMENTS 32 /* the track's first capacity; doubled while a file does not fit */
 
 typedef struct config {
     const char *name, *out;
     coaster_bank bank;
+    int steps, keys;
 } config;
 
 /* Where the C goes: written with write(2) in big pieces, the first error's errno kept. */
@@ -35,7 +39,7 @@ typedef struct sink {
     char buf[1 << 16];
 } sink;
 
-static coaster_track track;
+static coaster_track track; /* its memory from malloc, grown to what the files hold */
 static char text[MAX_TRACK_FILE + 1];
 static sink out;
 
@@ -59,6 +63,8 @@ static void help(void)
                  "                        offsetof, INT..._MAX/_MIN/_C and the like)\n"
                  "  -o, --output FILE     where to write (default -, standard output); not a track file\n"
                  "  --bank auto|none      roll the upright track into its turns (default auto) or not\n"
+                 "  --steps N             samples per segment in the tables (default 1000; 2..100000)\n"
+                 "  --keys N              frame keys per segment (default 64; 2..4096)\n"
                  "  -h, --help, --version\n"
                  "Track files up to 1048576 bytes. Exit 0, 1 on a write error, 2 on a bad track or usage.\n");
 }
@@ -72,20 +78,25 @@ static void version(void)
 
 static int parse_args(int argc, char **argv, config *c)
 {
-    enum { O_BANK = 1000, O_VERSION };
+    enum { O_BANK = 1000, O_VERSION, O_STEPS, O_KEYS };
     static const struct option opts[] = {{"name", required_argument, 0, 'n'}, {"output", required_argument, 0, 'o'},
-                                         {"bank", required_argument, 0, O_BANK}, {"help", no_argument, 0, 'h'},
+                                         {"bank", required_argument, 0, O_BANK}, {"steps", required_argument, 0, O_STEPS},
+                                         {"keys", required_argument, 0, O_KEYS}, {"help", no_argument, 0, 'h'},
                                          {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
     int ch;
     c->name = DEFAULT_NAME;
     c->out = "-";
     c->bank = COASTER_BANK_AUTO;
+    c->steps = COASTER_STEPS;
+    c->keys = COASTER_FRAME_KEYS;
     while ((ch = getopt_long(argc, argv, ":n:o:h", opts, NULL)) != -1) {
         if (ch == 'n') c->name = optarg;
         else if (ch == 'o') c->out = optarg;
         else if (ch == O_BANK && strcmp(optarg, "auto") == 0) c->bank = COASTER_BANK_AUTO;
         else if (ch == O_BANK && strcmp(optarg, "none") == 0) c->bank = COASTER_BANK_NONE;
         else if (ch == O_BANK) cli_die(EXIT_USAGE, "--bank: '%s' is not auto or none", optarg);
+        else if (ch == O_STEPS) c->steps = (int)cli_long("--steps", optarg, 2, 100000);
+        else if (ch == O_KEYS) c->keys = (int)cli_long("--keys", optarg, 2, 4096);
         else if (ch == 'h') help();
         else if (ch == O_VERSION) version();
         else cli_bad_option(ch, argv, opts);
@@ -159,25 +170,52 @@ static void check_output_or_die(const char *path, char **files, int n)
     if (outfile_check(path, err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "-o %s", err);
 }
 
-static void load_or_die(int n, char **files, coaster_bank bank)
+/* The track set up afresh in new memory holding `segments`, at the steps and keys asked for, the
+ * old track's contents copied into it (when it had any); the old memory freed. Exit 1 if there is
+ * no memory for it. */
+static void size_track_or_die(const config *c, int segments, int copy)
+{
+    static void *mem; /* the track's: freed when it is replaced */
+    coaster_track_desc d;
+    coaster_track n;
+    coaster_status st;
+    size_t bytes;
+    void *m;
+    d.segments = segments, d.steps = c->steps, d.frame_keys = c->keys;
+    bytes = coaster_track_bytes(&d);
+    if (bytes == 0 || (m = malloc(bytes)) == NULL)
+        cli_die(EXIT_RUNTIME, "no memory for a track of %d segments at %d steps and %d frame keys", segments, c->steps, c->keys);
+    if (coaster_track_init(&n, m, bytes, &d, &st) != COASTER_OK || (copy && coaster_track_copy(&n, &track, &st) != COASTER_OK))
+        cli_die(EXIT_RUNTIME, "the track of %d segments: %s", segments, st.message);
+    track = n;
+    free(mem);
+    mem = m;
+}
+
+/* Parse every file into the track, growing it (twice the segments, the track copied) while one
+ * does not fit, so the track holds what the files hold whatever their size; then close and build. */
+static void load_or_die(int n, char **files, const config *c)
 {
     coaster_status st;
     char err[4200];
-    static int first[COASTER_MAX_SEGMENTS]; /* static: cli_die below leaves nothing to free */
-    int i, f = 0;
-    if (n > COASTER_MAX_SEGMENTS)
-        cli_die(EXIT_USAGE, "%d track files: each holds a segment at least, and a track has at most %d (COASTER_MAX_SEGMENTS)",
-                n, COASTER_MAX_SEGMENTS);
-    coaster_track_init(&track);
+    int *first = malloc((size_t)n * sizeof *first); /* never freed: cli_die below leaves nothing to free */
+    int i, f = 0, cap = FIRST_SEGMENTS;
+    if (!first) cli_die(EXIT_RUNTIME, "no memory for %d track files", n);
+    size_track_or_die(c, cap, 0);
     for (i = 0; i < n; i++) {
         size_t len;
+        coaster_result r;
         if (trackload_read(files[i], text, sizeof text, &len, err, sizeof err) != 0) cli_die(EXIT_USAGE, "%s", err);
         first[i] = track.count;
-        if (coaster_track_parse(&track, files[i], text, len, &st) != COASTER_OK)
-            cli_die(EXIT_USAGE, "%s:%d: %s", files[i], st.line > 0 ? st.line : 1, st.message + st.what);
+        /* on failure the track is as it was: grow it and parse the file again */
+        while ((r = coaster_track_parse(&track, files[i], text, len, &st)) == COASTER_ECAPACITY && cap < COASTER_LIMIT_SEGMENTS) {
+            cap = cap > COASTER_LIMIT_SEGMENTS / 2 ? COASTER_LIMIT_SEGMENTS : 2 * cap;
+            size_track_or_die(c, cap, 1);
+        }
+        if (r != COASTER_OK) cli_die(EXIT_USAGE, "%s:%d: %s", files[i], st.line > 0 ? st.line : 1, st.message + st.what);
     }
     coaster_track_close(&track, NULL);
-    coaster_track_set_bank(&track, bank, NULL, NULL);
+    coaster_track_set_bank(&track, c->bank, NULL, NULL);
     if (coaster_track_build(&track, &st) != COASTER_OK) {
         for (i = 0; i < n; i++) /* the file holding the segment the library points at */
             if (first[i] <= (st.segment < 0 ? 0 : st.segment)) f = i;
@@ -287,7 +325,7 @@ int main(int argc, char **argv)
     first = parse_args(argc, argv, &c);
     check_name_or_die(c.name);
     check_output_or_die(c.out, argv + first, argc - first);
-    load_or_die(argc - first, argv + first, c.bank);
+    load_or_die(argc - first, argv + first, &c);
     write_or_die(&c);
     return 0;
 }
