@@ -656,40 +656,34 @@ COASTER_API const coaster_band *coaster_classic_bands(int *count);
 /* One application of the band rule: the new step for slope k. */
 COASTER_API float coaster_classic_step(float step, float k, float mass, float gravity, float dt);
 
-/* ---- the force envelope (a designer's force report) ------------------------------- */
+/* ---- the ride meter (docs/ride.md, "The meter") ------------------------------------------- */
+/* One caller-owned struct fed every tick's state: the force envelope against comfort limits, the
+ * limits by duration, statistics, and ratings from them. */
 /* Comfort limits (docs/reference.md): vertical load in g within [vert_min, vert_max],
  * |lateral| <= lat_max, an excursion counting only when held for hold_s seconds. */
 typedef struct coaster_limits { float vert_min, vert_max, lat_max, hold_s; } coaster_limits;
 COASTER_API coaster_limits coaster_limits_default(void); /* -1.0, +4.5, 0.5 g, 0.2 s */
-
-/* What a ride met, accumulated tick by tick with coaster_envelope_add. */
+/* The loads a ride met against the comfort limits. */
 typedef struct coaster_envelope {
     coaster_limits limits;
     double seconds, airtime;      /* time accumulated; time with vertical load < 0 */
     float vert_min, vert_max;     /* g, extremes of any length */
     float lat_max;                /* g, largest |lateral| */
-    float step_max;               /* g, largest change of the load vector (vertical, lateral) between two ticks */
-    float step_at;                /* loop distance (m) where that step happened */
+    float step_max, step_at;      /* g, largest change of the load (vertical, lateral) between two ticks; where, m */
     double held_max;              /* s, the longest stretch spent outside the limits */
     int outside;                  /* 1: some excursion lasted hold_s or longer */
-    /* private: */
-    double run_;
-    float last_vert_, last_lat_;
-    int any_;
+    int over_axis;                /* the longest excursion past a limit: 0 none, 1 vertical over, 2 under, 3 lateral */
+    float over_load, over_limit, over_at; /* g, its extreme and the limit it passed; m, where it began */
+    double over_s;                /* s, how long it lasted */
+    double run_, xrun_s_;         /* private: */
+    float last_vert_, last_lat_, xrun_load_, xrun_limit_, xrun_at_, xrun_over_;
+    int xrun_axis_, any_;
 } coaster_envelope;
-/* Start an envelope (limits NULL: the defaults). */
-COASTER_API void coaster_envelope_init(coaster_envelope *env, const coaster_limits *limits);
-/* Add one tick's state that lasted dt seconds. */
-COASTER_API void coaster_envelope_add(coaster_envelope *env, const coaster_ride_state *s, double dt);
-
-/* ---- limits by duration (after ASTM F2291; docs/ride.md, "Limits") ---------------- */
-/* The rider's net load (gravity included: the ride state's g_vert, g_lat, g_long) on five axes,
- * judged against limits that depend on how long a load lasts, as public readings of ASTM F2291
- * tabulate them (docs/ride.md names the source; not legal advice). The loads are low-passed at
- * 5 Hz (a 4-pole Butterworth run forwards, causally, tick by tick), then judged at
- * COASTER_JUDGE_RATE: for every duration d >= 0.2 s, the load held through the last d seconds
- * (its least magnitude over them) against the limit for d. Shorter events are not judged. The
- * combined-load ellipse and the halving of limits on quick reversals are not applied. */
+/* Limits by duration (after ASTM F2291; docs/ride.md, "Limits"): the rider's net load on five axes
+ * (gravity included), low-passed at 5 Hz (a causal 4-pole Butterworth), sampled at
+ * COASTER_JUDGE_RATE; for every duration d >= 0.2 s, the load held through the last d seconds
+ * (its least magnitude over them) is judged against the limit for d. Not applied: the
+ * combined-load ellipse, the halving of limits on quick reversals. Not legal advice. */
 typedef enum coaster_axis {
     COASTER_AXIS_UP = 0,  /* +Gz, eyes down: pressed into the seat (g_vert > 0) */
     COASTER_AXIS_AIR,     /* -Gz, eyes up: lifted out of it, airtime (g_vert < 0) */
@@ -700,17 +694,15 @@ typedef enum coaster_axis {
 } coaster_axis;
 COASTER_API const char *coaster_axis_name(coaster_axis axis); /* "up", "air", "side", "back", "front" */
 /* The limit, g, for a load held `seconds` on an axis, as a magnitude (AIR's 1.5 means -1.5 g);
- * 0 for seconds < 0.2 (not judged) or an unknown axis. A step function: each value holds over
- * the durations the table gives it, and between two tabulated durations the later, lower limit
- * already applies (UP: 6 g to 1 s, 5 g to 1.5 s, 4 g to 4 s, 3 g to 11.8 s, then 2 g; AIR: 2.0 at
- * 0.2 s, 1.5 below 7 s, then 1.1; SIDE: 3 to 1 s, then 2; BACK: 6 to 1 s, 4 to 4 s, 3 to 11.8 s,
- * then 2.5; FRONT: 2.0 at 0.2 s, then 1.5). */
+ * 0 for seconds < 0.2 (not judged) or an unknown axis. A step function: between two tabulated
+ * durations the later, lower limit applies (UP: 6 g to 1 s, 5 g to 1.5 s, 4 g to 4 s, 3 g to
+ * 11.8 s, then 2 g; AIR: 2.0 at 0.2 s, 1.5 below 7 s, then 1.1; SIDE: 3 to 1 s, then 2; BACK: 6
+ * to 1 s, 4 to 4 s, 3 to 11.8 s, then 2.5; FRONT: 2.0 at 0.2 s, then 1.5). */
 COASTER_API float coaster_limit_astm(coaster_axis axis, float seconds);
 #define COASTER_JUDGE_RATE 50      /* Hz: the filtered loads are sampled and judged at this rate */
 #define COASTER_JUDGE_SECONDS 13   /* seconds of history judged: the table's longest step (12 s) and one */
-/* The worst moment of one axis: where the load came closest to (or went furthest past) its limit.
- * An axis never loaded for 0.2 s reads load 0, seconds 0, limit and margin its 0.2 s limit (the
- * largest), distance 0, segment -1, time 0. */
+/* An axis's worst moment: where the load came closest to (or furthest past) its limit. Never
+ * loaded for 0.2 s: load 0, seconds 0, limit and margin its 0.2 s limit, segment -1, time 0. */
 typedef struct coaster_event {
     float load;          /* g, the held magnitude at that moment (0: the axis was never loaded) */
     float seconds;       /* how long it had been held */
@@ -720,31 +712,8 @@ typedef struct coaster_event {
     int segment;         /* and its segment (-1: none) */
     double time;         /* simulated seconds at that moment */
 } coaster_event;
-typedef struct coaster_judge {
-    coaster_event worst[COASTER_AXES]; /* per axis, the event with the least margin */
-    int exceeded;                      /* 1: some event went past its limit */
-    double seconds;                    /* time judged */
-    /* private: */
-    double carry_;                     /* s since the last sample */
-    float dt_, rate_;                  /* the tick the filter is for; samples a second */
-    float bq_[2][5], z_[3][2][2];      /* the two biquads (b0 b1 b2 a1 a2); their state per load */
-    float acc_[3], out_[3];            /* loads summed over the block; filtered: vertical, lateral, longitudinal */
-    float hist_[3][COASTER_JUDGE_RATE * COASTER_JUDGE_SECONDS]; /* filtered samples: vertical, |lateral|, longitudinal */
-    int block_, count_;                /* ticks a filter step averages (1 up to 250 Hz); so far */
-    int head_, filled_, any_;
-} coaster_judge;
-/* Start judging (before the first tick of a ride). */
-COASTER_API void coaster_judge_init(coaster_judge *judge);
-/* One tick's state that lasted dt seconds (the tick length of the ride: constant over a ride; a
- * change re-derives the filter, and restarts the history if it changes the sampling period). A
- * dt <= 0 is ignored; a load that is not finite (or beyond 1e6 g) cannot be judged: it sets
- * exceeded, and the filter does not take it. */
-COASTER_API void coaster_judge_add(coaster_judge *judge, const coaster_ride_state *s, double dt);
-
-/* ---- statistics and ratings (docs/ride.md, "Statistics and ratings") ---------------------- */
-/* What a ride did, accumulated tick by tick: the figures a coaster's sign shows. The extremes cover
- * every state added; the counts (inversions, airtime, air moments, direction changes) the first
- * whole lap, so they do not grow with the seconds ridden (docs/ride.md defines each). */
+/* What a ride did (docs/ride.md, "Statistics and ratings"): the extremes cover every state, the
+ * counts (inversions, airtime, air moments, direction changes) the first whole lap. */
 typedef struct coaster_stats {
     float length;             /* m, the track */
     float height_max, height_min; /* m, the ride state's height (y) at its highest and lowest */
@@ -757,25 +726,42 @@ typedef struct coaster_stats {
     float load_max[COASTER_AXES]; /* g, largest magnitude per axis */
     int direction_changes;    /* times the lateral load changed side (beyond 0.1 g) */
     double seconds;           /* time accumulated */
-    /* private: */
-    float crest_;             /* the highest height so far */
-    uint64_t lap_;            /* the highest lap count seen */
-    double lap_start_;        /* when the first whole lap began (< 0: no lap boundary yet) */
-    int up_side_, lat_side_;  /* -1, 0 (none yet), +1: the side last passed beyond the hysteresis */
-    int air_, any_;           /* 1: in a moment of airtime; 1: a state was added */
+    float crest_;             /* private: */
+    uint64_t lap_;
+    double lap_start_;
+    int up_side_, lat_side_, air_, any_;
 } coaster_stats;
-/* Start (before the first tick); the track gives the length. COASTER_EMISMATCH / EINVAL as every
- * call that takes a track. */
-COASTER_API coaster_result coaster_stats_init(coaster_stats *stats, const coaster_track *track, coaster_status *st);
-COASTER_API void coaster_stats_add(coaster_stats *stats, const coaster_ride_state *s, double dt);
-/* Three ratings from the statistics, modelled on OpenRCT2's public ride-rating model (docs/ride.md
- * gives the formula, term by term, and what was adapted): each a total and the terms it is the
- * sum of, in order of size. The same statistics give the same ratings on every platform. */
+/* Three ratings, modelled on OpenRCT2's public ride-rating model (docs/ride.md gives the terms):
+ * each a total and the terms it sums, largest first; the same on every platform. */
 #define COASTER_RATING_TERMS 8
 typedef struct coaster_term { const char *name; float value; } coaster_term;
 typedef struct coaster_rating { float total; int count; coaster_term term[COASTER_RATING_TERMS]; } coaster_rating;
 typedef struct coaster_ratings { coaster_rating excitement, intensity, nausea; } coaster_ratings;
-COASTER_API coaster_result coaster_rate(const coaster_stats *stats, coaster_ratings *out, coaster_status *st);
+typedef struct coaster_meter_report {
+    coaster_envelope envelope;         /* against the comfort limits */
+    coaster_event worst[COASTER_AXES]; /* limits by duration: per axis, the least margin */
+    int exceeded;                      /* 1: some event went past its limit, or a load was not finite */
+    coaster_stats stats;
+    coaster_ratings ratings;
+} coaster_meter_report;
+/* Treat as opaque: every field is private. ~8 KiB (13 s of filtered loads). */
+typedef struct coaster_meter {
+    coaster_envelope env_;
+    coaster_stats stats_;
+    coaster_event worst_[COASTER_AXES];
+    int exceeded_, ok_;
+    double carry_;                     /* the judge's: s since the last sample */
+    float dt_, rate_, bq_[2][5], z_[3][2][2], acc_[3], out_[3]; /* the filter */
+    float hist_[3][COASTER_JUDGE_RATE * COASTER_JUDGE_SECONDS]; /* filtered samples */
+    int block_, count_, head_, filled_, jany_;
+} coaster_meter;
+/* Start (before the first tick; limits NULL: the defaults); errors as every call with a track. */
+COASTER_API coaster_result coaster_meter_init(coaster_meter *m, const coaster_track *track,
+                                              const coaster_limits *limits, coaster_status *st);
+/* One tick's state that lasted dt seconds (the ride's tick; dt 0 adds the start, as no time). */
+COASTER_API void coaster_meter_add(coaster_meter *m, const coaster_ride_state *s, double dt);
+/* What the ride met so far, with its ratings; COASTER_EINVAL for NULL or a meter never started. */
+COASTER_API coaster_result coaster_meter_read(const coaster_meter *m, coaster_meter_report *out, coaster_status *st);
 
 /* ---- morphing -------------------------------------------------------------------- */
 /* From one track to another by lerping control points with smoothstep easing,

@@ -238,4 +238,14 @@ int coaster_priv_parse_number(const char *s, size_t n, float *out);
 size_t coaster_priv_format_float(float f, char *buf, size_t size);
 
 
+/* The meter's parts (meter.c composes them): the force envelope, the limits by duration, the
+ * statistics and the ratings; each add takes a state known to be there. */
+void coaster_priv_envelope_init(coaster_envelope *env, const coaster_limits *limits);
+void coaster_priv_envelope_add(coaster_envelope *env, const coaster_ride_state *s, double dt);
+void coaster_priv_judge_init(coaster_meter *m);
+void coaster_priv_judge_add(coaster_meter *m, const coaster_ride_state *s, double dt);
+void coaster_priv_stats_init(coaster_stats *stats, float length);
+void coaster_priv_stats_add(coaster_stats *stats, const coaster_ride_state *s, double dt);
+void coaster_priv_rate(const coaster_stats *stats, coaster_ratings *out);
+
 #endif

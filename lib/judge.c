@@ -36,13 +36,11 @@ float coaster_limit_astm(coaster_axis axis, float seconds)
     }
 }
 
-void coaster_judge_init(coaster_judge *judge)
+void coaster_priv_judge_init(coaster_meter *judge)
 {
     int a;
-    if (!judge) return;
-    memset(judge, 0, sizeof *judge);
     for (a = 0; a < COASTER_AXES; a++) {
-        coaster_event *w = &judge->worst[a];
+        coaster_event *w = &judge->worst_[a];
         w->limit = w->margin = coaster_limit_astm((coaster_axis)a, 0.2f); /* the axis's largest */
         w->segment = -1;
     }
@@ -56,12 +54,12 @@ void coaster_judge_init(coaster_judge *judge)
  * stored a1, a2, so that the gain at 0 Hz is exactly one. A tick of 0.1 s or longer has no 5 Hz
  * below its Nyquist frequency: the loads pass unfiltered. The history restarts when the sampling
  * period changes with the tick. */
-static void derive(coaster_judge *j, float fdt)
+static void derive(coaster_meter *j, float fdt)
 {
     const float inv_q[2] = {1.847759065f, 0.765366865f}; /* 2 cos(pi/8), 2 cos(3 pi/8) */
     float rate = fdt >= 1.0f / COASTER_JUDGE_RATE ? 1.0f / fdt : (float)COASTER_JUDGE_RATE, q = BLOCK_S / fdt, sn, cs;
     int i, n = q <= 1.0f ? 1 : q < 1e7f ? (int)(q + 0.999f) : 10000000; /* ticks a step, ~ceil(q) */
-    if (j->any_ && rate != j->rate_) j->filled_ = j->head_ = 0;
+    if (j->jany_ && rate != j->rate_) j->filled_ = j->head_ = 0;
     j->dt_ = fdt;
     j->rate_ = rate;
     j->block_ = n;
@@ -92,7 +90,7 @@ static float biquad(const float c[5], float z[2], float x)
 }
 
 /* The filter starts settled at the first tick's loads (a ride does not begin with a step from 0 g). */
-static void settle(coaster_judge *j, const float in[3])
+static void settle(coaster_meter *j, const float in[3])
 {
     int l, i;
     for (l = 0; l < 3; l++) {
@@ -106,7 +104,7 @@ static void settle(coaster_judge *j, const float in[3])
 }
 
 /* One tick's loads into the block; a whole block steps the filter. */
-static void filter(coaster_judge *j, const float in[3])
+static void filter(coaster_meter *j, const float in[3])
 {
     int l;
     for (l = 0; l < 3; l++) j->acc_[l] += in[l];
@@ -121,7 +119,7 @@ static void filter(coaster_judge *j, const float in[3])
 
 /* Is a sample due after this tick? The time since the last one is carried, so any tick rate
  * samples at COASTER_JUDGE_RATE on average; a tick as long as a sample period or longer is one. */
-static int due(coaster_judge *j, double dt, float fdt)
+static int due(coaster_meter *j, double dt, float fdt)
 {
     const double period = 1.0 / COASTER_JUDGE_RATE;
     if (fdt >= 1.0f / COASTER_JUDGE_RATE) { j->carry_ = 0.0; return 1; }
@@ -132,9 +130,9 @@ static int due(coaster_judge *j, double dt, float fdt)
 }
 
 /* A new worst moment for an axis. */
-static void record(coaster_judge *j, int axis, float load, float d, float limit, const coaster_ride_state *s)
+static void record(coaster_meter *j, int axis, float load, float d, float limit, const coaster_ride_state *s)
 {
-    coaster_event *w = &j->worst[axis];
+    coaster_event *w = &j->worst_[axis];
     w->load = load;
     w->seconds = d;
     w->limit = limit;
@@ -142,7 +140,7 @@ static void record(coaster_judge *j, int axis, float load, float d, float limit,
     w->distance = s->distance;
     w->segment = s->segment;
     w->time = s->time_s;
-    if (w->margin < 0.0f) j->exceeded = 1;
+    if (w->margin < 0.0f) j->exceeded_ = 1;
 }
 
 /* Walk back from the newest sample keeping held = the least load over the last k samples, which
@@ -151,7 +149,7 @@ static void record(coaster_judge *j, int axis, float load, float d, float limit,
  * limit (the table's last) leaves a margin no smaller than the worst so far: every longer duration
  * has a limit >= that one and held <= this one, so no longer one can be worse (the walk then
  * costs a few samples, not 13 s of them, once the ride has had its worst). */
-static void scan(coaster_judge *j, int axis, const coaster_ride_state *s)
+static void scan(coaster_meter *j, int axis, const coaster_ride_state *s)
 {
     const float *h = j->hist_[axis <= COASTER_AXIS_AIR ? 0 : axis == COASTER_AXIS_SIDE ? 1 : 2];
     const float sign = axis == COASTER_AXIS_AIR || axis == COASTER_AXIS_FRONT ? -1.0f : 1.0f;
@@ -166,12 +164,12 @@ static void scan(coaster_judge *j, int axis, const coaster_ride_state *s)
         if (!(held > 0.0f)) return;
         d = (float)(k - 1) / j->rate_;
         limit = coaster_limit_astm((coaster_axis)axis, d);
-        if (limit > 0.0f && limit - held < j->worst[axis].margin) record(j, axis, held, d, limit, s);
-        if (!(last - held < j->worst[axis].margin)) return;
+        if (limit > 0.0f && limit - held < j->worst_[axis].margin) record(j, axis, held, d, limit, s);
+        if (!(last - held < j->worst_[axis].margin)) return;
     }
 }
 
-static void sample(coaster_judge *j, const coaster_ride_state *s)
+static void sample(coaster_meter *j, const coaster_ride_state *s)
 {
     int a;
     j->hist_[0][j->head_] = j->out_[0];
@@ -186,20 +184,19 @@ static void sample(coaster_judge *j, const coaster_ride_state *s)
  * judged, and would poison the filter's state for the rest of the ride. */
 static int judgeable(float g) { return g >= -1e6f && g <= 1e6f; }
 
-void coaster_judge_add(coaster_judge *judge, const coaster_ride_state *s, double dt)
+void coaster_priv_judge_add(coaster_meter *judge, const coaster_ride_state *s, double dt)
 {
     float in[3], fdt;
-    if (!judge || !s || !(dt > 0.0) || !(dt < 1e30)) return;
+    if (!(dt > 0.0) || !(dt < 1e30)) return;
     in[0] = s->g_vert;
     in[1] = s->g_lat;
     in[2] = s->g_long;
     fdt = (float)dt;
     if (!(fdt > 0.0f)) return;
-    judge->seconds += dt;
-    if (!judgeable(in[0]) || !judgeable(in[1]) || !judgeable(in[2])) { judge->exceeded = 1; return; }
-    if (!judge->any_ || fdt != judge->dt_) derive(judge, fdt);
-    if (!judge->any_) settle(judge, in);
-    judge->any_ = 1;
+    if (!judgeable(in[0]) || !judgeable(in[1]) || !judgeable(in[2])) { judge->exceeded_ = 1; return; }
+    if (!judge->jany_ || fdt != judge->dt_) derive(judge, fdt);
+    if (!judge->jany_) settle(judge, in);
+    judge->jany_ = 1;
     filter(judge, in);
     if (due(judge, dt, fdt)) sample(judge, s);
 }

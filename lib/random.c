@@ -309,13 +309,13 @@ static int rides_well(const coaster_track *tr)
     coaster_ride_state s, prev;
     long i, max = 2L * 180 * 120;
     if (coaster_ride_init(&ride, tr, NULL, NULL) != COASTER_OK) return 0;
-    coaster_envelope_init(&env, NULL);
+    coaster_priv_envelope_init(&env, NULL);
     coaster_ride_query(&ride, tr, 0.0f, &prev, NULL);
     for (i = 0; i < max && ride.laps_ < 2; i++) {
         int in_station_before = coaster_track_section_at(tr, prev.segment, prev.t, NULL) == COASTER_SECTION_STATION;
         coaster_ride_tick(&ride, tr, NULL);
         coaster_ride_query(&ride, tr, 0.0f, &s, NULL);
-        coaster_envelope_add(&env, &s, 1.0 / 120.0);
+        coaster_priv_envelope_add(&env, &s, 1.0 / 120.0);
         if (!tick_ok(&s, &prev, &env) || ride.rolled_back_) return 0;
         if (!in_station_before && coaster_track_section_at(tr, s.segment, s.t, NULL) == COASTER_SECTION_STATION &&
             s.speed > 3.0f)

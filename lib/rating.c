@@ -98,11 +98,10 @@ static float add_terms(coaster_rating *r, const coaster_stats *s, const term_def
     return sum;
 }
 
-coaster_result coaster_rate(const coaster_stats *stats, coaster_ratings *out, coaster_status *st)
+void coaster_priv_rate(const coaster_stats *stats, coaster_ratings *out)
 {
     float before, over, cut;
     coaster_term *t;
-    if (!stats || !out) return coaster_priv_error(st, COASTER_EINVAL, "NULL stats or output");
     memset(out, 0, sizeof *out);
     add_terms(&out->intensity, stats, intensity_terms, COUNT(intensity_terms));
     finish(&out->intensity);
@@ -118,5 +117,4 @@ coaster_result coaster_rate(const coaster_stats *stats, coaster_ratings *out, co
         t->value = 0.0f - (cut < before ? cut : before); /* +0 when there is none */
     }
     finish(&out->excitement);
-    return COASTER_OK;
 }

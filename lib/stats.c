@@ -7,15 +7,11 @@
 #define LAT_BAND 0.1f  /* g: the lateral load must pass +-0.1 g to change side */
 #define AIR_BAND 0.1f  /* g: a moment of airtime ends when the vertical load is back above +0.1 g */
 
-coaster_result coaster_stats_init(coaster_stats *stats, const coaster_track *track, coaster_status *st)
+void coaster_priv_stats_init(coaster_stats *stats, float length)
 {
-    coaster_result r = coaster_priv_check_track(track, COASTER_BUILT_TABLE, st);
-    if (r != COASTER_OK) return r;
-    if (!stats) return coaster_priv_error(st, COASTER_EINVAL, "NULL stats");
     memset(stats, 0, sizeof *stats);
-    stats->length = track->length_;
+    stats->length = length;
     stats->lap_start_ = -1.0;
-    return COASTER_OK;
 }
 
 /* The side (-1, +1) x is on beyond +-band, or 0 inside it. Returns the new side when x has
@@ -90,10 +86,10 @@ static void airtime(coaster_stats *x, float g, double dt, int count)
     }
 }
 
-void coaster_stats_add(coaster_stats *stats, const coaster_ride_state *s, double dt)
+void coaster_priv_stats_add(coaster_stats *stats, const coaster_ride_state *s, double dt)
 {
     int count;
-    if (!stats || !s || !(dt >= 0.0)) return;
+    if (!(dt >= 0.0)) return;
     if (!stats->any_) first_state(stats, s, dt);
     heights(stats, s->height);
     if (s->speed > stats->speed_max) stats->speed_max = s->speed;

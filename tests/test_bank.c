@@ -45,14 +45,15 @@ static int straight_at(const coaster_track *t, float d)
  * the whole climb, the crest), no lateral load on segment 0, braked into the station. */
 static void default_lift_is_level(void **state)
 {
+    static coaster_meter meter;
+    coaster_meter_report m;
     coaster_ride_state s;
-    coaster_envelope env;
     int seen = 0, straight = 0, was_station = 1;
     float entry = 0;
     (void)state;
     load_default(&tr);
     coaster_ride_init(&ride, &tr, NULL, NULL);
-    coaster_envelope_init(&env, NULL);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     assert_int_equal(coaster_track_section_at(&tr, s.segment, s.t, NULL), COASTER_SECTION_STATION);
     while (ride.laps_ < 2) {
@@ -69,11 +70,12 @@ static void default_lift_is_level(void **state)
                 fail_msg("segment 0 at %.1f m (y %.1f): g_lat %.3f, roll %.2f deg", s.distance, s.pos.y, s.g_lat, roll_of(&s));
         }
         step(&s);
-        coaster_envelope_add(&env, &s, 1.0 / 120);
+        coaster_meter_add(&meter, &s, 1.0 / 120);
     }
     assert_true(seen > 2000 && straight > 2000);
     assert_true(entry > 0.5f && entry <= 3.0f);
-    assert_false(env.outside);
+    assert_int_equal(coaster_meter_read(&meter, &m, NULL), COASTER_OK);
+    assert_false(m.envelope.outside);
     assert_false(coaster_ride_valley(&ride, NULL));
 }
 

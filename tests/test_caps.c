@@ -51,7 +51,7 @@ static void every_track_call_says_mismatch(void **state)
     coaster_point p; coaster_sample s; coaster_table tab; coaster_joint j; coaster_cursor cur = {0, 0};
     coaster_ride ride; coaster_ride_state rs; coaster_vec3 lo, hi; char buf[64]; size_t n; float f, alpha;
     int seg, done;
-    coaster_stats stats;
+    static coaster_meter meter;
     (void)state;
     other_track();
     memcpy(&before, &other, sizeof other);
@@ -87,7 +87,7 @@ static void every_track_call_says_mismatch(void **state)
     EXPECT(coaster_ride_advance(&ride, &other, 0.1, &alpha, &st));
     EXPECT(coaster_ride_query(&ride, &other, 0.0f, &rs, &st));
     EXPECT(coaster_ride_set_mode(&ride, &other, COASTER_MODE_CLASSIC, &st));
-    EXPECT(coaster_stats_init(&stats, &other, &st));
+    EXPECT(coaster_meter_init(&meter, &other, NULL, &st));
     EXPECT(coaster_morph_start(&morph, &other, &other, 1.0f, &st));
     EXPECT(coaster_morph_advance(&morph, &other, 0.1f, &done, &st));
     /* the views have no status: they give what they give for a track not built */

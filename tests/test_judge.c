@@ -3,19 +3,21 @@
 #include "helpers.h"
 
 /* A made-up ride: ticks at `rate` Hz, the car at 10 m/s from 0 m (segments of 50 m), every
- * tick fed to a judge and to the comfort envelope. */
+ * tick fed to a meter (on a track that only gives it a length), read after each stretch. */
 typedef struct rig {
-    coaster_judge judge;
-    coaster_envelope env;
+    coaster_meter m;
+    coaster_meter_report rep;
     double rate;
     long ticks;
 } rig;
 static rig r1, r2;
+static coaster_track track;
 
 static void rig_start(rig *r, double rate)
 {
-    coaster_judge_init(&r->judge);
-    coaster_envelope_init(&r->env, NULL);
+    if (coaster_track_length(&track) == 0.0f) make_circle(&track, 20.0f, 1.0f);
+    assert_int_equal(coaster_meter_init(&r->m, &track, NULL, NULL), COASTER_OK);
+    assert_int_equal(coaster_meter_read(&r->m, &r->rep, NULL), COASTER_OK);
     r->rate = rate;
     r->ticks = 0;
 }
@@ -32,19 +34,19 @@ static void hold(rig *r, double seconds, float vert, float lat, float lon)
         s.g_vert = vert;
         s.g_lat = lat;
         s.g_long = lon;
-        coaster_judge_add(&r->judge, &s, 1.0 / r->rate);
-        coaster_envelope_add(&r->env, &s, 1.0 / r->rate);
+        coaster_meter_add(&r->m, &s, 1.0 / r->rate);
     }
+    assert_int_equal(coaster_meter_read(&r->m, &r->rep, NULL), COASTER_OK);
 }
 
 /* 1 g seated for 2 s, the load for `seconds`, then 1 g seated for 3 s. */
-static const coaster_judge *ride_load(rig *r, double rate, double seconds, float vert, float lat, float lon)
+static const coaster_meter_report *ride_load(rig *r, double rate, double seconds, float vert, float lat, float lon)
 {
     rig_start(r, rate);
     hold(r, 2.0, 1.0f, 0.0f, 0.0f);
     hold(r, seconds, vert, lat, lon);
     hold(r, 3.0, 1.0f, 0.0f, 0.0f);
-    return &r->judge;
+    return &r->rep;
 }
 
 static void limit_table_corners(void **state)
@@ -89,23 +91,23 @@ static void filter_step_settles(void **state)
     (void)state;
     rig_start(&r1, 120);
     hold(&r1, 1.0, 0.0f, 0.0f, 0.0f);
-    assert_true(r1.judge.out_[0] == 0.0f);
+    assert_true(r1.m.out_[0] == 0.0f);
     hold(&r1, 1.0 / 120, 1.0f, 1.0f, -1.0f);
-    assert_true(r1.judge.out_[0] > 0.0f && r1.judge.out_[0] < 0.01f); /* not passed through */
+    assert_true(r1.m.out_[0] > 0.0f && r1.m.out_[0] < 0.01f); /* not passed through */
     for (i = 0; i < 119; i++) {
         hold(&r1, 1.0 / 120, 1.0f, 1.0f, -1.0f);
-        if (r1.judge.out_[0] > peak) peak = r1.judge.out_[0];
+        if (r1.m.out_[0] > peak) peak = r1.m.out_[0];
     }
     assert_true(peak > 1.09f && peak < 1.13f);
-    assert_float_equal(r1.judge.out_[0], 1.0f, 1e-4);
-    assert_float_equal(r1.judge.out_[1], 1.0f, 1e-4);
-    assert_float_equal(r1.judge.out_[2], -1.0f, 1e-4);
+    assert_float_equal(r1.m.out_[0], 1.0f, 1e-4);
+    assert_float_equal(r1.m.out_[1], 1.0f, 1e-4);
+    assert_float_equal(r1.m.out_[2], -1.0f, 1e-4);
     hold(&r1, 5.0, 1.0f, 1.0f, -1.0f); /* float rounding leaves it a few ulps off */
-    assert_float_equal(r1.judge.out_[0], 1.0f, 1e-5);
+    assert_float_equal(r1.m.out_[0], 1.0f, 1e-5);
     /* a ride starts settled at its first tick's loads: no step from 0 g */
     rig_start(&r2, 120);
     hold(&r2, 1.0 / 120, 1.0f, 0.0f, 0.0f);
-    assert_float_equal(r2.judge.out_[0], 1.0f, 1e-6);
+    assert_float_equal(r2.m.out_[0], 1.0f, 1e-6);
 }
 
 /* The amplitude out of the filter, after 1 s to settle, of a sine of 1 g at `hz` fed at `rate`. */
@@ -117,7 +119,7 @@ static float sine_out(double rate, double hz)
     for (i = 0; i < n; i++) {
         float x = (float)sin(2.0 * M_PI * hz * (double)i / rate);
         hold(&r1, 1.0 / rate, 1.0f, x, 0.0f);
-        if (i >= lround(rate) && fabsf(r1.judge.out_[1]) > amp) amp = fabsf(r1.judge.out_[1]);
+        if (i >= lround(rate) && fabsf(r1.m.out_[1]) > amp) amp = fabsf(r1.m.out_[1]);
     }
     return amp;
 }
@@ -145,10 +147,10 @@ static void up_held_3s_fails_astm_not_comfort(void **state)
     hold(&r1, 10.0, 1.0f, 0.0f, 0.0f); /* to 100 m */
     hold(&r1, 3.0, 4.5f, 0.0f, 0.0f);  /* 100..130 m, segment 2 */
     hold(&r1, 5.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.env.outside, 0);
-    assert_true(r1.env.vert_max == 4.5f);
-    assert_int_equal(r1.judge.exceeded, 1);
-    e = &r1.judge.worst[COASTER_AXIS_UP];
+    assert_int_equal(r1.rep.envelope.outside, 0);
+    assert_true(r1.rep.envelope.vert_max == 4.5f);
+    assert_int_equal(r1.rep.exceeded, 1);
+    e = &r1.rep.worst[COASTER_AXIS_UP];
     assert_true(e->margin < -0.4f && e->margin > -0.6f);
     assert_true(e->limit == 4.0f);
     assert_true(e->load > 4.4f && e->load < 4.6f);
@@ -157,15 +159,15 @@ static void up_held_3s_fails_astm_not_comfort(void **state)
     assert_true(e->distance >= 100.0f && e->distance <= 132.0f); /* the filter lags ~0.1 s: 1 m */
     assert_int_equal(e->segment, 2);
     assert_true(e->time >= 10.0 && e->time <= 13.2);
-    assert_true(r1.judge.worst[COASTER_AXIS_AIR].segment == -1 && r1.judge.worst[COASTER_AXIS_SIDE].segment == -1);
-    assert_float_equal(r1.judge.seconds, 18.0, 1e-9);
+    assert_true(r1.rep.worst[COASTER_AXIS_AIR].segment == -1 && r1.rep.worst[COASTER_AXIS_SIDE].segment == -1);
+    assert_float_equal(r1.rep.envelope.seconds, 18.0, 1e-9);
     assert_int_equal(ride_load(&r1, 120, 1.0, 4.5f, 0, 0)->exceeded, 0);
-    assert_true(r1.judge.worst[COASTER_AXIS_UP].load > 4.0f); /* seen, and let pass: 6 g to 1 s */
+    assert_true(r1.rep.worst[COASTER_AXIS_UP].load > 4.0f); /* seen, and let pass: 6 g to 1 s */
 }
 
 static void up_short_and_long(void **state)
 {
-    const coaster_judge *j;
+    const coaster_meter_report *j;
     (void)state;
     j = ride_load(&r1, 120, 0.5, 5.5f, 0, 0); /* +5.5 g for 0.5 s passes (6 g to 1 s) */
     assert_int_equal(j->exceeded, 0);
@@ -181,7 +183,7 @@ static void up_short_and_long(void **state)
 /* -1.2 g for 8 s fails (1.1 from 7 s); for 6 s it passes (1.5 below 7 s). */
 static void airtime_by_duration(void **state)
 {
-    const coaster_judge *j;
+    const coaster_meter_report *j;
     (void)state;
     j = ride_load(&r1, 120, 8.0, -1.2f, 0, 0);
     assert_int_equal(j->exceeded, 1);
@@ -196,7 +198,7 @@ static void airtime_by_duration(void **state)
 /* 2.5 g lateral for 0.5 s passes (3 g to 1 s); for 3 s it fails (2 g from then), either side. */
 static void lateral_by_duration(void **state)
 {
-    const coaster_judge *j;
+    const coaster_meter_report *j;
     (void)state;
     j = ride_load(&r1, 120, 0.5, 1.0f, 2.5f, 0);
     assert_int_equal(j->exceeded, 0);
@@ -212,7 +214,7 @@ static void lateral_by_duration(void **state)
 /* Longitudinal: +Gx (speeding up) 4.5 g for 3 s past 4 g, -Gx (braking) 1.8 g for 1 s past 1.5. */
 static void longitudinal_by_duration(void **state)
 {
-    const coaster_judge *j;
+    const coaster_meter_report *j;
     (void)state;
     j = ride_load(&r1, 120, 0.5, 1.0f, 0, 4.5f);
     assert_int_equal(j->exceeded, 0);
@@ -223,13 +225,13 @@ static void longitudinal_by_duration(void **state)
 }
 
 /* A 0.15 s spike, `phase` ticks later than ride_load's, then 1 g seated for 3 s. */
-static const coaster_judge *ride_spike(rig *r, int phase, float vert, float lat, float lon)
+static const coaster_meter_report *ride_spike(rig *r, int phase, float vert, float lat, float lon)
 {
     rig_start(r, 120);
     hold(r, 2.0 + phase / 120.0, 1.0f, 0.0f, 0.0f);
     hold(r, 0.15, vert, lat, lon);
     hold(r, 3.0, 1.0f, 0.0f, 0.0f);
-    return &r->judge;
+    return &r->rep;
 }
 
 /* A 0.15 s spike: what the judge guarantees. The limits start at 0.2 s, and a judge that ignored
@@ -251,14 +253,14 @@ static void spikes_are_not_judged(void **state)
     (void)state;
     for (phase = 0; phase < 12; phase++) { /* 12 ticks at 120 Hz: 5 samples at 50 Hz, every phase */
         for (i = 0; i < sizeof spike / sizeof spike[0]; i++) {
-            const coaster_judge *j = ride_spike(&r1, phase, spike[i][0], spike[i][1], spike[i][2]);
+            const coaster_meter_report *j = ride_spike(&r1, phase, spike[i][0], spike[i][1], spike[i][2]);
             assert_int_equal(j->exceeded, 0);
             for (a = 0; a < COASTER_AXES; a++) assert_true(j->worst[a].margin > 0.0f);
         }
         ride_spike(&r1, phase, 20, 0, 0); /* the guarantee's figure: at most 21 % held 0.2 s */
-        assert_true(r1.judge.worst[COASTER_AXIS_UP].seconds >= 0.2f && r1.judge.worst[COASTER_AXIS_UP].seconds < 0.25f);
-        assert_true(r1.judge.worst[COASTER_AXIS_UP].load < 1.0f + 0.215f * 19.0f);
-        if (r1.judge.worst[COASTER_AXIS_UP].load > most) most = r1.judge.worst[COASTER_AXIS_UP].load;
+        assert_true(r1.rep.worst[COASTER_AXIS_UP].seconds >= 0.2f && r1.rep.worst[COASTER_AXIS_UP].seconds < 0.25f);
+        assert_true(r1.rep.worst[COASTER_AXIS_UP].load < 1.0f + 0.215f * 19.0f);
+        if (r1.rep.worst[COASTER_AXIS_UP].load > most) most = r1.rep.worst[COASTER_AXIS_UP].load;
         assert_int_equal(ride_spike(&r1, phase, 50, 0, 0)->exceeded, 1); /* the filter's size limit */
     }
     assert_true(most > 1.0f + 0.19f * 19.0f); /* the bound is near what happens */
@@ -274,21 +276,21 @@ static void unloaded_axes_read_sensibly(void **state)
 {
     int a;
     (void)state;
-    coaster_judge_init(&r1.judge);
+    rig_start(&r1, 120);
     for (a = 0; a < COASTER_AXES; a++) {
-        const coaster_event *e = &r1.judge.worst[a];
+        const coaster_event *e = &r1.rep.worst[a];
         assert_true(e->segment == -1 && e->load == 0.0f && e->seconds == 0.0f && e->time == 0.0);
         assert_true(e->limit == coaster_limit_astm((coaster_axis)a, 0.2f) && e->margin == e->limit);
     }
     rig_start(&r1, 120);
     hold(&r1, 20.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.judge.exceeded, 0);
-    assert_true(r1.judge.worst[COASTER_AXIS_UP].limit == 2.0f);
-    assert_float_equal(r1.judge.worst[COASTER_AXIS_UP].margin, 1.0f, 1e-5);
-    assert_float_equal(r1.judge.worst[COASTER_AXIS_UP].seconds, 11.82f, 1e-5);
+    assert_int_equal(r1.rep.exceeded, 0);
+    assert_true(r1.rep.worst[COASTER_AXIS_UP].limit == 2.0f);
+    assert_float_equal(r1.rep.worst[COASTER_AXIS_UP].margin, 1.0f, 1e-5);
+    assert_float_equal(r1.rep.worst[COASTER_AXIS_UP].seconds, 11.82f, 1e-5);
     for (a = COASTER_AXIS_AIR; a < COASTER_AXES; a++) {
-        assert_int_equal(r1.judge.worst[a].segment, -1);
-        assert_true(r1.judge.worst[a].margin == coaster_limit_astm((coaster_axis)a, 0.2f));
+        assert_int_equal(r1.rep.worst[a].segment, -1);
+        assert_true(r1.rep.worst[a].margin == coaster_limit_astm((coaster_axis)a, 0.2f));
     }
 }
 
@@ -308,10 +310,10 @@ static void deterministic(void **state)
             hold(r[pass], 0.05 + 1.95 * test_rand(&seed), v, l, g);
         }
     }
-    assert_memory_equal(r1.judge.worst, r2.judge.worst, sizeof r1.judge.worst);
-    assert_int_equal(r1.judge.exceeded, r2.judge.exceeded);
-    assert_int_equal(r1.judge.exceeded, 1);
-    for (i = 0; i < COASTER_AXES; i++) assert_true(isfinite(r1.judge.worst[i].margin) && r1.judge.worst[i].segment >= 0);
+    assert_memory_equal(r1.rep.worst, r2.rep.worst, sizeof r1.rep.worst);
+    assert_int_equal(r1.rep.exceeded, r2.rep.exceeded);
+    assert_int_equal(r1.rep.exceeded, 1);
+    for (i = 0; i < COASTER_AXES; i++) assert_true(isfinite(r1.rep.worst[i].margin) && r1.rep.worst[i].segment >= 0);
 }
 
 /* Any tick rate samples at 50 Hz (the time carried); ticks slower than that are each a sample,
@@ -323,61 +325,71 @@ static void any_tick_rate(void **state)
     (void)state;
     for (i = 0; i < sizeof rates / sizeof rates[0]; i++) {
         assert_int_equal(ride_load(&r1, rates[i], 3.0, 4.5f, 0, 0)->exceeded, 1);
-        assert_true(r1.judge.worst[COASTER_AXIS_UP].limit == 4.0f);
+        assert_true(r1.rep.worst[COASTER_AXIS_UP].limit == 4.0f);
         assert_int_equal(ride_load(&r1, rates[i], 0.5, 5.5f, 0, 0)->exceeded, 0);
         assert_int_equal(ride_load(&r1, rates[i], 3.0, 1.0f, 2.5f, 0)->exceeded, 1);
     }
     rig_start(&r1, 120);
     hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.judge.filled_, 100);
+    assert_int_equal(r1.m.filled_, 100);
     rig_start(&r1, 1000);
     hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.judge.filled_, 100);
+    assert_int_equal(r1.m.filled_, 100);
     rig_start(&r1, 30);
     hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.judge.filled_, 60);
+    assert_int_equal(r1.m.filled_, 60);
     rig_start(&r1, 1e6); /* 1 MHz ticks (a desc's fastest): averaged over 4 ms, then filtered */
     hold(&r1, 1.0, 0.0f, 0.0f, 0.0f);
     hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.judge.filled_, 150);
-    assert_int_equal(r1.judge.block_, 4000);
-    assert_float_equal(r1.judge.out_[0], 1.0f, 2e-5); /* docs/ride.md: within 2e-5 g at any rate */
+    assert_int_equal(r1.m.filled_, 150);
+    assert_int_equal(r1.m.block_, 4000);
+    assert_float_equal(r1.m.out_[0], 1.0f, 2e-5); /* docs/ride.md: within 2e-5 g at any rate */
     assert_true(sine_out(1e5, 20) < 0.005f);
     rig_start(&r1, 5); /* 0.2 s ticks: no filter */
     hold(&r1, 0.2, 0.0f, 0.0f, 0.0f);
     hold(&r1, 0.2, 3.0f, 0.0f, 0.0f);
-    assert_true(r1.judge.out_[0] == 3.0f);
+    assert_true(r1.m.out_[0] == 3.0f);
     hold(&r1, 0.2, -1.7f, 0.0f, 0.0f); /* one tick spans no time: not judged */
-    assert_int_equal(r1.judge.exceeded, 0);
+    assert_int_equal(r1.rep.exceeded, 0);
     hold(&r1, 0.8, -1.7f, 0.0f, 0.0f); /* five span 0.8 s: past 1.5 g */
-    assert_int_equal(r1.judge.exceeded, 1);
-    assert_true(r1.judge.worst[COASTER_AXIS_AIR].limit == 1.5f);
+    assert_int_equal(r1.rep.exceeded, 1);
+    assert_true(r1.rep.worst[COASTER_AXIS_AIR].limit == 1.5f);
 }
 
 static void bad_input(void **state)
 {
+    static coaster_meter zeroed;
     coaster_ride_state s;
+    coaster_status st;
     (void)state;
     memset(&s, 0, sizeof s);
-    coaster_judge_init(NULL);
-    coaster_judge_add(NULL, &s, 0.01);
-    coaster_judge_init(&r1.judge);
-    coaster_judge_add(&r1.judge, NULL, 0.01);
-    coaster_judge_add(&r1.judge, &s, 0.0);
-    coaster_judge_add(&r1.judge, &s, -1.0);
-    coaster_judge_add(&r1.judge, &s, NAN);
-    coaster_judge_add(&r1.judge, &s, 1e-60); /* 0 s as a float */
-    assert_true(r1.judge.seconds == 0.0 && r1.judge.exceeded == 0 && r1.judge.any_ == 0);
+    coaster_meter_add(NULL, &s, 0.01);
+    coaster_meter_add(&zeroed, &s, 0.01); /* never started: nothing */
+    assert_true(zeroed.env_.seconds == 0.0 && zeroed.jany_ == 0);
+    assert_int_equal(coaster_meter_read(&zeroed, &r1.rep, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_init(NULL, &track, NULL, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_init(&r1.m, NULL, NULL, &st), COASTER_EINVAL);
+    rig_start(&r1, 100);
+    assert_int_equal(coaster_meter_read(NULL, &r1.rep, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_read(&r1.m, NULL, &st), COASTER_EINVAL);
+    coaster_meter_add(&r1.m, NULL, 0.01);
+    coaster_meter_add(&r1.m, &s, 0.0);
+    coaster_meter_add(&r1.m, &s, -1.0);
+    coaster_meter_add(&r1.m, &s, NAN);
+    coaster_meter_add(&r1.m, &s, 1e-60); /* 0 s as a float */
+    assert_true(r1.m.exceeded_ == 0 && r1.m.jany_ == 0 && r1.m.filled_ == 0 && r1.m.carry_ == 0.0);
     s.g_vert = NAN; /* cannot be judged: not passed, and kept out of the filter */
-    coaster_judge_add(&r1.judge, &s, 0.01);
-    assert_int_equal(r1.judge.exceeded, 1);
+    coaster_meter_add(&r1.m, &s, 0.01);
+    assert_int_equal(coaster_meter_read(&r1.m, &r1.rep, NULL), COASTER_OK);
+    assert_int_equal(r1.rep.exceeded, 1);
     s.g_vert = 1.0f;
-    coaster_judge_add(&r1.judge, &s, 0.01);
-    assert_true(r1.judge.out_[0] == 1.0f);
-    coaster_judge_init(&r1.judge);
+    coaster_meter_add(&r1.m, &s, 0.01);
+    assert_true(r1.m.out_[0] == 1.0f);
+    rig_start(&r1, 100);
     s.g_vert = 1e30f; /* finite, but past what the filter can take */
-    coaster_judge_add(&r1.judge, &s, 0.01);
-    assert_true(r1.judge.exceeded == 1 && r1.judge.any_ == 0);
+    coaster_meter_add(&r1.m, &s, 0.01);
+    assert_int_equal(coaster_meter_read(&r1.m, &r1.rep, NULL), COASTER_OK);
+    assert_true(r1.rep.exceeded == 1 && r1.m.jany_ == 0);
 }
 
 int main(void)

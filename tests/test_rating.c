@@ -3,28 +3,40 @@
  * sensible (a gentle ring is mild, an inverting track intense, airtime exciting), the statistics
  * are what a hand-made track and hand-made states give, and the errors. */
 #include "helpers.h"
+#include "internal.h" /* coaster_priv_rate: ratings of hand-made statistics */
 
 static coaster_track tr;
 static coaster_ride ride;
+static coaster_meter meter;
+static coaster_meter_report rep;
+
+/* The meter's statistics so far. */
+static const coaster_stats *meter_stats(void)
+{
+    assert_int_equal(coaster_meter_read(&meter, &rep, NULL), COASTER_OK);
+    return &rep.stats;
+}
 
 #define RATE 120
 #define DT (1.0 / RATE)
 
 /* Ride the built track from its start for `seconds` (physics; desc NULL: the defaults),
- * feeding every tick's state to the statistics, then rate them. */
+ * feeding every tick's state to the meter, then read its statistics and ratings. */
 static void ride_and_rate(const coaster_ride_desc *desc, double seconds, coaster_stats *s, coaster_ratings *r)
 {
     coaster_ride_state rs;
     coaster_status st;
     long i, n = (long)(seconds * RATE);
     assert_int_equal(coaster_ride_init(&ride, &tr, desc, &st), COASTER_OK);
-    assert_int_equal(coaster_stats_init(s, &tr, &st), COASTER_OK);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, &st), COASTER_OK);
     for (i = 0; i < n; i++) {
         assert_int_equal(coaster_ride_tick(&ride, &tr, NULL), COASTER_OK);
         assert_int_equal(coaster_ride_query(&ride, &tr, 0.0f, &rs, NULL), COASTER_OK);
-        coaster_stats_add(s, &rs, DT);
+        coaster_meter_add(&meter, &rs, DT);
     }
-    assert_int_equal(coaster_rate(s, r, &st), COASTER_OK);
+    assert_int_equal(coaster_meter_read(&meter, &rep, &st), COASTER_OK);
+    *s = rep.stats;
+    *r = rep.ratings;
 }
 
 /* One rating: 1..COASTER_RATING_TERMS named terms, finite, in order of size, that add up to the
@@ -146,7 +158,7 @@ static void deterministic(void **state)
         same_rating(&r1.nausea, &r2.nausea);
     }
     /* rating the same statistics again */
-    assert_int_equal(coaster_rate(&s1, &r2, NULL), COASTER_OK);
+    coaster_priv_rate(&s1, &r2);
     same_rating(&r1.excitement, &r2.excitement);
 }
 
@@ -220,7 +232,7 @@ static void order_is_sensible(void **state)
 
     more = tall; /* the same statistics with a second more airtime */
     more.airtime += 1.0;
-    assert_int_equal(coaster_rate(&more, &rm, NULL), COASTER_OK);
+    coaster_priv_rate(&more, &rm);
     assert_true(rm.excitement.total > rt.excitement.total + 0.5f);
     assert_true(rm.intensity.total == rt.intensity.total); /* intensity reads the negative load, not the time */
 }
@@ -296,13 +308,14 @@ static void hand_made_states(void **state)
     int i;
     (void)state;
     make_circle(&tr, 20.0f, 1.0f);
-    assert_int_equal(coaster_stats_init(&s, &tr, NULL), COASTER_OK);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
     for (i = 0; i < 9; i++) {
         rs = state_at(100.0 + i, 3, up[i], gv[i], lat[i]); /* far into a ride, in one lap */
         rs.height = hs[i];
         rs.g_long = i == 2 ? 0.7f : i == 5 ? -0.4f : 0.0f;
-        coaster_stats_add(&s, &rs, 0.5);
+        coaster_meter_add(&meter, &rs, 0.5);
     }
+    s = *meter_stats();
     assert_int_equal(s.inversions, 2);        /* the wobbles at 0 are none; -0.5 after +0.5 again */
     assert_int_equal(s.direction_changes, 2); /* to the left, back to the right; +-0.09 is no side */
     assert_int_equal(s.air_moments, 2);       /* -0.1, 0.05, -0.2 is one; -0.1 after 0.5 another */
@@ -317,15 +330,16 @@ static void hand_made_states(void **state)
 
     /* laps: a ride met mid-lap counts from its first lap boundary to the next, and its counts
      * cover that lap alone */
-    assert_int_equal(coaster_stats_init(&s, &tr, NULL), COASTER_OK);
-    coaster_stats_add(&s, (rs = state_at(10.0, 0, 1, 1, 0), &rs), 0.5);
-    coaster_stats_add(&s, (rs = state_at(10.5, 0, -1, -0.5, 0), &rs), 0.5); /* before the lap: not counted */
-    coaster_stats_add(&s, (rs = state_at(11.0, 1, 1, 1, 0), &rs), 0.5);     /* the first boundary */
-    coaster_stats_add(&s, (rs = state_at(20.0, 1, -1, -0.5, 0), &rs), 0.5);
-    coaster_stats_add(&s, (rs = state_at(30.0, 0, 1, 1, 0), &rs), 0.5);     /* rolled back over the seam */
-    coaster_stats_add(&s, (rs = state_at(35.0, 1, 1, 1, 0), &rs), 0.5);     /* and forward: no boundary */
-    coaster_stats_add(&s, (rs = state_at(40.0, 2, 1, 1, 0), &rs), 0.5);     /* the second */
-    coaster_stats_add(&s, (rs = state_at(41.0, 2, -1, -0.5, 0), &rs), 0.5); /* after it: not counted */
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
+    coaster_meter_add(&meter, (rs = state_at(10.0, 0, 1, 1, 0), &rs), 0.5);
+    coaster_meter_add(&meter, (rs = state_at(10.5, 0, -1, -0.5, 0), &rs), 0.5); /* before the lap: not counted */
+    coaster_meter_add(&meter, (rs = state_at(11.0, 1, 1, 1, 0), &rs), 0.5);     /* the first boundary */
+    coaster_meter_add(&meter, (rs = state_at(20.0, 1, -1, -0.5, 0), &rs), 0.5);
+    coaster_meter_add(&meter, (rs = state_at(30.0, 0, 1, 1, 0), &rs), 0.5);     /* rolled back over the seam */
+    coaster_meter_add(&meter, (rs = state_at(35.0, 1, 1, 1, 0), &rs), 0.5);     /* and forward: no boundary */
+    coaster_meter_add(&meter, (rs = state_at(40.0, 2, 1, 1, 0), &rs), 0.5);     /* the second */
+    coaster_meter_add(&meter, (rs = state_at(41.0, 2, -1, -0.5, 0), &rs), 0.5); /* after it: not counted */
+    s = *meter_stats();
     assert_true(s.lap_time == 29.0);
     assert_int_equal(s.inversions, 1);
     assert_int_equal(s.air_moments, 1);
@@ -333,12 +347,13 @@ static void hand_made_states(void **state)
     assert_true(s.load_max[COASTER_AXIS_AIR] == 0.5f); /* the extremes cover the whole ride */
 
     /* a ride fed from its start at the loop's start: the start is the first boundary */
-    assert_int_equal(coaster_stats_init(&s, &tr, NULL), COASTER_OK);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
     rs = state_at(DT, 0, 1, 1, 0);
     rs.distance = 0.08f;
     rs.speed = 9.8f;
-    coaster_stats_add(&s, &rs, DT);
-    coaster_stats_add(&s, (rs = state_at(25.0, 1, 1, 1, 0), &rs), DT);
+    coaster_meter_add(&meter, &rs, DT);
+    coaster_meter_add(&meter, (rs = state_at(25.0, 1, 1, 1, 0), &rs), DT);
+    s = *meter_stats();
     assert_true(s.lap_time == 25.0);
 }
 
@@ -377,43 +392,44 @@ static void errors(void **state)
     (void)state;
     make_circle(&tr, 20.0f, 1.0f);
     memset(&st, 0, sizeof st);
-    assert_int_equal(coaster_stats_init(NULL, &tr, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_init(NULL, &tr, NULL, &st), COASTER_EINVAL);
     assert_int_equal(st.code, COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
     memset(&st, 0, sizeof st);
-    assert_int_equal(coaster_stats_init(&s, NULL, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_init(&meter, NULL, NULL, &st), COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
     coaster_track_init(&tr); /* no segments, not built */
     memset(&st, 0, sizeof st);
-    memset(&s, 0x5a, sizeof s);
-    assert_int_equal(coaster_stats_init(&s, &tr, &st), COASTER_EINVAL);
+    memset(&meter, 0x5a, sizeof meter);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, &st), COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
-    assert_int_equal(((unsigned char *)&s)[0], 0x5a); /* untouched */
-    assert_int_equal(coaster_stats_init(&s, &tr, NULL), COASTER_EINVAL);
+    assert_int_equal(((unsigned char *)&meter)[0], 0x5a); /* untouched */
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_EINVAL);
 
     make_circle(&tr, 20.0f, 1.0f);
-    assert_int_equal(coaster_stats_init(&s, &tr, NULL), COASTER_OK);
+    assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
     memset(&st, 0, sizeof st);
-    assert_int_equal(coaster_rate(NULL, &r, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_read(NULL, &rep, &st), COASTER_EINVAL);
     assert_true(st.code == COASTER_EINVAL && st.message[0] != '\0');
     memset(&st, 0, sizeof st);
-    assert_int_equal(coaster_rate(&s, NULL, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_read(&meter, NULL, &st), COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
-    assert_int_equal(coaster_rate(NULL, NULL, NULL), COASTER_EINVAL);
+    assert_int_equal(coaster_meter_read(NULL, NULL, NULL), COASTER_EINVAL);
 
     /* adding ignores what it cannot use */
     rs = state_at(1.0, 0, 1, 1, 0);
-    coaster_stats_add(NULL, &rs, DT);
-    coaster_stats_add(&s, NULL, DT);
-    coaster_stats_add(&s, &rs, -1.0);
-    coaster_stats_add(&s, &rs, NAN);
+    coaster_meter_add(NULL, &rs, DT);
+    coaster_meter_add(&meter, NULL, DT);
+    coaster_meter_add(&meter, &rs, -1.0);
+    coaster_meter_add(&meter, &rs, NAN);
+    s = *meter_stats();
     assert_true(s.seconds == 0.0 && s.speed_max == 0.0f);
 
     /* statistics no ride gives (not a number, infinite) still rate, within the caps */
     s.speed_max = NAN;
     s.drop_max = INFINITY;
     s.inversions = 1000000;
-    assert_int_equal(coaster_rate(&s, &r, NULL), COASTER_OK);
+    coaster_priv_rate(&s, &r);
     assert_true(isfinite(r.excitement.total) && isfinite(r.intensity.total) && isfinite(r.nausea.total));
 }
 
