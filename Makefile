@@ -82,7 +82,7 @@ deps:
 
 # ---- programs -------------------------------------------------------------------
 FE_FLAGS := $(WARN) -D_POSIX_C_SOURCE=200809L -Ilib -Ifrontends/common $(CAPS)
-COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/trackmesh.c frontends/common/figures.c frontends/common/report.c
+COMMON_SRC := frontends/common/cli.c frontends/common/trackload.c frontends/common/outfile.c frontends/common/guard.c frontends/common/supports.c frontends/common/trackmesh.c frontends/common/report.c
 COMMON_SRC += frontends/common/tracksave.c # the viewer's save that keeps the files' text
 COMMON_OBJ := $(COMMON_SRC:frontends/%.c=$(BUILD)/fe/%.o) $(BUILD)/fe/datadir.o
 

@@ -9,26 +9,30 @@ int report_init(ride_report *r, const coaster_track *track, const coaster_ride_s
                 size_t errlen)
 {
     coaster_status st;
-    memset(r, 0, sizeof *r);
     r->limits = limits;
-    coaster_envelope_init(&r->env, NULL);
-    coaster_envelope_add(&r->env, start, 0.0);
-    if (figures_start(&r->fig, track, start, &st) != COASTER_OK) {
+    if (coaster_meter_init(&r->meter, track, NULL, &st) != COASTER_OK) {
         snprintf(err, errlen, "cannot keep the ride's statistics: %s", st.message);
         return -1;
     }
+    coaster_meter_add(&r->meter, start, 0.0);
     return 0;
 }
 
-void report_add(ride_report *r, const coaster_ride_state *s, double dt)
+void report_read(const ride_report *r, coaster_meter_report *out)
 {
-    coaster_envelope_add(&r->env, s, dt);
-    figures_add(&r->fig, s, dt);
+    if (coaster_meter_read(&r->meter, out, NULL) != COASTER_OK) memset(out, 0, sizeof *out);
+}
+
+static int outside(const ride_report *r, const coaster_meter_report *m)
+{
+    return r->limits == CLI_LIMITS_ASTM ? m->exceeded : m->envelope.outside;
 }
 
 int report_outside(const ride_report *r)
 {
-    return r->limits == CLI_LIMITS_ASTM ? r->fig.judge.exceeded : r->env.outside;
+    coaster_meter_report m;
+    report_read(r, &m);
+    return outside(r, &m);
 }
 
 /* ---- text --------------------------------------------------------------------------------- */
@@ -61,7 +65,7 @@ static void print_envelope(const coaster_envelope *e, const coaster_track *tr, F
 }
 
 /* The worst event of each axis against the limits by duration. */
-static void print_judge(const coaster_judge *j, FILE *f, const char *pre)
+static void print_judge(const coaster_meter_report *j, FILE *f, const char *pre)
 {
     int a;
     fprintf(f, "%s%s the limits by duration (after ASTM F2291, 5 Hz low-pass; docs/ride.md)\n", pre,
@@ -101,14 +105,14 @@ static void print_rating(const char *name, const coaster_rating *r, FILE *f, con
 
 void report_print(const ride_report *r, const coaster_track *track, FILE *f, const char *pre)
 {
-    coaster_ratings rt;
-    print_envelope(&r->env, track, f, pre);
-    if (r->limits == CLI_LIMITS_ASTM) print_judge(&r->fig.judge, f, pre);
-    print_stats(&r->fig.stats, f, pre);
-    if (coaster_rate(&r->fig.stats, &rt, NULL) != COASTER_OK) return;
-    print_rating("excitement", &rt.excitement, f, pre);
-    print_rating("intensity", &rt.intensity, f, pre);
-    print_rating("nausea", &rt.nausea, f, pre);
+    coaster_meter_report m;
+    if (coaster_meter_read(&r->meter, &m, NULL) != COASTER_OK) return;
+    print_envelope(&m.envelope, track, f, pre);
+    if (r->limits == CLI_LIMITS_ASTM) print_judge(&m, f, pre);
+    print_stats(&m.stats, f, pre);
+    print_rating("excitement", &m.ratings.excitement, f, pre);
+    print_rating("intensity", &m.ratings.intensity, f, pre);
+    print_rating("nausea", &m.ratings.nausea, f, pre);
 }
 
 /* ---- JSON -------------------------------------------------------------------------------- */
@@ -196,7 +200,7 @@ static void json_comfort(outfile *o, const coaster_envelope *e)
     report_json_num(o, "step_at_m", e->step_at, "},\n");
 }
 
-static void json_astm(outfile *o, const coaster_judge *j)
+static void json_astm(outfile *o, const coaster_meter_report *j)
 {
     int a;
     outfile_printf(o, "    \"astm\": {\"exceeded\": %s, \"worst\": {\n", j->exceeded ? "true" : "false");
@@ -216,22 +220,21 @@ static void json_astm(outfile *o, const coaster_judge *j)
 
 void report_json(const ride_report *r, const ride_facts *f, outfile *out)
 {
-    coaster_ratings rt;
-    memset(&rt, 0, sizeof rt);
-    coaster_rate(&r->fig.stats, &rt, NULL);
+    coaster_meter_report m;
+    report_read(r, &m);
     outfile_printf(out, "{\n");
     if (f->head) f->head(out, f->head_ctx);
     json_ride(out, f);
-    json_stats(out, &r->fig.stats);
+    json_stats(out, &m.stats);
     outfile_printf(out, "  \"ratings\": {\n");
-    json_rating(out, "excitement", &rt.excitement, ",");
-    json_rating(out, "intensity", &rt.intensity, ",");
-    json_rating(out, "nausea", &rt.nausea, "");
+    json_rating(out, "excitement", &m.ratings.excitement, ",");
+    json_rating(out, "intensity", &m.ratings.intensity, ",");
+    json_rating(out, "nausea", &m.ratings.nausea, "");
     outfile_printf(out, "  },\n  \"limits\": {");
     report_json_str(out, "active", f->limits, ", ");
-    outfile_printf(out, "\"outside\": %s,\n", report_outside(r) ? "true" : "false");
-    json_comfort(out, &r->env);
-    json_astm(out, &r->fig.judge);
+    outfile_printf(out, "\"outside\": %s,\n", outside(r, &m) ? "true" : "false");
+    json_comfort(out, &m.envelope);
+    json_astm(out, &m);
     outfile_printf(out, "  }\n}\n");
 }
 

@@ -3,14 +3,12 @@
 #ifndef COASTER_RIDE_REPORT_H
 #define COASTER_RIDE_REPORT_H
 #include "coaster.h"
-#include "figures.h"
 #include <stdio.h>
 #include "outfile.h"
 
 typedef struct ride_report {
     int limits;            /* CLI_LIMITS_COMFORT or CLI_LIMITS_ASTM: which decide --check */
-    coaster_envelope env;  /* comfort's box, always kept */
-    ride_figures fig;      /* limits by duration and statistics, always kept */
+    coaster_meter meter;   /* fed every tick with coaster_meter_add */
 } ride_report;
 
 /* What the ride itself was, for the summary's first lines and the JSON's "ride". */
@@ -31,10 +29,10 @@ typedef struct ride_facts {
  * track the statistics refuse). */
 int report_init(ride_report *r, const coaster_track *track, const coaster_ride_state *start, int limits, char *err,
                 size_t errlen);
-/* One tick's state that lasted dt seconds. */
-void report_add(ride_report *r, const coaster_ride_state *s, double dt);
 /* 1 if the ride went past the active limits (comfort: held outside the box; astm: any event). */
 int report_outside(const ride_report *r);
+/* What the meter says so far (a zeroed report if it cannot say). */
+void report_read(const ride_report *r, coaster_meter_report *out);
 /* The force report, the limits' worst events, the statistics and the ratings, a line each into f,
  * each line begun by pre ("coaster-ride: " on stderr; "" for coaster-track info's stdout). */
 void report_print(const ride_report *r, const coaster_track *track, FILE *f, const char *pre);

@@ -16,7 +16,6 @@
 #include <GL/osmesa.h>
 #include "camera.h"
 #include "cli.h"
-#include "figures.h"
 #include "guard.h"
 #include "outfile.h"
 #include "png_write.h"
@@ -573,9 +572,7 @@ typedef struct stage {
     coaster_ride_state st;
     double dt;
     int keep;             /* the statistics and the limits follow the ride from its start */
-    ride_figures fig;
-    coaster_envelope env; /* the loads met, and the longest time outside comfort: the HUD's verdict */
-    hud_excursion exc;
+    coaster_meter meter;  /* what the ride met: the HUD's verdict, margins and statistics */
 } stage;
 
 /* A frame's time up to which the HUD's statistics follow the whole ride: past it, the frames
@@ -617,6 +614,7 @@ static void draw(stage *g, const config *c)
 {
     hud_info hud;
     coaster_valley valley;
+    coaster_meter_report met;
     view v;
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(c->camera);
@@ -630,11 +628,9 @@ static void draw(stage *g, const config *c)
     hud.classic = coaster_ride_classic_rule(&ride);
     hud.layout = c->hud;
     hud.print = c->print_hud && !c->bench ? stdout : NULL;
-    if (g->keep) {
-        hud.envelope = &g->env;
-        hud.excursion = &g->exc;
-        hud.judge = &g->fig.judge;
-        hud.stats = c->stats ? &g->fig.stats : NULL;
+    if (g->keep && coaster_meter_read(&g->meter, &met, NULL) == COASTER_OK) {
+        hud.meter = &met;
+        hud.stats = c->stats;
     }
     camera_view(&g->cam, &g->st, &v);
     draw_passes(g, c, &v);
@@ -659,20 +655,12 @@ static void bench(stage *g, const config *c)
     printf("frames %ld seconds %.4f fps %.2f\n", c->bench, secs, (double)c->bench / secs);
 }
 
-/* One tick's state for the statistics, the limits and the HUD's envelope. */
-static void figures_tick(stage *g, const coaster_ride_state *s)
-{
-    figures_add(&g->fig, s, g->dt);
-    coaster_envelope_add(&g->env, s, g->dt);
-    hud_excursion_add(&g->exc, &g->env, s, g->dt);
-}
-
-/* One tick of the fast part of the ride, for the statistics and the limits only. */
+/* One tick of the fast part of the ride, for the meter only. */
 static void follow(stage *g)
 {
     coaster_ride_state s;
     coaster_ride_query(&ride, &track, 0, &s, NULL);
-    figures_tick(g, &s);
+    coaster_meter_add(&g->meter, &s, g->dt);
 }
 
 /* Ride to the frame's time: far from it without looking (the camera settles within a second
@@ -694,7 +682,7 @@ static void ride_to(stage *g, double when)
         coaster_ride_query(&ride, &track, 0, &g->st, NULL);
         camera_update(&g->cam, &g->st, (float)g->dt);
         scene_history(&g->sc, &g->st);
-        if (g->keep) figures_tick(g, &g->st);
+        if (g->keep) coaster_meter_add(&g->meter, &g->st, g->dt);
     }
 }
 
@@ -758,13 +746,13 @@ int main(int argc, char **argv)
     if (g.sc.train) camera_seat(&g.cam, TRAIN_EYE_AHEAD, TRAIN_EYE_UP, TRAIN_LENGTH);
     g.sc.immediate = c.immediate;
     g.sc.show_hud = c.hud != HUD_OFF;
-    coaster_envelope_init(&g.env, NULL);
     g.sc.show_curve = c.show_curve;
     g.sc.show_controls = c.show_controls;
     coaster_ride_query(&ride, &track, 0, &g.st, NULL);
     camera_update(&g.cam, &g.st, 0);
     g.keep = c.time + (double)c.frames / c.fps <= STATS_MAX_SECONDS;
-    if (figures_start(&g.fig, &track, &g.st, NULL) != COASTER_OK) g.keep = 0; /* the start, as coaster-ride counts it */
+    if (coaster_meter_init(&g.meter, &track, NULL, NULL) != COASTER_OK) g.keep = 0;
+    coaster_meter_add(&g.meter, &g.st, 0.0); /* the start, as coaster-ride counts it */
     if (c.bench) {
         bench(&g, &c);
         return 0;

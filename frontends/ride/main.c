@@ -341,7 +341,7 @@ static void do_tick(session *r)
     coaster_ride_tick(&ride, &track, NULL);
     r->tick++;
     coaster_ride_query(&ride, &track, 0.0f, &r->s, NULL);
-    report_add(&r->rep, &r->s, r->dt);
+    coaster_meter_add(&r->rep.meter, &r->s, r->dt);
     if (r->have_log && r->tick % (uint64_t)r->c.log_every == 0) {
         log_row(&r->log, &r->s);
         if (r->log.polled && r->c.realtime) outfile_flush(&r->log); /* a pipe gets each row as it comes */
@@ -434,6 +434,7 @@ static void report_notes(const session *r)
 static int check_status(const session *r)
 {
     char why[512], valley[256];
+    coaster_meter_report m;
     int n = 0;
     report_valley_text(&ride, valley, sizeof valley, 1);
     if (!r->c.check || (!report_outside(&r->rep) && !valley[0])) return 0;
@@ -441,8 +442,10 @@ static int check_status(const session *r)
     why[0] = '\0';
     if (report_outside(&r->rep) && r->c.track.limits == CLI_LIMITS_ASTM)
         n = snprintf(why, sizeof why, "the ride went past the limits by duration (after ASTM F2291)");
-    else if (report_outside(&r->rep))
-        n = snprintf(why, sizeof why, "the ride left the force envelope (held %.2f s)", r->rep.env.held_max);
+    else if (report_outside(&r->rep)) {
+        report_read(&r->rep, &m);
+        n = snprintf(why, sizeof why, "the ride left the force envelope (held %.2f s)", m.envelope.held_max);
+    }
     if (valley[0]) snprintf(why + n, sizeof why - (size_t)n, "%s%s", n ? "; " : "", valley);
     fprintf(stderr, "coaster-ride: %s\n", why);
     return EXIT_ENVELOPE;

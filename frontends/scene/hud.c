@@ -126,50 +126,17 @@ static void setup_2d(int w, int h)
 
 /* ---- the envelope in words ------------------------------------------------------------ */
 
-void hud_excursion_add(hud_excursion *x, const coaster_envelope *env, const coaster_ride_state *s, double dt)
-{
-    const coaster_limits *l;
-    float lat, over = 0.0f, load = 0.0f, limit = 0.0f;
-    int axis = 0;
-    if (!x || !env || !s || !(dt >= 0.0)) return;
-    if (env->seconds < x->seen_) memset(x, 0, sizeof *x); /* the envelope started again */
-    x->seen_ = env->seconds;
-    l = &env->limits;
-    lat = fabsf(s->g_lat);
-    /* the axis most past its limit this tick (a load that is not a number passes none) */
-    if (s->g_vert > l->vert_max) axis = 1, over = s->g_vert - l->vert_max, load = s->g_vert, limit = l->vert_max;
-    if (s->g_vert < l->vert_min && l->vert_min - s->g_vert > over)
-        axis = 2, over = l->vert_min - s->g_vert, load = s->g_vert, limit = l->vert_min;
-    if (lat > l->lat_max && lat - l->lat_max > over) axis = 3, over = lat - l->lat_max, load = lat, limit = l->lat_max;
-    if (!axis) {
-        x->run_axis_ = 0;
-        x->run_s_ = 0.0;
-        return;
-    }
-    if (!x->run_axis_) x->run_at_ = s->distance, x->run_over_ = -1.0f;
-    x->run_s_ += dt;
-    if (over > x->run_over_)
-        x->run_axis_ = axis, x->run_over_ = over, x->run_load_ = load, x->run_limit_ = limit;
-    if (x->run_s_ >= x->seconds) { /* the longest so far (this one, growing) */
-        x->axis = x->run_axis_;
-        x->load = x->run_load_;
-        x->limit = x->run_limit_;
-        x->seconds = x->run_s_;
-        x->distance = x->run_at_;
-    }
-}
-
 /* "lateral 0.69 g over 0.5 g for 0.19 s at 312 m" */
-static void excursion_words(char *line, size_t n, const hud_excursion *x)
+static void excursion_words(char *line, size_t n, const coaster_envelope *x)
 {
     static const char *const what[4] = {"", "vertical %+.2f g over %+.3g g", "vertical %+.2f g under %+.3g g",
                                         "lateral %.2f g over %.3g g"};
-    int k = snprintf(line, n, what[x->axis], x->load, x->limit);
-    if (k > 0 && (size_t)k < n) snprintf(line + k, n - (size_t)k, " for %.2f s at %.0f m", x->seconds, x->distance);
+    int k = snprintf(line, n, what[x->over_axis], x->over_load, x->over_limit);
+    if (k > 0 && (size_t)k < n) snprintf(line + k, n - (size_t)k, " for %.2f s at %.0f m", x->over_s, x->over_at);
 }
 
 /* The limits by duration's verdict: ok, or the axis with the least margin, past its limit. */
-static int astm_verdict(const coaster_judge *j, char *line, size_t n)
+static int astm_verdict(const coaster_meter_report *j, char *line, size_t n)
 {
     const coaster_event *w = NULL;
     int a;
@@ -192,14 +159,14 @@ static int verdict(const hud_info *hud, char *line, size_t n, float rgb[3])
 {
     int out;
     if (hud->limits == HUD_LIMITS_ASTM) {
-        if (!hud->judge || !(hud->judge->seconds > 0)) return 0;
-        out = astm_verdict(hud->judge, line, n);
+        if (!hud->meter || !(hud->meter->envelope.seconds > 0)) return 0;
+        out = astm_verdict(hud->meter, line, n);
     } else {
-        const coaster_envelope *e = hud->envelope;
+        const coaster_envelope *e = hud->meter ? &hud->meter->envelope : NULL;
         if (!e || !(e->seconds > 0)) return 0;
         out = e->outside;
         if (!out) snprintf(line, n, "ok - within comfort");
-        else if (hud->excursion && hud->excursion->axis) excursion_words(line, n, hud->excursion);
+        else if (e->over_axis) excursion_words(line, n, e);
         else snprintf(line, n, "outside comfort (a load that is not a number)");
     }
     rgb[0] = out ? 1.0f : 0.7f;
@@ -241,7 +208,7 @@ static int chart_bands(const hud_info *hud, chart_band *b)
                 b[n].alpha = alpha[j];
             }
     } else {
-        const coaster_limits l = hud->envelope ? hud->envelope->limits : coaster_limits_default();
+        const coaster_limits l = hud->meter ? hud->meter->envelope.limits : coaster_limits_default();
         b[0].axis = 0, b[0].lo = l.vert_min, b[0].hi = l.vert_max, b[0].alpha = 0.3f;
         b[1].axis = 1, b[1].lo = -l.lat_max, b[1].hi = l.lat_max, b[1].alpha = 0.3f;
         n = 2;
@@ -509,7 +476,7 @@ static void margin_rgb(float frac, float *r, float *g)
 
 /* The limits by duration: each axis's least margin so far (an axis that never held a load 0.2 s:
  * a dash), coloured by how much of its limit is left. */
-static void margins(const coaster_judge *j, float x, float y, float sc)
+static void margins(const coaster_meter_report *j, float x, float y, float sc)
 {
     char word[32];
     int a;
@@ -554,8 +521,7 @@ static float envelope_lines(const hud_info *hud, float x, float y, float sc, int
 {
     char line[512];
     float rgb[3];
-    const coaster_envelope *e = hud->envelope;
-    const hud_excursion *xc = hud->excursion;
+    const coaster_envelope *e = hud->meter ? &hud->meter->envelope : NULL;
     const float lh = LINE * sc;
     if (verdict(hud, line, sizeof line, rgb)) {
         if (draw) text(x, y, sc, line, rgb[0], rgb[1], rgb[2]);
@@ -566,15 +532,15 @@ static float envelope_lines(const hud_info *hud, float x, float y, float sc, int
                  e->vert_min, e->vert_max, e->lat_max, e->airtime);
         if (draw) text(x, y, sc, line, 0.8f, 0.8f, 0.9f);
         y += lh;
-        if (!e->outside && xc && xc->axis && hud->limits != HUD_LIMITS_ASTM) {
+        if (!e->outside && e->over_axis && hud->limits != HUD_LIMITS_ASTM) {
             int k = snprintf(line, sizeof line, "briefly ");
-            excursion_words(line + k, sizeof line - (size_t)k, xc);
+            excursion_words(line + k, sizeof line - (size_t)k, e);
             if (draw) text(x, y, sc, line, 0.9f, 0.9f, 0.6f);
             y += lh;
         }
     }
-    if (hud->judge && hud->limits == HUD_LIMITS_ASTM) {
-        if (draw) margins(hud->judge, x, y, sc);
+    if (hud->meter && hud->limits == HUD_LIMITS_ASTM) {
+        if (draw) margins(hud->meter, x, y, sc);
         y += lh;
     }
     return y;
@@ -606,20 +572,20 @@ static void rating_line(char *line, size_t n, const char *name, const coaster_ra
 }
 
 /* The ride's statistics and its three ratings, bottom left (coaster-ride's summary, shortened). */
-static void stats_panel(const coaster_stats *s, int h, float sc)
+static void stats_panel(const coaster_meter_report *m, int h, float sc)
 {
     char lines[5][160];
-    coaster_ratings rt;
+    const coaster_stats *s = &m->stats;
+    const coaster_ratings *r = &m->ratings;
     const float lh = LINE * sc, y = (float)h - 7 * lh - 12; /* above the message line */
     int i;
-    if (coaster_rate(s, &rt, NULL) != COASTER_OK) return;
     snprintf(lines[0], sizeof lines[0], "length %.0f m  height %.1f..%.1f m  drop %.1f m  top %.1f m/s  lap %.1f s",
              s->length, s->height_min, s->height_max, s->drop_max, s->speed_max, s->lap_time);
     snprintf(lines[1], sizeof lines[1], "inversions %d  airtime %.2f s (%d)  direction changes %d", s->inversions,
              s->airtime, s->air_moments, s->direction_changes);
-    rating_line(lines[2], sizeof lines[2], "excitement", &rt.excitement);
-    rating_line(lines[3], sizeof lines[3], "intensity", &rt.intensity);
-    rating_line(lines[4], sizeof lines[4], "nausea", &rt.nausea);
+    rating_line(lines[2], sizeof lines[2], "excitement", &r->excitement);
+    rating_line(lines[3], sizeof lines[3], "intensity", &r->intensity);
+    rating_line(lines[4], sizeof lines[4], "nausea", &r->nausea);
     panel(4, y - 6, 16 + 430 * sc, y + 5 * lh + 4);
     for (i = 0; i < 5; i++) text(10, y + (float)i * lh, sc, lines[i], i < 2 ? 0.85f : 1.0f, i < 2 ? 0.9f : 0.85f, i < 2 ? 1.0f : 0.55f);
 }
@@ -634,8 +600,8 @@ void hud_draw(const struct scene *s, const coaster_ride_state *st, int w, int h,
     if (hud->layout == HUD_FULL) bottom = full(s, st, hud, sc, h);
     else if (hud->layout != HUD_OFF) bottom = compact(s, st, hud, sc, h);
     hud_shadow = 0; /* the panels below have their own ground */
-    if (hud->layout != HUD_OFF && hud->stats && h >= 300 && (float)w >= 24 + 430 * sc) /* room for it */
-        stats_panel(hud->stats, h, sc);
+    if (hud->layout != HUD_OFF && hud->stats && hud->meter && h >= 300 && (float)w >= 24 + 430 * sc) /* room for it */
+        stats_panel(hud->meter, h, sc);
     if (hud->message && *hud->message) {
         panel(4, (float)h - lh - 16, 16 + text_width(hud->message) * sc, (float)h - 4);
         text(10, (float)h - lh - 10, sc, hud->message, 1, 1, 0.6f);

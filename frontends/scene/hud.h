@@ -16,27 +16,11 @@ struct scene;
 #define HUD_LAYOUTS 3
 int hud_layout_parse(const char *name); /* full | compact | off; -1 for anything else */
 
-/* The longest excursion past the comfort box so far, for the envelope's line in words (the
- * envelope itself keeps no axis or place). Fed tick by tick right after coaster_envelope_add:
- * an envelope started again (fewer seconds than last seen) starts it again too. */
-typedef struct hud_excursion {
-    int axis;                   /* 0 none yet, 1 vertical over its maximum, 2 under its minimum, 3 lateral */
-    float load, limit;          /* g: the excursion's extreme, the limit it passed */
-    double seconds;             /* how long it lasted */
-    float distance;             /* loop distance where it began, m */
-    /* private: the excursion under way, and the envelope's time last seen */
-    int run_axis_;
-    float run_load_, run_limit_, run_at_, run_over_;
-    double run_s_, seen_;
-} hud_excursion;
-void hud_excursion_add(hud_excursion *x, const coaster_envelope *env, const coaster_ride_state *s, double dt);
-
 typedef struct hud_info {
     int layout;                 /* HUD_COMPACT, HUD_FULL, HUD_OFF */
     const char *camera;
     const char *bank;           /* the track's bank mode */
-    const coaster_envelope *envelope; /* loads met so far, said in words, or NULL */
-    const hud_excursion *excursion;   /* ... and the longest time outside the comfort box, or NULL */
+    const coaster_meter_report *meter; /* what the ride met so far (the verdict, the loads, the margins), or NULL */
     float fps;                  /* < 0: not shown */
     const char *message;        /* a line for the user (saved file, screenshot...), or NULL */
     const char *help;           /* the help overlay's text, or NULL */
@@ -47,11 +31,10 @@ typedef struct hud_info {
     const coaster_valley *valley; /* the ride's roll-back and rest (coaster_ride_valley), or NULL */
     coaster_classic classic;    /* coaster_ride_classic_rule: COASTER_CLASSIC_CONSTANT says so */
     int limits;                 /* the limits the chart shades behind the loads (the program's --limits):
-                                   0 comfort's box (the default, zeroed: the envelope's limits, else
+                                   0 comfort's box (the default, zeroed: the meter's limits, else
                                    coaster_limits_default's), 1 astm's by duration (coaster_limit_astm,
                                    per axis at 0.2 s, pale, and 12 s, deeper) */
-    const coaster_judge *judge; /* astm: each axis's margin so far, and the verdict; or NULL */
-    const coaster_stats *stats; /* the statistics and ratings panel (bottom left), or NULL: not shown */
+    int stats;                  /* 1: the meter's statistics and ratings in a panel (bottom left) */
     const char *note;           /* the program's own line under the readouts (the viewer's edit mode), or NULL */
     FILE *print;                /* non-NULL: each text line drawn is also written here (--print-hud) */
 } hud_info;

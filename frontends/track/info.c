@@ -77,7 +77,7 @@ static void ride_once(const cli_track_opts *o, const coaster_track *t, coaster_r
         if (coaster_ride_valley(ride, &v) && v.at_rest) break;
         coaster_ride_tick(ride, t, NULL);
         coaster_ride_query(ride, t, 0.0f, &s, NULL);
-        report_add(rep, &s, dt);
+        coaster_meter_add(&rep->meter, &s, dt);
         if (s.speed > *top) *top = s.speed;
     }
 }

@@ -13,7 +13,6 @@
 #include "png_write.h"
 #include "scene.h"
 #include "script.h"
-#include "figures.h"
 #include "guard.h"
 #include "trackload.h"
 #include "train.h"
@@ -120,11 +119,9 @@ struct app {
     tracksave ts;               /* the track files' text, for Ctrl+S */
     char note[96];              /* the HUD's edit line */
     char shot[4096];
-    coaster_envelope env;       /* the loads met since the track, its bank or the mode last changed */
-    hud_excursion exc;          /* ... and their longest time outside comfort (the HUD's verdict) */
+    coaster_meter meter;        /* what the ride met since the track, its bank or the mode last changed: the
+                                   HUD's verdict, loads so far and margins, and the I key's statistics */
     int hud_layout;             /* U: HUD_COMPACT, HUD_FULL, HUD_OFF */
-    coaster_ride shadow;        /* the ride again, tick by tick since then, for the two below */
-    ride_figures fig;           /* the limits by duration (the HUD's margins) and the I key's statistics */
     int show_stats;
     int failed;                 /* a save or screenshot failed: the window still runs, the exit is 1 */
     int unsaved;                /* control points moved since the last save: T returns to them */
@@ -148,36 +145,38 @@ static void output_failed(struct app *a, const char *err)
     a->failed = 1;
 }
 
-/* Start the statistics and the limits afresh from where the ride is: a copy of it is ticked
- * behind it, so they see every tick (the ride itself advances by frames). */
-static void stats_restart(struct app *a)
+/* Start the meter afresh from where the ride is (its state counted as the start). */
+static void meter_restart(struct app *a)
 {
     coaster_ride_state now;
-    a->shadow = a->ride;
-    coaster_ride_query(&a->shadow, &a->track, 0.0f, &now, NULL);
-    figures_start(&a->fig, &a->track, &now, NULL);
+    coaster_ride_query(&a->ride, &a->track, 0.0f, &now, NULL);
+    coaster_meter_init(&a->meter, &a->track, NULL, NULL);
+    coaster_meter_add(&a->meter, &now, 0.0);
 }
 
-/* Catch the copy up with the ride (at most a minute of ticks a frame: a huge time scale skips). */
-static void stats_follow(struct app *a)
+/* The ride sim seconds on, half a tick at a time, so that the meter takes every tick's state
+ * (cut so, the clock runs the same ticks as one feed of sim); returns the fraction of a tick left. */
+static float ride_on(struct app *a, double sim)
 {
-    const double dt = coaster_ride_tick_seconds(&a->ride), until = coaster_ride_time(&a->ride);
-    long n = 0;
+    const double dt = coaster_ride_tick_seconds(&a->ride), half = 0.5 * dt;
+    float alpha = 0.0f;
     coaster_ride_state s;
-    while (coaster_ride_time(&a->shadow) + 0.5 * dt < until && n++ < (long)(60.0 / dt)) {
-        coaster_ride_tick(&a->shadow, &a->track, NULL);
-        coaster_ride_query(&a->shadow, &a->track, 0.0f, &s, NULL);
-        figures_add(&a->fig, &s, dt);
-    }
-    if (coaster_ride_time(&a->shadow) + 0.5 * dt < until) stats_restart(a);
+    do {
+        const double piece = sim < half ? sim : half, t = coaster_ride_time(&a->ride);
+        sim -= piece;
+        coaster_ride_advance(&a->ride, &a->track, piece, &alpha, NULL);
+        if (coaster_ride_time(&a->ride) == t) continue;
+        coaster_ride_query(&a->ride, &a->track, 0.0f, &s, NULL);
+        coaster_meter_add(&a->meter, &s, dt);
+    } while (sim > 0);
+    return alpha;
 }
 
-/* The track changed: redraw it, and start the force envelope and the statistics afresh. */
+/* The track changed: redraw it, and start the meter afresh. */
 static void track_edited(struct app *a)
 {
     scene_track_changed(&a->sc);
-    coaster_envelope_init(&a->env, NULL);
-    stats_restart(a);
+    meter_restart(a);
 }
 
 /* Roll the running track for the ride now. A morph only brings control points, so the
@@ -639,14 +638,8 @@ static void idle(void *user)
         a->fps_n = 0;
     }
     {
-        float alpha = 0;
-        coaster_ride_advance(&a->ride, &a->track, sim, &alpha, NULL);
+        float alpha = ride_on(a, sim);
         coaster_ride_query(&a->ride, &a->track, alpha, &a->st, NULL);
-        if (sim > 0) { /* sampled per frame */
-            coaster_envelope_add(&a->env, &a->st, sim);
-            hud_excursion_add(&a->exc, &a->env, &a->st, sim);
-        }
-        stats_follow(a);
         camera_update(&a->cam, &a->st, (float)dt);
         scene_history(&a->sc, &a->st);
     }
@@ -658,21 +651,20 @@ static void display(void *user)
     const coaster_ride_state *st = &a->st;
     hud_info hud;
     coaster_valley valley;
+    coaster_meter_report met;
     camera_view(&a->cam, st, &a->v);
     memset(&hud, 0, sizeof hud);
     hud.camera = camera_name(a->cam.mode);
     hud.bank = coaster_bank_name(coaster_track_bank(&a->track));
     hud.layout = a->hud_layout;
-    hud.envelope = &a->env;
-    hud.excursion = &a->exc;
+    hud.meter = coaster_meter_read(&a->meter, &met, NULL) == COASTER_OK ? &met : NULL;
     hud.fps = a->fps;
     hud.paused = a->paused;
     hud.time_scale = a->time_scale;
     hud.help = a->show_help ? keys_text : NULL;
     hud.seeded = a->seeded;
     hud.limits = a->c.track.limits;
-    hud.judge = &a->fig.judge;
-    hud.stats = a->show_stats ? &a->fig.stats : NULL;
+    hud.stats = a->show_stats;
     hud.seed = (unsigned long long)a->seed;
     if (coaster_ride_valley(&a->ride, &valley)) hud.valley = &valley;
     hud.classic = coaster_ride_classic_rule(&a->ride);
@@ -845,8 +837,7 @@ static void setup(struct app *a, int argc, char **argv)
     edit_init(&a->ed, &a->track, !a->c.track.random);
     if (teapot_load(&a->pot, trackload_data_path("teapot.bpt"), err, sizeof err) != 0) cli_die(EXIT_RUNTIME, "%s", err);
     coaster_ride_init(&a->ride, &a->track, &a->c.track.desc, NULL);
-    coaster_envelope_init(&a->env, NULL);
-    stats_restart(a);
+    meter_restart(a);
     a->next_seed = a->c.track.random ? a->c.track.seed + 1 : 1;
     a->seeded = a->base_seeded = a->c.track.random;
     a->seed = a->base_seed = a->c.track.seed;
