@@ -2,7 +2,7 @@
  * each costs in flash (make target-check prints "flash BOARD USECASE text= data= bss="):
  *   USECASE_PREBUILT  ride a track built on the host and kept in flash (tools/prebuild)
  *   USECASE_PARSE     parse the report's three files, build, ride in physics, drive the LED
- *   USECASE_ALL       everything: every mode, random tracks, morphing, the formatter, envelope
+ *   USECASE_ALL       everything: every mode, the meter, random tracks, morphing, the formatter
  * The LED is software PWM: the duty is the speed over 20 m/s, in 1/16 steps, one step a tick. */
 #include <string.h>
 #include "board.h"
@@ -58,24 +58,26 @@ static int load(int frames)
 int main(void) { return load(0) || ride_for(&track, COASTER_MODE_PHYSICS, 1200, 1); }
 
 #else /* USECASE_ALL */
-static coaster_track other;
-static coaster_morph morph;
 static char text[512];
+/* The meter is done with before the random track and the morph start: they share its RAM (16 KiB
+ * on the micro:bit hold not all three). */
+static union { coaster_meter meter; struct { coaster_track other; coaster_morph morph; } later; } ram;
 
 int main(void)
 {
-    coaster_envelope env;
     coaster_ride_state s;
+    coaster_meter_report report;
     coaster_status st;
     if (load(1) || ride_for(&track, COASTER_MODE_CLASSIC, 600, 0) || ride_for(&track, COASTER_MODE_CONSTANT, 600, 0)) return 1;
-    coaster_envelope_init(&env, 0);
+    if (coaster_meter_init(&ram.meter, &track, 0, NULL) != COASTER_OK) return 5;
     coaster_ride_advance(&ride, &track, 1.0, 0, NULL);
     coaster_ride_query(&ride, &track, 0.5f, &s, NULL);
-    coaster_envelope_add(&env, &s, 1.0 / 120.0);
+    coaster_meter_add(&ram.meter, &s, 1.0 / 120.0);
+    if (coaster_meter_read(&ram.meter, &report, NULL) != COASTER_OK) return 6;
     if (coaster_track_format(&track, text, sizeof text, 0, NULL) != COASTER_OK) return 2;
-    if (coaster_track_random(&other, 3, &st) != COASTER_OK) return 3;
-    if (coaster_morph_start(&morph, &track, &other, 1.0f, &st) != COASTER_OK) return 4;
-    coaster_morph_advance(&morph, &track, 0.5f, 0, &st);
+    if (coaster_track_random(&ram.later.other, 3, &st) != COASTER_OK) return 3;
+    if (coaster_morph_start(&ram.later.morph, &track, &ram.later.other, 1.0f, &st) != COASTER_OK) return 4;
+    coaster_morph_advance(&ram.later.morph, &track, 0.5f, 0, &st);
     return ride_for(&track, COASTER_MODE_PHYSICS, 600, 0);
 }
 #endif
