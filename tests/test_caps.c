@@ -159,7 +159,7 @@ static void broken_mark_is_refused_by_every_call(void **state)
     coaster_point p; coaster_table tab; coaster_joint j; coaster_track_desc d;
     coaster_ride ride; coaster_ride_state rs; coaster_vec3 lo, hi; char buf[64]; size_t n; float f, alpha;
     int done;
-    coaster_stats stats;
+    static coaster_meter meter;
     (void)state;
     load_default(&t);
     load_default(&good);
@@ -197,7 +197,7 @@ static void broken_mark_is_refused_by_every_call(void **state)
     EXPECT(coaster_ride_advance(&ride, &t, 0.1, &alpha, &st));
     EXPECT(coaster_ride_query(&ride, &t, 0.0f, &rs, &st));
     EXPECT(coaster_ride_set_mode(&ride, &t, COASTER_MODE_CLASSIC, &st));
-    EXPECT(coaster_stats_init(&stats, &t, &st));
+    EXPECT(coaster_meter_init(&meter, &t, NULL, &st));
     EXPECT(coaster_morph_start(&morph, mmem, sizeof mmem, &t, &good, 1.0f, &st));
     EXPECT(coaster_morph_start(&morph, mmem, sizeof mmem, &good, &t, 1.0f, &st));
     assert_int_equal(coaster_morph_start(&morph, mmem, sizeof mmem, &good, &good, 1.0f, NULL), COASTER_OK);
