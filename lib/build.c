@@ -133,34 +133,63 @@ static coaster_result rebuild(coaster_track *track, int level, coaster_status *s
     return level == COASTER_BUILT_FRAMES ? coaster_track_build(track, st) : coaster_track_build_table(track, st);
 }
 
-coaster_result coaster_track_move_point(coaster_track *track, int segment, int index, coaster_vec3 pos,
+static int target(vec3 *at[4], vec3 val[4], int k, vec3 *p, vec3 v)
+{
+    at[k] = p;
+    val[k] = v;
+    return k + 1;
+}
+
+/* The points a move of (segment, index) to pos changes (coaster.h), at[k] to go to val[k]: the
+ * point, and a joint's other end and its two handles, or a handle's mirrored opposite. */
+static int move_targets(coaster_track *track, int segment, int index, vec3 pos, int flags, vec3 *at[4], vec3 val[4])
+{
+    int n = track->count, prev = (segment + n - 1) % n, next = (segment + 1) % n;
+    int k = target(at, val, 0, &track->cp[segment][index], pos);
+    vec3 d = v_sub(pos, track->cp[segment][index]), *h;
+    if (index == 0 || index == 3) {
+        int other = index == 0 ? prev : next; /* the neighbour sharing the joint */
+        k = target(at, val, k, &track->cp[other][3 - index], pos);
+        h = &track->cp[segment][index == 0 ? 1 : 2];
+        k = target(at, val, k, h, v_add(*h, d));
+        h = &track->cp[other][index == 0 ? 2 : 1];
+        k = target(at, val, k, h, v_add(*h, d));
+    } else if (!(flags & COASTER_MOVE_BREAK)) {
+        h = index == 1 ? &track->cp[prev][2] : &track->cp[next][1];
+        k = target(at, val, k, h, coaster_priv_mirror(track->cp[segment][index == 1 ? 0 : 3], pos));
+    }
+    return k;
+}
+
+coaster_result coaster_track_move_point(coaster_track *track, int segment, int index, coaster_vec3 pos, int flags,
                                         coaster_status *st)
 {
-    vec3 saved[2][4]; /* the segment and the neighbour sharing the point */
-    int n, prev, next, r, level;
+    vec3 *at[4], val[4], saved[4];
+    int k, i, r, level;
     if ((r = coaster_priv_check_track(track, COASTER_BUILT_TABLE, st)) != COASTER_OK) return (coaster_result)r;
     if (segment < 0 || segment >= track->count || index < 0 || index > 3)
         return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, segment), "no such control point");
+    if (flags & ~COASTER_MOVE_BREAK)
+        return coaster_priv_fail(st, COASTER_EINVAL, coaster_priv_at(0, segment), "unknown move flags");
     if (!coaster_priv_point_ok(pos))
         return coaster_priv_fail(st, COASTER_ERANGE, coaster_priv_at(0, segment), "position not finite or beyond 1e6");
-    n = track->count;
+    k = move_targets(track, segment, index, pos, flags, at, val);
+    for (i = 0; i < k; i++)
+        if (!coaster_priv_point_ok(val[i]))
+            return coaster_priv_fail(st, COASTER_ERANGE, coaster_priv_at(0, segment),
+                                     "a handle moved with it would lie beyond 1e6: not moved");
+    for (i = 0; i < k; i++) {
+        saved[i] = *at[i];
+        *at[i] = val[i];
+    }
     level = track->built_;
-    prev = (segment + n - 1) % n;
-    next = (segment + 1) % n;
-    memcpy(saved[0], track->cp[segment], sizeof saved[0]);
-    memcpy(saved[1], track->cp[index == 0 ? prev : next], sizeof saved[1]);
-    track->cp[segment][index] = pos;
-    if (index == 0) track->cp[prev][3] = pos;
-    if (index == 3) track->cp[next][0] = pos;
     r = rebuild(track, level, st);
     if (r != COASTER_OK) {
-        memcpy(track->cp[index == 0 ? prev : next], saved[1], sizeof saved[1]);
-        memcpy(track->cp[segment], saved[0], sizeof saved[0]);
+        for (i = k; i-- > 0;) *at[i] = saved[i];
         rebuild(track, level, NULL);
     }
     return (coaster_result)r;
 }
-
 
 coaster_result coaster_track_split_segment(coaster_track *track, int segment, float t, coaster_status *st)
 {

@@ -306,6 +306,12 @@ COASTER_API coaster_result coaster_track_close(coaster_track *track, coaster_sta
 /* Optional: make the closed track C1 at every joint by mirroring handles
  * (each incoming handle becomes the reflection of the outgoing one). */
 COASTER_API coaster_result coaster_track_make_c1(coaster_track *track, coaster_status *st);
+/* The same rule at the one joint where `joint` begins (no closing; not built): or, with
+ * COASTER_C1_LONGER, the shorter of its two handles becomes the reflection of the longer (a
+ * zero-length one takes the other's direction). COASTER_ERANGE for a handle beyond 1e6 (make_c1
+ * too: then no handle moved). */
+#define COASTER_C1_LONGER 1
+COASTER_API coaster_result coaster_track_make_joint_c1(coaster_track *track, int joint, int flags, coaster_status *st);
 /* Optional: make the closed track C2 at every joint, the joint points kept: the handles are
  * moved so that tangent and curvature carry on through every joint (one cubic spline through the
  * joint points, each segment's parameter scaled to about its length). Needs two segments; closes
@@ -363,10 +369,15 @@ COASTER_API coaster_section_kind coaster_track_section_at(const coaster_track *t
  * report's classic bands were tuned for (sections and banks aside), else 0. */
 COASTER_API int coaster_track_is_default(const coaster_track *track);
 
-/* Move control point `index` (0..3) of `segment`; a joint point moves both
- * segments that share it. Rebuilds; on failure the track is unchanged. */
+/* Move control point `index` (0..3) of `segment` to pos, as an editor does: a joint point (0, 3)
+ * moves both segments that share it and carries its two handles by the same offset; a handle
+ * (1, 2) mirrors the opposite one through the joint (make_c1's rule: the joint stays C1), or with
+ * COASTER_MOVE_BREAK leaves it (a kink). Rebuilds; COASTER_ERANGE for any point beyond 1e6; on
+ * failure the track is unchanged. */
+#define COASTER_MOVE_MIRROR 0
+#define COASTER_MOVE_BREAK 1
 COASTER_API coaster_result coaster_track_move_point(coaster_track *track, int segment, int index,
-                                                    coaster_vec3 pos, coaster_status *st);
+                                                    coaster_vec3 pos, int flags, coaster_status *st);
 
 /* Insert a segment after `segment` by splitting it at t (strictly inside (0, 1)) with
  * coaster_bezier_split: the curve is unchanged (each half samples it to float rounding). Both

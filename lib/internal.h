@@ -43,6 +43,9 @@ static inline vec3 v_cross(vec3 a, vec3 b)
 }
 /* (1-t)a + t b rather than the report's a + (b-a)t: exact at both ends, so a
  * segment ends exactly where the next begins and a morph lands on its target. */
+/* h's reflection through the joint j: the one C1 rule (coaster_track_make_c1, _make_joint_c1 and
+ * _move_point's mirrored handle), j + (j - h) to the bit. */
+static inline vec3 coaster_priv_mirror(vec3 j, vec3 h) { return v_add(j, v_sub(j, h)); }
 static inline vec3 v_lerp(vec3 a, vec3 b, float t)
 {
     float s = 1.0f - t;

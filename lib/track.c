@@ -60,18 +60,50 @@ coaster_result coaster_track_close(coaster_track *track, coaster_status *st)
     return COASTER_OK;
 }
 
-coaster_result coaster_track_make_c1(coaster_track *track, coaster_status *st)
+/* The handle the C1 rule moves at `joint` (coaster.h), *to getting where it goes. */
+static vec3 *c1_handle(coaster_track *track, int joint, int flags, vec3 *to)
 {
-    int i, n;
-    coaster_result r = coaster_track_close(track, st);
-    if (r != COASTER_OK) return r;
-    n = track->count;
-    for (i = 0; i < n; i++) {
-        const vec3 *next = track->cp[(i + 1) % n];
-        track->cp[i][2] = v_sub(next[0], v_sub(next[1], next[0]));
+    int prev = (joint + track->count - 1) % track->count;
+    vec3 j = track->cp[joint][0], *in = &track->cp[prev][2], *out = &track->cp[joint][1];
+    vec3 din = v_sub(*in, j), dout = v_sub(*out, j);
+    if ((flags & COASTER_C1_LONGER) && v_dot(din, din) > v_dot(dout, dout)) {
+        *to = coaster_priv_mirror(j, *in); /* no outgoing handle: it follows the incoming one */
+        return out;
     }
+    *to = coaster_priv_mirror(j, *out);
+    return in;
+}
+
+/* Every joint's new handle checked before any is written: a failure leaves the handles as they were. */
+static coaster_result c1_joints(coaster_track *track, int from, int to, int flags, coaster_status *st)
+{
+    vec3 h;
+    int i;
+    if (flags & ~COASTER_C1_LONGER) return coaster_priv_error(st, COASTER_EINVAL, "unknown C1 flags");
+    for (i = from; i < to; i++) {
+        c1_handle(track, i, flags, &h);
+        if (!coaster_priv_point_ok(h))
+            return coaster_priv_fail(st, COASTER_ERANGE, coaster_priv_at(track->src_line[i], i),
+                                     "a mirrored handle would lie beyond 1e6");
+    }
+    for (i = from; i < to; i++) *c1_handle(track, i, flags, &h) = h; /* joints share no handle */
     track->built_ = 0;
     return COASTER_OK;
+}
+
+coaster_result coaster_track_make_c1(coaster_track *track, coaster_status *st)
+{
+    coaster_result r = coaster_track_close(track, st);
+    return r != COASTER_OK ? r : c1_joints(track, 0, track->count, 0, st);
+}
+
+coaster_result coaster_track_make_joint_c1(coaster_track *track, int joint, int flags, coaster_status *st)
+{
+    coaster_result r = coaster_priv_check_track(track, 0, st);
+    if (r != COASTER_OK) return r;
+    if (joint < 0 || joint >= track->count)
+        return coaster_priv_failn(st, COASTER_EINVAL, coaster_priv_at(0, joint), "no such joint: ", joint, "");
+    return c1_joints(track, joint, joint + 1, flags, st);
 }
 
 float coaster_track_length(const coaster_track *track)

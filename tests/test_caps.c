@@ -58,12 +58,13 @@ static void every_track_call_says_mismatch(void **state)
     EXPECT(coaster_track_add_segment(&other, cp, 0, 0.0f, &st));
     EXPECT(coaster_track_close(&other, &st));
     EXPECT(coaster_track_make_c1(&other, &st));
+    EXPECT(coaster_track_make_joint_c1(&other, 0, COASTER_C1_LONGER, &st));
     EXPECT(coaster_track_build(&other, &st));
     EXPECT(coaster_track_build_table(&other, &st));
     EXPECT(coaster_track_set_bank(&other, COASTER_BANK_NONE, NULL, &st));
     EXPECT(coaster_track_set_segment_bank(&other, 0, 1, 10.0f, &st));
     EXPECT(coaster_track_joint(&other, 0, &j, &st));
-    EXPECT(coaster_track_move_point(&other, 0, 1, cp[1], &st));
+    EXPECT(coaster_track_move_point(&other, 0, 1, cp[1], COASTER_MOVE_MIRROR, &st));
     EXPECT(coaster_track_split_segment(&other, 0, 0.5f, &st));
     EXPECT(coaster_track_remove_segment(&other, 0, &st));
     EXPECT(coaster_track_eval(&other, 0, 0.5f, &p, &st));

@@ -226,6 +226,7 @@ static void corrupted_count_is_refused(void **state)
         assert_int_equal(coaster_track_add_segment(&bad, cp, 0, 0, NULL), COASTER_EINVAL); /* a count out of range */
         assert_int_equal(coaster_track_close(&bad, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_make_c1(&bad, NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_make_joint_c1(&bad, 0, 0, NULL), COASTER_EINVAL);
         {
             coaster_status st;
             assert_int_equal(coaster_track_close(&bad, &st), COASTER_EINVAL);
@@ -248,7 +249,7 @@ static void corrupted_count_is_refused(void **state)
         assert_int_equal(coaster_track_at_distance(&bad, 10.0f, &p, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_lean_at_distance(&bad, 10.0f, &sm, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_cursor_find(&bad, &cur, 10.0f, NULL, NULL, NULL), COASTER_EINVAL);
-        assert_int_equal(coaster_track_move_point(&bad, seg, 1, cp[1], NULL), COASTER_EINVAL);
+        assert_int_equal(coaster_track_move_point(&bad, seg, 1, cp[1], COASTER_MOVE_MIRROR, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_split_segment(&bad, seg, 0.5f, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_remove_segment(&bad, seg, NULL), COASTER_EINVAL);
         assert_int_equal(coaster_track_set_segment_bank(&bad, seg, 1, 10.0f, NULL), COASTER_EINVAL);

@@ -485,7 +485,7 @@ static void editing_while_riding(void **state)
     frac = ride.distance_ / tr.length_;
     p = tr.cp[1][2];
     p.y += 3;
-    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, NULL), COASTER_OK);
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, COASTER_MOVE_MIRROR, NULL), COASTER_OK);
     coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     assert_true(state_finite(&s));

@@ -167,15 +167,15 @@ static void move_point_moves_joint_and_rebuilds(void **state)
     (void)state;
     load_default(&tr);
     before = tr.length_;
-    assert_int_equal(coaster_track_move_point(&tr, 0, 0, p, &st), COASTER_OK);
+    assert_int_equal(coaster_track_move_point(&tr, 0, 0, p, COASTER_MOVE_MIRROR, &st), COASTER_OK);
     assert_memory_equal(&tr.cp[2][3], &p, sizeof p);
     assert_memory_equal(&tr.cp[0][0], &p, sizeof p);
     assert_true(tr.length_ != before);
     p.x = NAN;
     before = tr.length_;
-    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, &st), COASTER_ERANGE);
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, COASTER_MOVE_MIRROR, &st), COASTER_ERANGE);
     assert_float_equal(tr.length_, before, 0);
-    assert_int_equal(coaster_track_move_point(&tr, 5, 2, p, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_track_move_point(&tr, 5, 2, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL);
 }
 
 /* Two segments that do not join: the car would teleport at the seam, so build refuses. */

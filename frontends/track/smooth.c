@@ -44,34 +44,20 @@ static void report_moved(const coaster_track *before, const coaster_track *after
             "%.4f -> %.4f 1/m\n", what, n, n == 1 ? "" : "s", k0, k1, j0, j1);
 }
 
-static float handle_len(coaster_vec3 joint, coaster_vec3 h)
-{
-    float dx = h.x - joint.x, dy = h.y - joint.y, dz = h.z - joint.z;
-    return sqrtf(dx * dx + dy * dy + dz * dz);
-}
-
-/* *h becomes the mirror of `other` through the joint. */
-static void mirror(coaster_vec3 *h, coaster_vec3 joint, coaster_vec3 other)
-{
-    h->x = 2.0f * joint.x - other.x;
-    h->y = 2.0f * joint.y - other.y;
-    h->z = 2.0f * joint.z - other.z;
-}
-
-/* C1 where a joint kinks: the shorter of its two handles becomes the mirror of the longer (so a
- * zero-length handle takes its direction from the other); joints without a kink keep theirs. */
+/* C1 where a joint kinks, by the library's rule (the shorter of its two handles becomes the mirror
+ * of the longer); joints without a kink keep theirs. */
 static coaster_result mirror_kinks(coaster_track *t, coaster_status *st)
 {
+    unsigned char kinked[COASTER_MAX_SEGMENTS];
     int s, n = t->count;
+    coaster_result r;
     for (s = 0; s < n; s++) {
         coaster_joint j;
-        const coaster_vec3 *next = t->cp[(s + 1) % n];
-        coaster_result r = coaster_track_joint(t, (s + 1) % n, &j, st); /* read from the build, before any change */
-        if (r != COASTER_OK) return r;
-        if (j.kink_deg <= SMOOTH_KINK) continue;
-        if (handle_len(next[0], next[1]) >= handle_len(next[0], t->cp[s][2])) mirror(&t->cp[s][2], next[0], next[1]);
-        else mirror(&t->cp[(s + 1) % n][1], next[0], t->cp[s][2]); /* no outgoing handle: it follows the incoming one */
+        if ((r = coaster_track_joint(t, s, &j, st)) != COASTER_OK) return r; /* all read from the build first */
+        kinked[s] = j.kink_deg > SMOOTH_KINK;
     }
+    for (s = 0; s < n; s++)
+        if (kinked[s] && (r = coaster_track_make_joint_c1(t, s, COASTER_C1_LONGER, st)) != COASTER_OK) return r;
     return COASTER_OK;
 }
 

@@ -1,7 +1,6 @@
 /* edit.c - see edit.h. */
 #include <math.h>
 #include <stddef.h>
-#include <stdio.h>
 #include <string.h>
 #include "edit.h"
 #include "vec.h"
@@ -95,50 +94,10 @@ int edit_redo(edit *ed, coaster_track *tr)
 int edit_can_undo(const edit *ed) { return ed->back; }
 int edit_can_redo(const edit *ed) { return ed->fwd; }
 
-static int point_ok(coaster_vec3 p)
-{
-    return fabsf(p.x) <= COASTER_MAX_COORD && fabsf(p.y) <= COASTER_MAX_COORD && fabsf(p.z) <= COASTER_MAX_COORD;
-}
-
-/* The points pt's move changes with it: a joint's handles go along; a handle's opposite mirrors
- * it through the joint (unless joints are broken). */
-static void move_points(const edit *ed, coaster_track *tr, int s, int pt, coaster_vec3 pos)
-{
-    int n = tr->count, prev = (s + n - 1) % n, next = (s + 1) % n;
-    coaster_vec3 d = vec_sub(pos, tr->cp[s][pt]);
-    tr->cp[s][pt] = pos;
-    if (pt == 0) {
-        tr->cp[prev][3] = pos;
-        tr->cp[s][1] = vec_add(tr->cp[s][1], d);
-        tr->cp[prev][2] = vec_add(tr->cp[prev][2], d);
-    } else if (!ed->broken) {
-        coaster_vec3 joint = pt == 1 ? tr->cp[s][0] : tr->cp[s][3];
-        coaster_vec3 *other = pt == 1 ? &tr->cp[prev][2] : &tr->cp[next][1];
-        *other = vec_add(joint, vec_sub(joint, pos));
-    }
-}
-
 int edit_move(edit *ed, coaster_track *tr, int s, int pt, coaster_vec3 pos, coaster_status *st)
 {
-    coaster_vec3 saved[COASTER_MAX_SEGMENTS][4];
-    int n = tr->count, i, k, ok = 1;
-    if (s < 0 || s >= n || pt < 0 || pt > 2) {
-        st->code = COASTER_EINVAL;
-        snprintf(st->message, sizeof st->message, "no such control point");
-        return -1;
-    }
-    memcpy(saved, tr->cp, (size_t)n * sizeof saved[0]);
-    move_points(ed, tr, s, pt, pos);
-    for (i = 0; i < n; i++)
-        for (k = 0; k < 4; k++) ok &= point_ok(tr->cp[i][k]);
-    if (ok && coaster_track_build(tr, st) == COASTER_OK) return 0;
-    if (!ok) {
-        st->code = COASTER_ERANGE;
-        snprintf(st->message, sizeof st->message, "a control point would lie beyond 1e6 m: not moved");
-    }
-    memcpy(tr->cp, saved, (size_t)n * sizeof saved[0]);
-    coaster_track_build(tr, NULL);
-    return -1;
+    int flags = ed->broken ? COASTER_MOVE_BREAK : COASTER_MOVE_MIRROR;
+    return coaster_track_move_point(tr, s, pt, pos, flags, st) == COASTER_OK ? 0 : -1;
 }
 
 int edit_insert(edit *ed, coaster_track *tr, int s, coaster_status *st)

@@ -37,8 +37,9 @@ typedef struct edit {
 
 /* Start on a built track; from_files: its segments are the files' (else a random track's). */
 void edit_init(edit *ed, const coaster_track *tr, int from_files);
-/* Move point pt (0..2) of segment s to pos, as said above; rebuilds. 0, or -1 with st filled (a
- * point beyond COASTER_MAX_COORD): the track unchanged. Not yet a step: edit_commit makes it one. */
+/* Move point pt (0..3) of segment s to pos, as said above (coaster_track_move_point, with
+ * COASTER_MOVE_BREAK while the joints are broken); rebuilds. 0, or -1 with st filled (a point
+ * beyond COASTER_MAX_COORD): the track unchanged. Not yet a step: edit_commit makes it one. */
 int edit_move(edit *ed, coaster_track *tr, int s, int pt, coaster_vec3 pos, coaster_status *st);
 /* The track as it is now becomes an undo step, if it changed (the redo steps go). 1 if it did. */
 int edit_commit(edit *ed, const coaster_track *tr);
