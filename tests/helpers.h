@@ -79,6 +79,40 @@ static inline void make_circle(coaster_track *tr, float r, float y)
     assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
 }
 
+/* A flat loop of four C1 joints, (0,2,0) (40,2,0) (40,2,40) (0,2,40), every control point's
+ * coordinates small integers (so a move's sums and mirrors are exact); built. */
+static inline void make_c1_square(coaster_track *tr)
+{
+    static const coaster_vec3 q[4][4] = {
+        {{0, 2, 0}, {10, 2, -6}, {30, 2, -6}, {40, 2, 0}},
+        {{40, 2, 0}, {50, 2, 6}, {50, 2, 34}, {40, 2, 40}},
+        {{40, 2, 40}, {30, 2, 46}, {10, 2, 46}, {0, 2, 40}},
+        {{0, 2, 40}, {-10, 2, 34}, {-10, 2, 6}, {0, 2, 0}},
+    };
+    int i;
+    coaster_track_init(tr);
+    for (i = 0; i < 4; i++) assert_int_equal(coaster_track_add_segment(tr, q[i], 0, 0.0f, NULL), COASTER_OK);
+    assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
+}
+
+/* Which control points differ between a and b (same count, at most 8 segments): bit 4 s + i. */
+static inline unsigned points_changed(const coaster_track *a, const coaster_track *b)
+{
+    unsigned m = 0;
+    int s, i;
+    for (s = 0; s < a->count && s < 8; s++)
+        for (i = 0; i < 4; i++)
+            if (memcmp(&a->cp[s][i], &b->cp[s][i], sizeof a->cp[s][i])) m |= 1u << (4 * s + i);
+    return m;
+}
+#define PT(s, i) (1u << (4 * (s) + (i)))
+
+/* p is (x, y, z) to the bit. */
+static inline void point_is(coaster_vec3 p, float x, float y, float z)
+{
+    if (!(p.x == x && p.y == y && p.z == z)) fail_msg("(%.9g, %.9g, %.9g), not (%g, %g, %g)", p.x, p.y, p.z, x, y, z);
+}
+
 /* A vertical loop of radius 10 m whose far side is 3 m off the near side's plane (so a rider
  * feels little sideways), foot at y = 1, top at 21; closed and built. */
 static inline void make_vertical_loop(coaster_track *tr)

@@ -1,6 +1,7 @@
-/* test_edit.c - the editor's calls: coaster_track_split_segment (the curve unchanged, sections
- * re-mapped, the roll kept) and coaster_track_remove_segment (the neighbours joined, a split
- * undone), and their refusals, each with the status filled and the track untouched. */
+/* test_edit.c - the editor's calls: coaster_track_move_point (a joint carries its handles, a
+ * handle's opposite mirrors it or, broken, stays), coaster_track_split_segment (the curve
+ * unchanged, sections re-mapped, the roll kept) and coaster_track_remove_segment (the neighbours
+ * joined, a split undone), and their refusals, each with the status filled and the track untouched. */
 #include "helpers.h"
 
 static coaster_track tr, before;
@@ -293,9 +294,118 @@ static void an_unbuilt_track_stays_unbuilt(void **state)
     assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
 }
 
+/* Joint 1, (40, 2, 0), moved by (3, 3, -2): both segments' ends and the two handles beside it
+ * move by exactly that, nothing else; the joint stays C1. Moved as segment 0's point 3, or with
+ * COASTER_MOVE_BREAK (which is for handles), the same points. */
+static void a_joint_carries_its_handles(void **state)
+{
+    static coaster_track first;
+    const coaster_vec3 to = {43, 5, -2};
+    coaster_status st;
+    (void)state;
+    make_c1_square(&tr);
+    before = tr;
+    assert_int_equal(coaster_track_move_point(&tr, 1, 0, to, COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    point_is(tr.cp[1][0], 43, 5, -2);
+    point_is(tr.cp[0][3], 43, 5, -2);
+    point_is(tr.cp[0][2], 33, 5, -8); /* (30, 2, -6) + (3, 3, -2) */
+    point_is(tr.cp[1][1], 53, 5, 4);  /* (50, 2, 6) + (3, 3, -2) */
+    assert_int_equal(points_changed(&tr, &before), PT(0, 2) | PT(0, 3) | PT(1, 0) | PT(1, 1));
+    assert_true(kink(&tr, 1) < 1e-3f);
+    assert_true(coaster_track_length(&tr) != coaster_track_length(&before)); /* rebuilt */
+    first = tr;
+    make_c1_square(&tr);
+    assert_int_equal(coaster_track_move_point(&tr, 0, 3, to, COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    assert_memory_equal(tr.cp, first.cp, sizeof tr.cp[0] * 4);
+    make_c1_square(&tr);
+    assert_int_equal(coaster_track_move_point(&tr, 1, 0, to, COASTER_MOVE_BREAK, &st), COASTER_OK);
+    assert_memory_equal(tr.cp, first.cp, sizeof tr.cp[0] * 4);
+    /* the joint where the last segment meets the first, moved by (-1, 0, 1) */
+    make_c1_square(&tr);
+    assert_int_equal(coaster_track_move_point(&tr, 0, 0, V(-1, 2, 1), COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    point_is(tr.cp[3][3], -1, 2, 1);
+    point_is(tr.cp[3][2], -11, 2, 7);
+    point_is(tr.cp[0][1], 9, 2, -5);
+    assert_int_equal(points_changed(&tr, &before), PT(0, 0) | PT(0, 1) | PT(3, 2) | PT(3, 3));
+}
+
+/* A handle moved: the opposite handle becomes its reflection through the joint (the joint
+ * stays C1), on either side of a segment and across the wrap; nothing else moves. */
+static void a_handle_mirrors_its_opposite(void **state)
+{
+    coaster_status st;
+    (void)state;
+    make_c1_square(&tr);
+    before = tr;
+    /* segment 1's first handle: segment 0's last one mirrors it through (40, 2, 0) */
+    assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(52, 7, 10), COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    point_is(tr.cp[1][1], 52, 7, 10);
+    point_is(tr.cp[0][2], 28, -3, -10);
+    assert_int_equal(points_changed(&tr, &before), PT(0, 2) | PT(1, 1));
+    assert_true(kink(&tr, 1) < 1e-3f);
+    /* segment 1's last handle: segment 2's first one mirrors it through (40, 2, 40) */
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, V(47, 0, 31), COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    point_is(tr.cp[2][1], 33, 4, 49);
+    assert_int_equal(points_changed(&tr, &before), PT(0, 2) | PT(1, 1) | PT(1, 2) | PT(2, 1));
+    assert_true(kink(&tr, 2) < 1e-3f);
+    /* segment 0's first handle: the last segment's last one, across the wrap */
+    assert_int_equal(coaster_track_move_point(&tr, 0, 1, V(12, 2, -8), COASTER_MOVE_MIRROR, &st), COASTER_OK);
+    point_is(tr.cp[3][2], -12, 2, 8);
+    assert_true(kink(&tr, 0) < 1e-3f);
+}
+
+/* COASTER_MOVE_BREAK: the handle moves alone, the opposite one stays; the joint kinks. */
+static void a_broken_joint_leaves_the_opposite(void **state)
+{
+    coaster_status st;
+    (void)state;
+    make_c1_square(&tr);
+    before = tr;
+    assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(52, 7, 10), COASTER_MOVE_BREAK, &st), COASTER_OK);
+    point_is(tr.cp[1][1], 52, 7, 10);
+    assert_int_equal(points_changed(&tr, &before), PT(1, 1));
+    assert_true(kink(&tr, 1) > 1.0f);
+    assert_int_equal(coaster_track_move_point(&tr, 1, 2, V(47, 0, 31), COASTER_MOVE_BREAK, &st), COASTER_OK);
+    assert_int_equal(points_changed(&tr, &before), PT(1, 1) | PT(1, 2));
+    assert_true(kink(&tr, 2) > 1.0f);
+}
+
+/* A move refused leaves the whole track as it was: no such point or flag, a position or a
+ * carried or mirrored handle beyond 1e6, a track not built. */
+static void a_refused_move_leaves_the_track(void **state)
+{
+    coaster_status st;
+    coaster_vec3 p = {41, 2, 1};
+    (void)state;
+    make_c1_square(&tr);
+    before = tr;
+    refused(coaster_track_move_point(&tr, 4, 0, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL, &st, "no such control point");
+    refused(coaster_track_move_point(&tr, -1, 0, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL, &st, "no such control point");
+    refused(coaster_track_move_point(&tr, 0, 4, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL, &st, "no such control point");
+    refused(coaster_track_move_point(&tr, 0, 1, p, 2, &st), COASTER_EINVAL, &st, "flags");
+    refused(coaster_track_move_point(&tr, 0, 1, V(NAN, 2, 0), COASTER_MOVE_MIRROR, &st), COASTER_ERANGE, &st, "1e6");
+    refused(coaster_track_move_point(&tr, 0, 1, V(2e6f, 2, 0), COASTER_MOVE_BREAK, &st), COASTER_ERANGE, &st, "1e6");
+    /* in range itself, its mirror through (40, 2, 0) at x = 1000070 is not; broken, it moves */
+    refused(coaster_track_move_point(&tr, 1, 1, V(-999990, 2, 0), COASTER_MOVE_MIRROR, &st), COASTER_ERANGE, &st, "1e6");
+    assert_int_equal(st.segment, 1);
+    /* the joint in range, its handle (50, 2, 6) carried to x = 1000005 not */
+    refused(coaster_track_move_point(&tr, 1, 0, V(999995, 2, 0), COASTER_MOVE_BREAK, &st), COASTER_ERANGE, &st, "1e6");
+    assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(-999990, 2, 0), COASTER_MOVE_BREAK, &st), COASTER_OK);
+    assert_int_equal(points_changed(&tr, &before), PT(1, 1));
+    assert_int_equal(coaster_track_move_point(NULL, 0, 0, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL);
+    make_c1_square(&tr);
+    tr.built_ = 0; /* as add_segment leaves it */
+    before = tr;
+    refused(coaster_track_move_point(&tr, 0, 1, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL, &st, "not built");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_joint_carries_its_handles),
+        cmocka_unit_test(a_handle_mirrors_its_opposite),
+        cmocka_unit_test(a_broken_joint_leaves_the_opposite),
+        cmocka_unit_test(a_refused_move_leaves_the_track),
         cmocka_unit_test(split_keeps_the_curve),
         cmocka_unit_test(sections_are_remapped),
         cmocka_unit_test(split_between_fixed_rolls_keeps_the_roll),

@@ -1,5 +1,6 @@
 /* test_smooth.c - coaster_track_make_c2: tangent and curvature carry on through every joint, the
- * joint points kept; a spline that is C2 already keeps its shape; the refusals. */
+ * joint points kept; a spline that is C2 already keeps its shape; the refusals. The one C1 rule
+ * (coaster_track_make_c1, _make_joint_c1): a handle becomes the other's reflection. */
 #include "helpers.h"
 
 static coaster_track tr, before;
@@ -103,6 +104,95 @@ static void refusals_fill_the_status(void **state)
     assert_int_equal(coaster_track_make_c2(NULL, &st), COASTER_EINVAL);
 }
 
+/* Joint 1 of the square, (40, 2, 0), kinked: its incoming handle set to (30, 2, -2) (shorter
+ * than the outgoing (50, 2, 6)), or to (20, 2, -8) (longer). The rule mirrors the outgoing one;
+ * COASTER_C1_LONGER the longer one; only that joint's handle moves, and the track is not built. */
+static void one_joint_made_c1(void **state)
+{
+    coaster_status st;
+    (void)state;
+    make_c1_square(&tr);
+    tr.cp[0][2] = V(30, 2, -2);
+    before = tr;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 1, 0, &st), COASTER_OK);
+    point_is(tr.cp[0][2], 30, 2, -6);
+    assert_int_equal(points_changed(&tr, &before), PT(0, 2));
+    assert_true(coaster_track_length(&tr) == 0.0f); /* not built: the caller builds */
+    tr = before;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 1, COASTER_C1_LONGER, &st), COASTER_OK);
+    point_is(tr.cp[0][2], 30, 2, -6);
+    /* the incoming handle the longer: the outgoing one becomes its reflection */
+    make_c1_square(&tr);
+    tr.cp[0][2] = V(20, 2, -8);
+    before = tr;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 1, COASTER_C1_LONGER, &st), COASTER_OK);
+    point_is(tr.cp[1][1], 60, 2, 8);
+    assert_int_equal(points_changed(&tr, &before), PT(1, 1));
+    tr = before;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 1, 0, &st), COASTER_OK);
+    point_is(tr.cp[0][2], 30, 2, -6);
+    /* a zero-length outgoing handle takes the incoming one's direction; across the wrap too */
+    make_c1_square(&tr);
+    tr.cp[0][1] = tr.cp[0][0];
+    before = tr;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 0, COASTER_C1_LONGER, &st), COASTER_OK);
+    point_is(tr.cp[0][1], 10, 2, -6); /* (0, 2, 0) - ((-10, 2, 6) - (0, 2, 0)) */
+    assert_int_equal(points_changed(&tr, &before), PT(0, 1));
+}
+
+/* make_c1 is the per-joint rule at every joint, to the bit, on kinked tracks. */
+static void make_c1_is_the_joint_rule_everywhere(void **state)
+{
+    static coaster_track each;
+    uint32_t seed = 11;
+    int k, s, i;
+    (void)state;
+    for (k = 0; k < 10; k++) {
+        coaster_track_init(&tr);
+        for (s = 0; s < 2 + k % 5; s++) {
+            coaster_vec3 q[4];
+            for (i = 0; i < 4; i++) q[i] = V(80 * test_rand(&seed) - 40, 20 * test_rand(&seed), 80 * test_rand(&seed) - 40);
+            assert_int_equal(coaster_track_add_segment(&tr, q, 0, 0, NULL), COASTER_OK);
+        }
+        coaster_track_close(&tr, NULL);
+        each = tr;
+        assert_int_equal(coaster_track_make_c1(&tr, NULL), COASTER_OK);
+        for (s = 0; s < each.count; s++) assert_int_equal(coaster_track_make_joint_c1(&each, s, 0, NULL), COASTER_OK);
+        assert_memory_equal(tr.cp, each.cp, (size_t)tr.count * sizeof tr.cp[0]);
+        assert_int_equal(coaster_track_build(&tr, NULL), COASTER_OK);
+        for (s = 0; s < tr.count; s++) {
+            coaster_joint j;
+            assert_int_equal(coaster_track_joint(&tr, s, &j, NULL), COASTER_OK);
+            assert_true(j.kink_deg < 0.01f);
+        }
+    }
+}
+
+/* Refused, the track is as it was: no such joint or flag, a mirrored handle beyond 1e6 (make_c1:
+ * no handle moved). */
+static void c1_refusals_leave_the_track(void **state)
+{
+    coaster_status st;
+    (void)state;
+    make_c1_square(&tr);
+    before = tr;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 4, 0, &st), COASTER_EINVAL);
+    assert_non_null(strstr(st.message, "no such joint"));
+    assert_int_equal(coaster_track_make_joint_c1(&tr, -1, 0, &st), COASTER_EINVAL);
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 0, 2, &st), COASTER_EINVAL);
+    assert_non_null(strstr(st.message, "flags"));
+    assert_int_equal(coaster_track_make_joint_c1(NULL, 0, 0, &st), COASTER_EINVAL);
+    assert_memory_equal(&tr, &before, sizeof tr);
+    /* segment 1's outgoing handle at x = -999990: its mirror through (40, 2, 0) would be at 1000070 */
+    tr.cp[1][1] = V(-999990, 2, 0);
+    before = tr;
+    assert_int_equal(coaster_track_make_joint_c1(&tr, 1, 0, &st), COASTER_ERANGE);
+    assert_int_equal(st.segment, 1);
+    assert_memory_equal(&tr, &before, sizeof tr);
+    assert_int_equal(coaster_track_make_c1(&tr, &st), COASTER_ERANGE);
+    assert_memory_equal(tr.cp, before.cp, 4 * sizeof tr.cp[0]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -110,6 +200,9 @@ int main(void)
         cmocka_unit_test(a_circle_stays_round_and_twice_moves_nothing),
         cmocka_unit_test(random_kinked_tracks_become_c2),
         cmocka_unit_test(refusals_fill_the_status),
+        cmocka_unit_test(one_joint_made_c1),
+        cmocka_unit_test(make_c1_is_the_joint_rule_everywhere),
+        cmocka_unit_test(c1_refusals_leave_the_track),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
