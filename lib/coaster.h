@@ -306,7 +306,7 @@ COASTER_API coaster_result coaster_track_close(coaster_track *track, coaster_sta
 /* Optional: make the closed track C1 at every joint by mirroring handles
  * (each incoming handle becomes the reflection of the outgoing one). */
 COASTER_API coaster_result coaster_track_make_c1(coaster_track *track, coaster_status *st);
-/* The same rule at the one joint where `joint` begins (no closing; not built): or, with
+/* The same rule at the one joint where segment `joint` begins (nothing closed; not built) or, with
  * COASTER_C1_LONGER, the shorter of its two handles becomes the reflection of the longer (a
  * zero-length one takes the other's direction). COASTER_ERANGE for a handle beyond 1e6 (make_c1
  * too: then no handle moved). */
