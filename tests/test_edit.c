@@ -330,44 +330,36 @@ static void a_joint_carries_its_handles(void **state)
 }
 
 /* A handle moved: the opposite handle becomes its reflection through the joint (the joint
- * stays C1), on either side of a segment and across the wrap; nothing else moves. */
-static void a_handle_mirrors_its_opposite(void **state)
+ * stays C1), on either side of a segment and across the wrap; with COASTER_MOVE_BREAK it stays
+ * where it is (the joint kinks). Nothing else moves. */
+static void a_handle_mirrors_its_opposite_unless_broken(void **state)
 {
     coaster_status st;
+    int f;
     (void)state;
-    make_c1_square(&tr);
-    before = tr;
-    /* segment 1's first handle: segment 0's last one mirrors it through (40, 2, 0) */
-    assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(52, 7, 10), COASTER_MOVE_MIRROR, &st), COASTER_OK);
-    point_is(tr.cp[1][1], 52, 7, 10);
-    point_is(tr.cp[0][2], 28, -3, -10);
-    assert_int_equal(points_changed(&tr, &before), PT(0, 2) | PT(1, 1));
-    assert_true(kink(&tr, 1) < 1e-3f);
-    /* segment 1's last handle: segment 2's first one mirrors it through (40, 2, 40) */
-    assert_int_equal(coaster_track_move_point(&tr, 1, 2, V(47, 0, 31), COASTER_MOVE_MIRROR, &st), COASTER_OK);
-    point_is(tr.cp[2][1], 33, 4, 49);
-    assert_int_equal(points_changed(&tr, &before), PT(0, 2) | PT(1, 1) | PT(1, 2) | PT(2, 1));
-    assert_true(kink(&tr, 2) < 1e-3f);
-    /* segment 0's first handle: the last segment's last one, across the wrap */
-    assert_int_equal(coaster_track_move_point(&tr, 0, 1, V(12, 2, -8), COASTER_MOVE_MIRROR, &st), COASTER_OK);
-    point_is(tr.cp[3][2], -12, 2, 8);
-    assert_true(kink(&tr, 0) < 1e-3f);
-}
-
-/* COASTER_MOVE_BREAK: the handle moves alone, the opposite one stays; the joint kinks. */
-static void a_broken_joint_leaves_the_opposite(void **state)
-{
-    coaster_status st;
-    (void)state;
-    make_c1_square(&tr);
-    before = tr;
-    assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(52, 7, 10), COASTER_MOVE_BREAK, &st), COASTER_OK);
-    point_is(tr.cp[1][1], 52, 7, 10);
-    assert_int_equal(points_changed(&tr, &before), PT(1, 1));
-    assert_true(kink(&tr, 1) > 1.0f);
-    assert_int_equal(coaster_track_move_point(&tr, 1, 2, V(47, 0, 31), COASTER_MOVE_BREAK, &st), COASTER_OK);
-    assert_int_equal(points_changed(&tr, &before), PT(1, 1) | PT(1, 2));
-    assert_true(kink(&tr, 2) > 1.0f);
+    for (f = 0; f < 2; f++) {
+        int flags = f ? COASTER_MOVE_BREAK : COASTER_MOVE_MIRROR;
+        unsigned opp[3] = {PT(0, 2), PT(2, 1), PT(3, 2)}; /* the opposite handles, mirrored or kept */
+        if (f) opp[0] = opp[1] = opp[2] = 0;
+        make_c1_square(&tr);
+        before = tr;
+        /* segment 1's first handle: segment 0's last one mirrors it through (40, 2, 0) */
+        assert_int_equal(coaster_track_move_point(&tr, 1, 1, V(52, 7, 10), flags, &st), COASTER_OK);
+        point_is(tr.cp[1][1], 52, 7, 10);
+        if (!f) point_is(tr.cp[0][2], 28, -3, -10);
+        assert_int_equal(points_changed(&tr, &before), PT(1, 1) | opp[0]);
+        assert_true(f ? kink(&tr, 1) > 1.0f : kink(&tr, 1) < 1e-3f);
+        /* segment 1's last handle: segment 2's first one mirrors it through (40, 2, 40) */
+        assert_int_equal(coaster_track_move_point(&tr, 1, 2, V(47, 0, 31), flags, &st), COASTER_OK);
+        if (!f) point_is(tr.cp[2][1], 33, 4, 49);
+        assert_int_equal(points_changed(&tr, &before), PT(1, 1) | PT(1, 2) | opp[0] | opp[1]);
+        assert_true(f ? kink(&tr, 2) > 1.0f : kink(&tr, 2) < 1e-3f);
+        /* segment 0's first handle: the last segment's last one, across the wrap */
+        assert_int_equal(coaster_track_move_point(&tr, 0, 1, V(12, 2, -8), flags, &st), COASTER_OK);
+        if (!f) point_is(tr.cp[3][2], -12, 2, 8);
+        assert_int_equal(points_changed(&tr, &before), PT(0, 1) | PT(1, 1) | PT(1, 2) | opp[0] | opp[1] | opp[2]);
+        assert_true(f ? kink(&tr, 0) > 1.0f : kink(&tr, 0) < 1e-3f);
+    }
 }
 
 /* A move refused leaves the whole track as it was: no such point or flag, a position or a
@@ -403,8 +395,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_joint_carries_its_handles),
-        cmocka_unit_test(a_handle_mirrors_its_opposite),
-        cmocka_unit_test(a_broken_joint_leaves_the_opposite),
+        cmocka_unit_test(a_handle_mirrors_its_opposite_unless_broken),
         cmocka_unit_test(a_refused_move_leaves_the_track),
         cmocka_unit_test(split_keeps_the_curve),
         cmocka_unit_test(sections_are_remapped),
