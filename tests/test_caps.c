@@ -169,13 +169,14 @@ static void broken_mark_is_refused_by_every_call(void **state)
     EXPECT(coaster_track_add_segment(&t, cp, 0, 0.0f, &st));
     EXPECT(coaster_track_close(&t, &st));
     EXPECT(coaster_track_make_c1(&t, &st));
+    EXPECT(coaster_track_make_joint_c1(&t, 0, COASTER_C1_LONGER, &st));
     EXPECT(coaster_track_make_c2(&t, &st));
     EXPECT(coaster_track_build(&t, &st));
     EXPECT(coaster_track_build_table(&t, &st));
     EXPECT(coaster_track_set_bank(&t, COASTER_BANK_NONE, NULL, &st));
     EXPECT(coaster_track_set_segment_bank(&t, 0, 1, 10.0f, &st));
     EXPECT(coaster_track_joint(&t, 0, &j, &st));
-    EXPECT(coaster_track_move_point(&t, 0, 1, cp[1], &st));
+    EXPECT(coaster_track_move_point(&t, 0, 1, cp[1], COASTER_MOVE_MIRROR, &st));
     EXPECT(coaster_track_split_segment(&t, 0, 0.5f, &st));
     EXPECT(coaster_track_remove_segment(&t, 0, &st));
     EXPECT(coaster_track_point(&t, 0, 0.5f, COASTER_POINT_ALL, &p, &st));
