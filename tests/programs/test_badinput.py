@@ -22,7 +22,6 @@ CASES = [  # name, contents, the "file:line" the message must name (None: the fi
     ("comments-only", "# nothing\n\n# here\n", 3, "no control points"),
     ("nul-byte", "0 0 0\n0 \0 0\n", 2, "NUL"),
     ("overlong-line", "0 0 0" + " " * 300 + "\n", 1, "longer than"),
-    ("too-many-segments", "1 2 3\n" * (4 * 33), 4 * 32 + 1, "more than 32"),
     ("zero-length", "5 5 5\n5 5 5\n5 5 5\n5 5 5\n", 1, "zero length"),
     ("section-speed", "brake 101\n0 0 0\n1 0 0\n2 1 0\n3 1 0\n", 1, "(0, 100]"),
     ("section-range", "station from 0.5 to 0.5\n0 0 0\n1 0 0\n2 1 0\n3 1 0\n", 1, "before its 'to'"),
@@ -57,6 +56,26 @@ def test_every_rejection_class_in_every_program():
     good = os.path.join(os.path.dirname(__file__), "..", "..", "data", "track-1.txt")
     check("second-file", ["--track", good, "--track", os.path.join(d, "nan.txt")], out, ["nan.txt:1:"])
     assert sorted(os.listdir(d)) == sorted([c[0] + ".txt" for c in CASES] + ["out.existing"]), os.listdir(d)
+
+
+def test_more_segments_than_0_3_took_are_not_refused():
+    """0.3 refused a 33rd segment (its compiled capacity of 32); since 0.4 a track holds what it loads."""
+    import math
+    d = tmpdir()
+    path = os.path.join(d, "forty.txt")
+    n, r = 40, 60.0
+    k = 4.0 / 3.0 * math.tan(math.pi / (2 * n)) * r
+    with open(path, "w") as f:
+        for s in range(n):
+            a, b = 2 * math.pi * s / n, 2 * math.pi * (s + 1) / n
+            p0, p3 = (r * math.cos(a), r * math.sin(a)), (r * math.cos(b), r * math.sin(b))
+            t0, t3 = (-math.sin(a), math.cos(a)), (-math.sin(b), math.cos(b))
+            pts = [p0, (p0[0] + k * t0[0], p0[1] + k * t0[1]), (p3[0] - k * t3[0], p3[1] - k * t3[1]), p3]
+            f.write("".join(f"{x:.6f} 2 {z:.6f}\n" for x, z in pts))
+    r1 = run([prog("coaster-track"), "info", "--track", path])
+    assert r1.returncode == 0 and "40 segments" in r1.stdout, r1.stderr
+    r2 = run([prog("coaster-ride"), "--track", path, "--mode", "constant", "--seconds", "5", "--quiet"])
+    assert r2.returncode == 0, r2.stderr
 
 
 def test_absurd_flags_exit_2_quickly():

@@ -95,7 +95,9 @@ def test_coaster_pc_carries_the_flag():
     r = run(["make", "--no-print-directory", "-s", "-C", ROOT, "NO_DEPS=1", "BUILD=" + build, "CC=s390x-linux-gnu-gcc", pc])
     assert r.returncode == 0, r.stderr
     cflags = [l for l in open(pc) if l.startswith("Cflags:")][0]
-    assert "-ffp-contract=off -fexcess-precision=fast -D" in cflags, cflags
+    # the float flag, and since 0.4 no capacity (the sizes are chosen at run time)
+    assert cflags.rstrip().endswith("-ffp-contract=off -fexcess-precision=fast"), cflags
+    assert "-DCOASTER" not in cflags, cflags
     r = run(["make", "--no-print-directory", "-s", "-C", ROOT, "NO_DEPS=1", "BUILD=" + build, "CC=gcc", pc])
     cflags = [l for l in open(pc) if l.startswith("Cflags:")][0]
     assert "excess" not in cflags and "  " not in cflags, cflags
