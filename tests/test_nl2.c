@@ -1,5 +1,5 @@
-/* test_nl2.c - the NoLimits 2 CSV round trip (frontends/track/nl2.c): the default track and
- * random seeds 1..20 exported at the default step and imported at the default tolerance come
+/* test_nl2.c - the NoLimits 2 CSV round trip (frontends/track/nl2.c): the default track, a
+ * 1,200 m track of 200 segments with two corkscrews that unwind, and random seeds 1..100 exported at the default step and imported at the default tolerance come
  * back within the tolerance at every one of the original's table samples, roll within 1 degree
  * there, and a lap within 1% of the original's time (both ridden as bare curves: the CSV holds
  * no lifts or sections, so both are stripped of them and ridden over a floor speed). Since 0.4 the
@@ -10,7 +10,7 @@
 #include "helpers.h"
 #include "nl2.h"
 
-#define SEEDS 20
+#define SEEDS 100
 #define ROLL_LIMIT_DEG 1.0
 #define LAP_LIMIT 0.01
 
@@ -140,10 +140,12 @@ static void round_trip(const char *what, trip *t)
                   t->lap_orig, t->lap_imp, 100.0 * (t->lap_imp / t->lap_orig - 1.0), t->rep.max_kink);
 }
 
+/* The documented round trip: rows within the tolerance and NL2_ROLL_FIT_DEG, the original's every
+ * sample within the tolerance and ROLL_LIMIT_DEG, a lap within LAP_LIMIT. */
 static int check(const trip *t)
 {
-    return t->segments > 0 && t->pos_err <= NL2_TOLERANCE_DEFAULT && t->roll_err <= ROLL_LIMIT_DEG &&
-           fabs(t->lap_imp / t->lap_orig - 1.0) <= LAP_LIMIT;
+    return t->segments > 0 && t->rep.max_error <= NL2_TOLERANCE_DEFAULT && t->rep.max_roll_error <= NL2_ROLL_FIT_DEG &&
+           t->pos_err <= NL2_TOLERANCE_DEFAULT && t->roll_err <= ROLL_LIMIT_DEG && fabs(t->lap_imp / t->lap_orig - 1.0) <= LAP_LIMIT;
 }
 
 static void default_track(void **state)
@@ -167,11 +169,55 @@ static void default_track(void **state)
     if (!check(&t)) fail_msg("default: %s", t.segments < 0 ? err : "outside the tolerances");
 }
 
+/* Point and velocity (d/dtheta) of the big track's centreline: a 191 m ring with three hills. */
+static coaster_vec3 ring_at(double th, double scale)
+{
+    return V((float)(scale * 191.0 * cos(th)), (float)(20.0 * (scale == 1.0) + 6.0 * scale * sin(3.0 * th)),
+             (float)(scale * 191.0 * sin(th)));
+}
+static coaster_vec3 ring_dir(double th)
+{
+    return V((float)(-191.0 * sin(th)), (float)(18.0 * cos(3.0 * th)), (float)(191.0 * cos(th)));
+}
+
+/* 200 cubic segments (Hermite to Bezier), a corkscrew rolling +360 degrees over segments 40..45
+ * and one rolling back over 120..125: 1,202.7 m, net roll 0. */
+static void make_big_track(coaster_track *tr)
+{
+    const int n = 200;
+    int s;
+    track_new(tr, n);
+    for (s = 0; s < n; s++) {
+        double a = 2.0 * M_PI * s / n, b = 2.0 * M_PI * (s + 1) / n, h = (b - a) / 3.0;
+        coaster_vec3 q[4];
+        q[0] = ring_at(a, 1.0), q[3] = ring_at(b, 1.0);
+        q[1] = vadd(q[0], vscale(ring_dir(a), (float)h)), q[2] = vsub(q[3], vscale(ring_dir(b), (float)h));
+        assert_int_equal(coaster_track_add_segment(tr, q, s == 0, 0.0f, NULL), COASTER_OK);
+        if (s == 0 || (s >= 40 && s <= 46) || (s >= 120 && s <= 125))
+            assert_int_equal(coaster_track_set_segment_bank(tr, s, 1, s == 0 ? 0.0f : s <= 46 ? 72.0f * (float)(s > 45 ? 5 : s - 40)
+                                                                                      : 360.0f - 72.0f * (float)(s - 120), NULL),
+                             COASTER_OK);
+    }
+    assert_int_equal(coaster_track_close(tr, NULL), COASTER_OK);
+    assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
+}
+
+static void a_track_of_200_segments(void **state)
+{
+    trip t;
+    (void)state;
+    make_big_track(&orig);
+    assert_int_equal(orig.count, 200);
+    assert_true(coaster_track_length(&orig) > 1200.0f);
+    round_trip("200 segs", &t);
+    if (!check(&t)) fail_msg("200 segments: %s", t.segments < 0 ? err : "outside the tolerances");
+}
+
 static void random_seeds(void **state)
 {
-    int seed, bad = 0;
+    int seed, bad = 0, seeds = SEEDS;
     (void)state;
-    for (seed = 1; seed <= SEEDS; seed++) {
+    for (seed = 1; seed <= seeds; seed++) {
         char what[24];
         trip t;
         track_new(&orig, 0);
@@ -180,7 +226,7 @@ static void random_seeds(void **state)
         round_trip(what, &t);
         bad += !check(&t); /* a refusal (segments -1) fails too */
     }
-    print_message("%d of %d seeds round-trip\n", SEEDS - bad, SEEDS);
+    print_message("%d of %d seeds round-trip\n", seeds - bad, seeds);
     assert_int_equal(bad, 0);
 }
 
@@ -188,6 +234,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(default_track),
+        cmocka_unit_test(a_track_of_200_segments),
         cmocka_unit_test(random_seeds),
     };
     int r;

@@ -4,6 +4,7 @@ tolerance, bank within 1 degree; and every malformed file refused with one line 
 (tests/test_nl2.c does the round trips of the default and random tracks.)"""
 import math
 import os
+import re
 
 from harness import ROOT, main, one_line_error, prog, run, slow, tmpdir, write
 
@@ -234,14 +235,19 @@ def test_crlf_errors_name_the_line():
     one_line_error(r, 2, "bad.csv:4:", "13")
 
 
-@slow
-def test_too_many_segments_says_how_to_raise_the_capacity():
+def test_a_fit_of_more_than_32_segments_is_written_with_no_rebuild():
+    """0.3 refused this import (it needed more than its compiled 32 segments, and a rebuild); since
+    0.4 the import sizes its track to the fit: it is written, and reads back as that many."""
     d = tmpdir()
-    csv = os.path.join(d, "s.csv")
+    csv, out = os.path.join(d, "s.csv"), os.path.join(d, "s.txt")
     r = run([TRACK, "export", "--nl2", "--random", "2", "-o", csv])
     assert r.returncode == 0, r.stderr
-    r = run([TRACK, "import", "--nl2", csv, "-o", os.path.join(d, "s.txt")])
-    one_line_error(r, 2, "COASTER_MAX_SEGMENTS (32)", "make CAPS=-DCOASTER_MAX_SEGMENTS=")
+    r = run([TRACK, "import", "--nl2", csv, "-o", out])
+    assert r.returncode == 0, r.stderr
+    m = re.search(r"wrote .*: (\d+) segments", r.stderr)
+    assert m and int(m.group(1)) > 32, r.stderr
+    info = run([TRACK, "info", "--track", out])
+    assert info.returncode == 0 and f"{m.group(1)} segments" in info.stdout, info.stdout + info.stderr
 
 
 if __name__ == "__main__":
