@@ -46,25 +46,35 @@ static inline float key_float(int32_t k)
 /* The centreline's box widened to hold segment s's samples: all three coordinates in one pass,
  * six running bounds side by side (one sample at a time, branching, it was a third of the table
  * build). */
-static void widen(coaster_track *tr, int s, int32_t lo[3], int32_t hi[3])
+static inline void widen_run(const float *x, const float *y, const float *z, int i0, int count, int32_t b[6])
 {
-    const float *x = coaster_priv_pos(tr, s, 0), *y = coaster_priv_pos(tr, s, 1), *z = coaster_priv_pos(tr, s, 2);
-    int32_t a0 = lo[0], a1 = lo[1], a2 = lo[2], b0 = hi[0], b1 = hi[1], b2 = hi[2];
-    int i, n = tr->steps_;
-    for (i = 0; i < n; i++) {
-        int32_t p = order_key(x[i]), q = order_key(y[i]), r = order_key(z[i]);
+    int32_t a0 = b[0], a1 = b[1], a2 = b[2], b0 = b[3], b1 = b[4], b2 = b[5];
+    int k;
+    for (k = i0; k < i0 + count; k++) {
+        int32_t p = order_key(x[k]), q = order_key(y[k]), r = order_key(z[k]);
         a0 = p < a0 ? p : a0, b0 = p > b0 ? p : b0;
         a1 = q < a1 ? q : a1, b1 = q > b1 ? q : b1;
         a2 = r < a2 ? r : a2, b2 = r > b2 ? r : b2;
     }
-    lo[0] = a0, lo[1] = a1, lo[2] = a2, hi[0] = b0, hi[1] = b1, hi[2] = b2;
+    b[0] = a0, b[1] = a1, b[2] = a2, b[3] = b0, b[4] = b1, b[5] = b2;
+}
+
+/* b: the box as order keys, lows then highs, widened by segment s's samples, in blocks of a known
+ * count (what gcc's -O2 vectorises; a loop over the run-time step count it would not). */
+static void widen(coaster_track *tr, int s, int32_t b[6])
+{
+    const float *x = coaster_priv_pos(tr, s, 0), *y = coaster_priv_pos(tr, s, 1), *z = coaster_priv_pos(tr, s, 2);
+    int i, n = tr->steps_;
+    for (i = 0; i + 200 <= n; i += 200) widen_run(x, y, z, i, 200, b); /* 1000 = 5 x 200 */
+    for (; i + 8 <= n; i += 8) widen_run(x, y, z, i, 8, b);
+    widen_run(x, y, z, i, n - i, b);
 }
 
 /* The tables, in the working rows each sample's t (divided once per build) and its speed's rate. */
 coaster_result coaster_track_build_table(coaster_track *track, coaster_status *st)
 {
     float total = 0.0f, *tt, *g;
-    int32_t lo[3], hi[3]; /* the box, as order_key */
+    int32_t box[6]; /* the box, as order_key: lows, highs */
     int s, i, same = 1;
     coaster_result r = coaster_priv_check_track(track, 0, st);
     if (r != COASTER_OK) return r;
@@ -85,16 +95,16 @@ coaster_result coaster_track_build_table(coaster_track *track, coaster_status *s
         return coaster_priv_failn(st, COASTER_EOPEN, coaster_priv_at(track->src_line[s], s),
                                   "track is not closed: a segment does not begin where the one before ends at segment ",
                                   s, " (coaster_track_close joins them, as the report's SetupCurves)");
-    for (i = 0; i < 3; i++) lo[i] = hi[i] = order_key((&track->cp[0][0].x)[i]);
+    for (i = 0; i < 3; i++) box[i] = box[i + 3] = order_key((&track->cp[0][0].x)[i]);
     coaster_priv_sample_ts(tt, track->steps_);
     for (s = 0; s < track->count; s++) {
         coaster_priv_build_segment(track, s, tt, g);
         track->seg_start_[s] = total;
         total += coaster_priv_arc(track, s)[track->steps_ - 1];
-        widen(track, s, lo, hi); /* the centreline's bounds, at the table's samples */
+        widen(track, s, box); /* the centreline's bounds, at the table's samples */
     }
-    track->bbox_min_ = v3(key_float(lo[0]), key_float(lo[1]), key_float(lo[2]));
-    track->bbox_max_ = v3(key_float(hi[0]), key_float(hi[1]), key_float(hi[2]));
+    track->bbox_min_ = v3(key_float(box[0]), key_float(box[1]), key_float(box[2]));
+    track->bbox_max_ = v3(key_float(box[3]), key_float(box[4]), key_float(box[5]));
     track->seg_start_[track->count] = total;
     if (!(total > 1e-6f) || !f_finite(total)) {
         track->built_ = 0;

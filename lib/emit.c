@@ -204,7 +204,7 @@ static void point_to(emitter *e, const char *name, const char *field_name, const
 
 static void put_struct(emitter *e, const coaster_track *t, const char *name)
 {
-    static const char *const fields[14][2] = {
+    static const char fields[14][2][40] = { /* arrays, not pointers: no relocation, no writable data */
         {"cp", "coaster_vec3 (*)[4]"}, {"lift", "unsigned char *"}, {"lift_speed", "float *"}, {"src_line", "int *"},
         {"bank_fixed", "unsigned char *"}, {"bank_deg", "float *"}, {"section", "coaster_section (*)[COASTER_SECTIONS]"},
         {"coef_", "float (*)[4][4]"}, {"dcoef_", "float (*)[4][4]"}, {"pos_", "float *"}, {"tan_", "float *"},

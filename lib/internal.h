@@ -267,6 +267,10 @@ void coaster_priv_envelope_init(coaster_envelope *env, const coaster_limits *lim
 void coaster_priv_envelope_add(coaster_envelope *env, const coaster_ride_state *s, double dt);
 void coaster_priv_judge_init(coaster_meter *m);
 void coaster_priv_judge_add(coaster_meter *m, const coaster_ride_state *s, double dt);
+/* The judge's filter as it stands (for white-box tests): the filtered loads (vertical, lateral,
+ * longitudinal) and the ticks one filter step averages. */
+void coaster_priv_judge_filtered(const coaster_meter *m, float out[3]);
+int coaster_priv_judge_block(const coaster_meter *m);
 void coaster_priv_stats_init(coaster_stats *stats, float length);
 void coaster_priv_stats_add(coaster_stats *stats, const coaster_ride_state *s, double dt);
 void coaster_priv_rate(const coaster_stats *stats, coaster_ratings *out);

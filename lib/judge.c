@@ -200,3 +200,10 @@ void coaster_priv_judge_add(coaster_meter *judge, const coaster_ride_state *s, d
     filter(judge, in);
     if (due(judge, dt, fdt)) sample(judge, s);
 }
+
+void coaster_priv_judge_filtered(const coaster_meter *m, float out[3])
+{
+    out[0] = m->out_[0], out[1] = m->out_[1], out[2] = m->out_[2];
+}
+
+int coaster_priv_judge_block(const coaster_meter *m) { return m->block_; }

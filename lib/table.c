@@ -28,6 +28,7 @@ COASTER_HOT_INLINE coaster_result check(const coaster_track *tr, int seg, int ne
 #define BAD_T COASTER_TEXT("NULL output, t outside [0, 1] or unknown parts")
 #define BAD_D COASTER_TEXT("NULL output, a distance that is not finite or unknown parts")
 #define PARTS (COASTER_POINT_ALL | COASTER_POINT_FAST)
+typedef char frame_is_table_and_one[FRAMES == TABLE + 1 && COASTER_POINT_FRAME == 1 ? 1 : -1];
 
 /* The cascade's tangent, or where the derivative vanishes the limit's direction; a segment
  * that is a single point borrows the one before it. */
@@ -75,14 +76,21 @@ COASTER_HOT_INLINE vec3 horner(const coaster_track *tr, int seg, float t, vec3 *
     return point_at(tr, seg, t, &d1);
 }
 
-/* The point at (seg, t) whose loop distance is d. */
+/* The point at (seg, t) whose loop distance is d; with no part asked for, the parts' fields zeroed
+ * here (a few stores, not fill_parts' call and branches: the lean query's common case). */
 COASTER_HOT_INLINE void fill(const coaster_track *tr, int seg, float t, float d, unsigned parts, coaster_point *out)
 {
+    const vec3 zero = v3(0, 0, 0);
     out->segment = seg;
     out->t = t;
     out->distance = d;
     out->tangent = parts & COASTER_POINT_FAST ? horner(tr, seg, t, &out->pos) : point_at(tr, seg, t, &out->pos);
-    fill_parts(tr, seg, t, parts, out);
+    if (parts & COASTER_POINT_ALL) {
+        fill_parts(tr, seg, t, parts, out);
+        return;
+    }
+    out->up = out->lateral = out->curvature = zero;
+    out->slope_k = out->pitch = 0.0f;
 }
 
 void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned parts, coaster_point *out)
@@ -92,22 +100,30 @@ void coaster_priv_fill_point(const coaster_track *tr, int seg, float t, unsigned
 
 static float find(const coaster_track *tr, float distance, int *seg, float *t);
 
+/* The query by loop distance (its own function: the common query by (segment, t) stays short). */
+static coaster_result point_by_distance(const coaster_track *track, float distance, unsigned parts, coaster_point *out,
+                                        coaster_status *st)
+{
+    int seg;
+    float u, d;
+    coaster_result r = check(track, 0, TABLE + (int)(parts & COASTER_POINT_FRAME),
+                             out && f_finite(distance) && !(parts & ~PARTS), BAD_D, st);
+    if (r != COASTER_OK) return r;
+    d = find(track, distance, &seg, &u);
+    fill(track, seg, u, d, parts, out);
+    return COASTER_OK;
+}
+
 coaster_result coaster_track_point(const coaster_track *track, int segment, float t, unsigned parts, coaster_point *out,
                                    coaster_status *st)
 {
-    int need = parts & COASTER_POINT_FRAME ? FRAMES : TABLE, seg;
-    float u, d;
     coaster_result r;
-    if (segment != COASTER_BY_DISTANCE) {
-        r = check(track, segment, need, out && t >= 0.0f && t <= 1.0f && !(parts & ~PARTS), BAD_T, st);
-        if (r == COASTER_OK) fill(track, segment, t, coaster_priv_distance_of(track, segment, t), parts, out);
-        return r;
-    }
-    r = check(track, 0, need, out && f_finite(t) && !(parts & ~PARTS), BAD_D, st);
-    if (r != COASTER_OK) return r;
-    d = find(track, t, &seg, &u);
-    fill(track, seg, u, d, parts, out);
-    return COASTER_OK;
+    if (segment == COASTER_BY_DISTANCE) return point_by_distance(track, t, parts, out, st);
+    /* FRAMES is TABLE + 1 and COASTER_POINT_FRAME is 1: the build needed, without a branch */
+    r = check(track, segment, TABLE + (int)(parts & COASTER_POINT_FRAME), out && t >= 0.0f && t <= 1.0f && !(parts & ~PARTS),
+              BAD_T, st);
+    if (r == COASTER_OK) fill(track, segment, t, coaster_priv_distance_of(track, segment, t), parts, out);
+    return r;
 }
 
 coaster_result coaster_track_table(const coaster_track *track, int segment, coaster_table *out, coaster_status *st)

@@ -29,30 +29,47 @@ static void build_coefficients(coaster_track *tr, int s)
  * because compilers honour restrict there). For the arc length it leaves in arc[] half a step
  * times the speed |p'| and in g[] its rate d|p'|/dt = p'' . tangent, with p''/6 = e0 + (e1 - e0) t.
  * Returns 1 if some sample's derivative vanished. */
-static int points(const vec3 *c, int n, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z,
-                  float *restrict tx, float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
+/* The coefficients points() derives from the control points once, for every sample. */
+typedef struct cubic { float a[3], b[3], c[3], d[3], e[3], f[3], half; } cubic;
+
+/* Samples i0 .. i0 + count - 1 (count a constant where it is called: a loop of a known count is one
+ * that gcc's default -O2 vectorises; over the run-time step count it would not). */
+static inline int point_run(const cubic *q, int i0, int count, const float *restrict tt, float *restrict x,
+                            float *restrict y, float *restrict z, float *restrict tx, float *restrict ty,
+                            float *restrict tz, float *restrict arc, float *restrict g)
 {
-    const float half = 1.5f / (float)(n - 1); /* h/2 times the 3 of |p'| = 3 |bccd - abbc| */
-    const float ax = c[0].x, bx = c[1].x, cx = c[2].x, dx3 = c[3].x, ay = c[0].y, by = c[1].y, cy = c[2].y,
-                dy3 = c[3].y, az = c[0].z, bz = c[1].z, cz = c[2].z, dz3 = c[3].z;
-    const float ex = ax - 2.0f * bx + cx, fx = bx - 2.0f * cx + dx3 - ex, ey = ay - 2.0f * by + cy,
-                fy = by - 2.0f * cy + dy3 - ey, ez = az - 2.0f * bz + cz, fz = bz - 2.0f * cz + dz3 - ez;
-    int i, bad = 0;
-    for (i = 0; i < n; i++) {
-        float t = tt[i], dx, dy, dz, l2, inv;
-        x[i] = coaster_priv_cascade(ax, bx, cx, dx3, t, &dx);
-        y[i] = coaster_priv_cascade(ay, by, cy, dy3, t, &dy);
-        z[i] = coaster_priv_cascade(az, bz, cz, dz3, t, &dz);
+    int k, bad = 0;
+    for (k = i0; k < i0 + count; k++) {
+        float t = tt[k], dx, dy, dz, l2, inv;
+        x[k] = coaster_priv_cascade(q->a[0], q->b[0], q->c[0], q->d[0], t, &dx);
+        y[k] = coaster_priv_cascade(q->a[1], q->b[1], q->c[1], q->d[1], t, &dy);
+        z[k] = coaster_priv_cascade(q->a[2], q->b[2], q->c[2], q->d[2], t, &dz);
         l2 = dx * dx + dy * dy + dz * dz;
         inv = 1.0f / COASTER_SQRTF(l2);
-        tx[i] = dx * inv;
-        ty[i] = dy * inv;
-        tz[i] = dz * inv;
-        arc[i] = (l2 * inv) * half;
-        g[i] = 6.0f * (((ex + fx * t) * dx + (ey + fy * t) * dy + (ez + fz * t) * dz) * inv);
+        tx[k] = dx * inv;
+        ty[k] = dy * inv;
+        tz[k] = dz * inv;
+        arc[k] = (l2 * inv) * q->half;
+        g[k] = 6.0f * (((q->e[0] + q->f[0] * t) * dx + (q->e[1] + q->f[1] * t) * dy + (q->e[2] + q->f[2] * t) * dz) * inv);
         bad |= !(l2 > 1e-30f);
     }
     return bad;
+}
+
+static int points(const vec3 *c, int n, const float *restrict tt, float *restrict x, float *restrict y, float *restrict z,
+                  float *restrict tx, float *restrict ty, float *restrict tz, float *restrict arc, float *restrict g)
+{
+    cubic q;
+    int k, i, bad = 0;
+    q.half = 1.5f / (float)(n - 1); /* h/2 times the 3 of |p'| = 3 |bccd - abbc| */
+    for (k = 0; k < 3; k++) {
+        q.a[k] = (&c[0].x)[k], q.b[k] = (&c[1].x)[k], q.c[k] = (&c[2].x)[k], q.d[k] = (&c[3].x)[k];
+        q.e[k] = q.a[k] - 2.0f * q.b[k] + q.c[k];
+        q.f[k] = q.b[k] - 2.0f * q.c[k] + q.d[k] - q.e[k];
+    }
+    for (i = 0; i + 200 <= n; i += 200) bad |= point_run(&q, i, 200, tt, x, y, z, tx, ty, tz, arc, g); /* 1000 = 5 x 200 */
+    for (; i + 8 <= n; i += 8) bad |= point_run(&q, i, 8, tt, x, y, z, tx, ty, tz, arc, g);
+    return bad | point_run(&q, i, n - i, tt, x, y, z, tx, ty, tz, arc, g);
 }
 
 /* Where the derivative vanishes (coincident control points) the direction of travel is the
@@ -110,8 +127,11 @@ static void integrate_arc(float *restrict arc, const float *restrict g, int n)
 
 void coaster_priv_sample_ts(float *tt, int steps)
 {
-    int i;
-    for (i = 0; i < steps; i++) tt[i] = (float)i / (float)(steps - 1); /* the report's t, exactly */
+    const float last = (float)(steps - 1);
+    int i, k;
+    for (i = 0; i + 8 <= steps; i += 8) /* blocks of a known count: vectorised at -O2 */
+        for (k = 0; k < 8; k++) tt[i + k] = (float)(i + k) / last; /* the report's t, exactly */
+    for (; i < steps; i++) tt[i] = (float)i / last;
 }
 
 /* g: room for d|p'|/dt at each sample, for the arc length's end correction. */

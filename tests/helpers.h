@@ -307,4 +307,54 @@ static inline float test_rand(uint32_t *s)
     *s = *s * 1664525u + 1013904223u;
     return (float)(*s >> 8) / 16777216.0f;
 }
+/* Point and velocity (d/dtheta) of the big track's centreline: a 191 m ring with three hills. */
+static inline coaster_vec3 ring_at(double th, double scale)
+{
+    return V((float)(scale * 191.0 * cos(th)), (float)(20.0 * (scale == 1.0) + 6.0 * scale * sin(3.0 * th)),
+             (float)(scale * 191.0 * sin(th)));
+}
+static inline coaster_vec3 ring_dir(double th)
+{
+    return V((float)(-191.0 * sin(th)), (float)(18.0 * cos(3.0 * th)), (float)(191.0 * cos(th)));
+}
+
+/* 200 cubic segments (Hermite to Bezier), a corkscrew rolling +360 degrees over segments 40..45
+ * and one rolling back over 120..125: 1,202.7 m, net roll 0; built at `steps` (0: the default). */
+static inline void make_big_track(coaster_track *tr, int steps)
+{
+    const int n = 200;
+    int s;
+    track_new_sized(tr, n, steps, 0);
+    for (s = 0; s < n; s++) {
+        double a = 2.0 * M_PI * s / n, b = 2.0 * M_PI * (s + 1) / n, h = (b - a) / 3.0;
+        coaster_vec3 q[4];
+        q[0] = ring_at(a, 1.0), q[3] = ring_at(b, 1.0);
+        q[1] = vadd(q[0], vscale(ring_dir(a), (float)h)), q[2] = vsub(q[3], vscale(ring_dir(b), (float)h));
+        assert_int_equal(coaster_track_add_segment(tr, q, s == 0, 0.0f, NULL), COASTER_OK);
+        if (s == 0 || (s >= 40 && s <= 46) || (s >= 120 && s <= 125))
+            assert_int_equal(coaster_track_set_segment_bank(tr, s, 1, s == 0 ? 0.0f : s <= 46 ? 72.0f * (float)(s > 45 ? 5 : s - 40)
+                                                                                      : 360.0f - 72.0f * (float)(s - 120), NULL),
+                             COASTER_OK);
+    }
+    assert_int_equal(coaster_track_close(tr, NULL), COASTER_OK);
+    assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
+}
+
+/* ---- the ride through its public calls (no test reads a private field) -------------------- */
+/* The ride's state at its current tick (alpha 0): segment, t, distance as a program sees them. */
+static inline coaster_ride_state ride_now(const coaster_ride *ride, const coaster_track *track)
+{
+    coaster_ride_state s;
+    coaster_status st;
+    if (coaster_ride_query(ride, track, 0.0f, &s, &st) != COASTER_OK) fail_msg("coaster_ride_query: %s", st.message);
+    return s;
+}
+/* The loop distance the car is at (the distance pair's sum, as the query gives it). */
+static inline float ride_distance(const coaster_ride *ride, const coaster_track *track) { return ride_now(ride, track).distance; }
+/* The way covered: whole laps of the track's length, and the distance into this one. */
+static inline double ride_covered(const coaster_ride *ride, const coaster_track *track)
+{
+    return (double)coaster_ride_laps(ride) * coaster_track_length(track) + ride_distance(ride, track);
+}
+
 #endif

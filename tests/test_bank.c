@@ -56,7 +56,7 @@ static void default_lift_is_level(void **state)
     assert_int_equal(coaster_meter_init(&meter, &tr, NULL, NULL), COASTER_OK);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     assert_int_equal(coaster_track_section_at(&tr, s.segment, s.t, NULL), COASTER_SECTION_STATION);
-    while (ride.laps_ < 2) {
+    while (coaster_ride_laps(&ride) < 2) {
         int in_station = coaster_track_section_at(&tr, s.segment, s.t, NULL) == COASTER_SECTION_STATION;
         if (in_station && !was_station) entry = fmaxf(entry, s.speed);
         was_station = in_station;
@@ -89,11 +89,11 @@ static double lateral_held_above(coaster_bank bank, float lim, float *most)
     coaster_ride_init(&ride, &tr, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev, NULL);
     *most = 0;
-    while (ride.laps_ < 2) {
+    while (coaster_ride_laps(&ride) < 2) {
         step(&s);
         roll_step = fmax(roll_step, fabs(roll_of(&s) - roll_of(&prev)));
         prev = s;
-        if (ride.laps_ != 1) continue;
+        if (coaster_ride_laps(&ride) != 1) continue;
         *most = fmaxf(*most, fabsf(s.g_lat));
         run = fabsf(s.g_lat) > lim ? run + 1.0 / 120 : 0;
         worst = fmax(worst, run);
@@ -142,7 +142,7 @@ static void nearly_planar_loop(void **state)
         turn = fmaxf(turn, acosf(fminf(1.0f, vdot(s.up, prev.up))));
         prev = s;
     }
-    assert_true(ride.laps_ >= 2);
+    assert_true(coaster_ride_laps(&ride) >= 2);
     print_message("nearly planar loop: |g_lat| <= %.3f g, up.y down to %.3f, up turns <= %.4f rad a tick\n", lat, upmin, turn);
     assert_true(lat <= 0.3f);
     assert_true(upmin < -0.85f);   /* inverted at the top (auto-bank rolls the near-weightless top a little) */
@@ -282,10 +282,10 @@ static void ride_random(uint64_t seed, ride_facts *f)
         }
     coaster_ride_init(&ride, &tr, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &prev, NULL);
-    while (ride.laps_ < 2) {
+    while (coaster_ride_laps(&ride) < 2) {
         step(&s);
         lap_time += 1.0 / 120;
-        if (ride.laps_ == 0 && lap_time > 180) fail_msg("seed %d: no lap in 180 s", (int)seed);
+        if (coaster_ride_laps(&ride) == 0 && lap_time > 180) fail_msg("seed %d: no lap in 180 s", (int)seed);
         if (coaster_ride_valley(&ride, NULL)) fail_msg("seed %d: rolled back at %.1f m", (int)seed, s.distance);
         run = (s.g_vert < -1.0f || s.g_vert > 4.5f || fabsf(s.g_lat) > 0.5f) ? run + 1.0 / 120 : 0;
         if (run >= 0.2) fail_msg("seed %d: outside the envelope at %.1f m (g %.2f, lat %.2f)", (int)seed, s.distance, s.g_vert, s.g_lat);
@@ -394,22 +394,22 @@ static void classic_never_sticks(void **state)
         d.classic = COASTER_CLASSIC_AUTO;
         coaster_ride_init(&ride, &tr, &d, NULL);
         assert_int_equal(coaster_ride_classic_rule(&ride), COASTER_CLASSIC_CONSTANT);
-        for (i = 0; i < 60L * 120 && ride.laps_ < 1; i++) {
+        for (i = 0; i < 60L * 120 && coaster_ride_laps(&ride) < 1; i++) {
             step(&s);
             assert_float_equal(s.speed, 10.0f, 0.1f);
             lifts += s.lift;
         }
-        if (ride.laps_ < 1) fail_msg("seed %d: classic made no lap in 120 s", (int)seed);
+        if (coaster_ride_laps(&ride) < 1) fail_msg("seed %d: classic made no lap in 120 s", (int)seed);
         assert_int_equal(lifts, 0);
         d.classic = COASTER_CLASSIC_BANDS;
         coaster_ride_init(&ride, &tr, &d, NULL);
         assert_int_equal(coaster_ride_classic_rule(&ride), COASTER_CLASSIC_BANDS);
-        for (i = 0; i < 60L * 600 && ride.laps_ < 1; i++) {
+        for (i = 0; i < 60L * 600 && coaster_ride_laps(&ride) < 1; i++) {
             step(&s);
             lifts += s.lift;
             assert_true(s.speed >= 1.4f);
         }
-        if (ride.laps_ < 1) fail_msg("seed %d: classic bands made no lap in 600 s", (int)seed);
+        if (coaster_ride_laps(&ride) < 1) fail_msg("seed %d: classic bands made no lap in 600 s", (int)seed);
         assert_true(lifts > 0); /* the report's bands alone would have stalled: the fallback carried it */
     }
     /* the default track never needs it: the bands alone get round */
@@ -420,7 +420,7 @@ static void classic_never_sticks(void **state)
     {
         coaster_ride_state s;
         long lifts = 0;
-        while (ride.laps_ < 2) { step(&s); lifts += s.lift; }
+        while (coaster_ride_laps(&ride) < 2) { step(&s); lifts += s.lift; }
         assert_int_equal(lifts, 0);
     }
 }
@@ -439,7 +439,7 @@ static void high_rates_neither_stall_nor_drift(void **state)
     coaster_ride_init(&ride, &tr, &d, NULL);
     n = 400L * 100000;
     for (i = 0; i < n; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
+    covered = ride_covered(&ride, &tr);
     assert_float_equal(covered, 4000.0, 0.01);
     /* physics lap time on the default track converges as the rate rises */
     load_default(&tr);
@@ -447,7 +447,7 @@ static void high_rates_neither_stall_nor_drift(void **state)
         memset(&d, 0, sizeof d);
         d.rate = rates[r];
         coaster_ride_init(&ride, &tr, &d, NULL);
-        for (i = 0; ride.laps_ < 1; i++) coaster_ride_tick(&ride, &tr, NULL);
+        for (i = 0; coaster_ride_laps(&ride) < 1; i++) coaster_ride_tick(&ride, &tr, NULL);
         lap[r] = (double)i / rates[r];
     }
     print_message("lap times at 60/240/1k/10k/100k Hz: %.4f %.4f %.4f %.4f %.4f s\n", lap[0], lap[1], lap[2], lap[3], lap[4]);

@@ -165,7 +165,7 @@ static void broken_mark_is_refused_by_every_call(void **state)
     load_default(&good);
     track_dup(&before, &t);
     assert_int_equal(coaster_ride_init(&ride, &t, NULL, NULL), COASTER_OK); /* a ride started while it was good */
-    t.magic_ ^= 0x5a5a0000u; /* on purpose: the set-up mark */
+    t.magic_ ^= 0x5a5a0000u; /* corrupt: on purpose */ /* the set-up mark */
     EXPECT(coaster_track_add_segment(&t, cp, 0, 0.0f, &st));
     EXPECT(coaster_track_close(&t, &st));
     EXPECT(coaster_track_make_c1(&t, &st));
@@ -212,7 +212,7 @@ static void broken_mark_is_refused_by_every_call(void **state)
     assert_int_equal(coaster_track_bank(&t), COASTER_BANK_AUTO);
     d = coaster_track_sizes(&t);
     assert_true(d.segments == 0 && d.steps == 0 && d.frame_keys == 0);
-    t.magic_ ^= 0x5a5a0000u; /* mended: nothing was written */
+    t.magic_ ^= 0x5a5a0000u; /* corrupt: on purpose */ /* mended: nothing was written */
     assert_same_track(&t, &before);
     assert_same_track(&good, &before);
     assert_int_equal(coaster_track_is_default(&t), 1);

@@ -387,7 +387,8 @@ static void a_refused_move_leaves_the_track(void **state)
     assert_int_equal(points_changed(&tr, &before), PT(1, 1));
     assert_int_equal(coaster_track_move_point(NULL, 0, 0, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL);
     make_c1_square(&tr);
-    tr.built_ = 0; /* as add_segment leaves it */
+    assert_int_equal(coaster_track_close(&tr, NULL), COASTER_OK); /* closed already: unchanged, but not built, as add_segment leaves it */
+    assert_true(coaster_track_length(&tr) == 0.0f);
     track_dup(&before, &tr);
     refused(coaster_track_move_point(&tr, 0, 1, p, COASTER_MOVE_MIRROR, &st), COASTER_EINVAL, &st, "not built");
 }

@@ -17,7 +17,7 @@ static void tiny_fast_track_returns(void **state)
     d.rate = 1;
     assert_int_equal(coaster_ride_init(&ride, &tr, &d, NULL), COASTER_OK);
     for (i = 0; i < 10; i++) assert_int_equal(coaster_ride_tick(&ride, &tr, NULL), COASTER_OK);
-    assert_true(ride.laps_ > 3.9e8 && ride.laps_ < 4.1e8); /* 10 km over 25 um: 4e8 laps, each tick bounded */
+    assert_true(coaster_ride_laps(&ride) > 3.9e8 && coaster_ride_laps(&ride) < 4.1e8); /* 10 km over 25 um: 4e8 laps, each tick bounded */
     assert_int_equal(coaster_ride_query(&ride, &tr, 0, &s, NULL), COASTER_OK);
     assert_true(isfinite(s.pos.x) && s.t >= 0 && s.t < 1);
 }
@@ -67,7 +67,7 @@ static void nonsense_descs_are_refused(void **state)
     d.mass = 1e6f;
     assert_int_equal(coaster_ride_init(&ride, &tr, &d, NULL), COASTER_OK);
     for (i = 0; i < 6000; i++) coaster_ride_tick(&ride, &tr, NULL);
-    assert_true(isfinite(ride.distance_) && isfinite(ride.speed_));
+    assert_true(isfinite(ride_distance(&ride, &tr)) && isfinite(coaster_ride_speed(&ride)));
 }
 
 static void zeroed_ride_is_refused(void **state)
@@ -105,9 +105,9 @@ static void advance_is_bounded(void **state)
     load_default(&tr);
     coaster_ride_init(&ride, &tr, NULL, NULL);
     assert_int_equal(coaster_ride_advance(&ride, &tr, 1e9, NULL, NULL), COASTER_ERANGE);
-    assert_int_equal(ride.ticks_, 0); /* nothing was run */
+    assert_true(coaster_ride_time(&ride) == 0.0); /* nothing was run */
     assert_int_equal(coaster_ride_advance(&ride, &tr, 100.0, NULL, NULL), COASTER_OK);
-    assert_int_equal(ride.ticks_, 12000);
+    assert_true(coaster_ride_time(&ride) == 12000 * coaster_ride_tick_seconds(&ride));
     { /* every refusal fills the status, the one just past the largest feed included */
         coaster_status st;
         const double tick = coaster_ride_tick_seconds(&ride), feeds[] = {1e9, (COASTER_MAX_ADVANCE_TICKS + 1.5) * tick};
@@ -118,7 +118,7 @@ static void advance_is_bounded(void **state)
             assert_int_equal(st.code, COASTER_ERANGE);
             assert_non_null(strstr(st.message, "COASTER_MAX_ADVANCE_TICKS"));
         }
-        assert_int_equal(ride.ticks_, 12000);
+        assert_true(coaster_ride_time(&ride) == 12000 * coaster_ride_tick_seconds(&ride));
     }
 }
 
@@ -163,13 +163,13 @@ static void state_does_not_freeze_at_scale(void **state)
     d.rate = 100000;
     coaster_ride_init(&ride, &tr, &d, NULL);
     for (i = 0; i < 300L * 100000; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
+    covered = ride_covered(&ride, &tr);
     assert_float_equal(covered, 3000.0, 0.01); /* a float distance froze at 2048 m */
     make_circle(&tr, 127324.0f, 2.0f); /* an 800 km loop */
     d.rate = 0;
     coaster_ride_init(&ride, &tr, &d, NULL);
     for (i = 0; i < 30000L * 120; i++) coaster_ride_tick(&ride, &tr, NULL);
-    covered = (double)ride.laps_ * coaster_track_length(&tr) + ride.distance_;
+    covered = ride_covered(&ride, &tr);
     assert_float_equal(covered, 300000.0, 1.0); /* a float distance froze at 262144 m */
 }
 
@@ -186,21 +186,25 @@ static void height_of_the_track_does_not_matter(void **state)
     coaster_ride_init(&a, &tr, NULL, NULL);
     coaster_ride_init(&b, &lifted, NULL, NULL);
     for (t = 0; t < 120 * 120; t++) {
-        uint64_t la = a.laps_, lb = b.laps_;
+        uint64_t la = coaster_ride_laps(&a), lb = coaster_ride_laps(&b);
+        coaster_ride_state sa, sb;
+        float va, vb;
         coaster_ride_tick(&a, &tr, NULL);
         coaster_ride_tick(&b, &lifted, NULL);
-        if (a.laps_ != la) lap_a[la < 4 ? la : 3] = t;
-        if (b.laps_ != lb) lap_b[lb < 4 ? lb : 3] = t;
+        if (coaster_ride_laps(&a) != la) lap_a[la < 4 ? la : 3] = t;
+        if (coaster_ride_laps(&b) != lb) lap_b[lb < 4 ? lb : 3] = t;
         /* braking at 0.5 g turns the centimetres a float has at 1e6 m into 0.04 m/s a tick: the
          * speed is compared off the brakes and the station, the laps' times everywhere */
-        if (coaster_track_section_at(&tr, a.segment_, a.t_, NULL) || coaster_track_section_at(&lifted, b.segment_, b.t_, NULL))
+        sa = ride_now(&a, &tr), sb = ride_now(&b, &lifted);
+        if (coaster_track_section_at(&tr, sa.segment, sa.t, NULL) || coaster_track_section_at(&lifted, sb.segment, sb.t, NULL))
             continue;
-        if (fabsf(a.speed_ - b.speed_) > 0.05f + 0.01f * a.speed_)
-            fail_msg("tick %d: %.3f m/s on the ground, %.3f m/s a thousand km up", t, a.speed_, b.speed_);
+        va = coaster_ride_speed(&a), vb = coaster_ride_speed(&b);
+        if (fabsf(va - vb) > 0.05f + 0.01f * va)
+            fail_msg("tick %d: %.3f m/s on the ground, %.3f m/s a thousand km up", t, va, vb);
     }
-    assert_int_equal(a.laps_, b.laps_);
-    assert_true(a.laps_ >= 2);
-    for (t = 0; t < (int)a.laps_ && t < 4; t++) assert_true(lap_a[t] - lap_b[t] <= 12 && lap_b[t] - lap_a[t] <= 12); /* 0.1 s */
+    assert_int_equal(coaster_ride_laps(&a), coaster_ride_laps(&b));
+    assert_true(coaster_ride_laps(&a) >= 2);
+    for (t = 0; t < (int)coaster_ride_laps(&a) && t < 4; t++) assert_true(lap_a[t] - lap_b[t] <= 12 && lap_b[t] - lap_a[t] <= 12); /* 0.1 s */
 }
 
 /* A caller that writes the public count out of range gets COASTER_EINVAL from every call that

@@ -1,6 +1,15 @@
 /* test_judge.c - the limits by duration (after ASTM F2291): the table, the 5 Hz filter, the sampling
  * and the judge, on made-up load histories fed tick by tick as a ride would feed them. */
 #include "helpers.h"
+#include "internal.h"
+
+/* One of the judge's filtered loads as it stands (0 vertical, 1 lateral, 2 longitudinal). */
+static float filtered(const coaster_meter *m, int axis)
+{
+    float out[3];
+    coaster_priv_judge_filtered(m, out);
+    return out[axis];
+}
 
 /* A made-up ride: ticks at `rate` Hz, the car at 10 m/s from 0 m (segments of 50 m), every
  * tick fed to a meter (on a track that only gives it a length), read after each stretch. */
@@ -91,23 +100,23 @@ static void filter_step_settles(void **state)
     (void)state;
     rig_start(&r1, 120);
     hold(&r1, 1.0, 0.0f, 0.0f, 0.0f);
-    assert_true(r1.m.out_[0] == 0.0f);
+    assert_true(filtered(&r1.m, 0) == 0.0f);
     hold(&r1, 1.0 / 120, 1.0f, 1.0f, -1.0f);
-    assert_true(r1.m.out_[0] > 0.0f && r1.m.out_[0] < 0.01f); /* not passed through */
+    assert_true(filtered(&r1.m, 0) > 0.0f && filtered(&r1.m, 0) < 0.01f); /* not passed through */
     for (i = 0; i < 119; i++) {
         hold(&r1, 1.0 / 120, 1.0f, 1.0f, -1.0f);
-        if (r1.m.out_[0] > peak) peak = r1.m.out_[0];
+        if (filtered(&r1.m, 0) > peak) peak = filtered(&r1.m, 0);
     }
     assert_true(peak > 1.09f && peak < 1.13f);
-    assert_float_equal(r1.m.out_[0], 1.0f, 1e-4);
-    assert_float_equal(r1.m.out_[1], 1.0f, 1e-4);
-    assert_float_equal(r1.m.out_[2], -1.0f, 1e-4);
+    assert_float_equal(filtered(&r1.m, 0), 1.0f, 1e-4);
+    assert_float_equal(filtered(&r1.m, 1), 1.0f, 1e-4);
+    assert_float_equal(filtered(&r1.m, 2), -1.0f, 1e-4);
     hold(&r1, 5.0, 1.0f, 1.0f, -1.0f); /* float rounding leaves it a few ulps off */
-    assert_float_equal(r1.m.out_[0], 1.0f, 1e-5);
+    assert_float_equal(filtered(&r1.m, 0), 1.0f, 1e-5);
     /* a ride starts settled at its first tick's loads: no step from 0 g */
     rig_start(&r2, 120);
     hold(&r2, 1.0 / 120, 1.0f, 0.0f, 0.0f);
-    assert_float_equal(r2.m.out_[0], 1.0f, 1e-6);
+    assert_float_equal(filtered(&r2.m, 0), 1.0f, 1e-6);
 }
 
 /* The amplitude out of the filter, after 1 s to settle, of a sine of 1 g at `hz` fed at `rate`. */
@@ -119,7 +128,7 @@ static float sine_out(double rate, double hz)
     for (i = 0; i < n; i++) {
         float x = (float)sin(2.0 * M_PI * hz * (double)i / rate);
         hold(&r1, 1.0 / rate, 1.0f, x, 0.0f);
-        if (i >= lround(rate) && fabsf(r1.m.out_[1]) > amp) amp = fabsf(r1.m.out_[1]);
+        if (i >= lround(rate) && fabsf(filtered(&r1.m, 1)) > amp) amp = fabsf(filtered(&r1.m, 1));
     }
     return amp;
 }
@@ -316,6 +325,7 @@ static void deterministic(void **state)
     for (i = 0; i < COASTER_AXES; i++) assert_true(isfinite(r1.rep.worst[i].margin) && r1.rep.worst[i].segment >= 0);
 }
 
+static void judged_in_real_time(double rate);
 /* Any tick rate samples at 50 Hz (the time carried); ticks slower than that are each a sample,
  * and ticks of 0.1 s or longer pass the loads unfiltered. The corners hold at each rate. */
 static void any_tick_rate(void **state)
@@ -329,26 +339,20 @@ static void any_tick_rate(void **state)
         assert_int_equal(ride_load(&r1, rates[i], 0.5, 5.5f, 0, 0)->exceeded, 0);
         assert_int_equal(ride_load(&r1, rates[i], 3.0, 1.0f, 2.5f, 0)->exceeded, 1);
     }
-    rig_start(&r1, 120);
-    hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.m.filled_, 100);
-    rig_start(&r1, 1000);
-    hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.m.filled_, 100);
-    rig_start(&r1, 30);
-    hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.m.filled_, 60);
+    judged_in_real_time(120);
+    judged_in_real_time(1000);
+    judged_in_real_time(30);
     rig_start(&r1, 1e6); /* 1 MHz ticks (a desc's fastest): averaged over 4 ms, then filtered */
     hold(&r1, 1.0, 0.0f, 0.0f, 0.0f);
     hold(&r1, 2.0, 1.0f, 0.0f, 0.0f);
-    assert_int_equal(r1.m.filled_, 150);
-    assert_int_equal(r1.m.block_, 4000);
-    assert_float_equal(r1.m.out_[0], 1.0f, 2e-5); /* docs/ride.md: within 2e-5 g at any rate */
+    assert_int_equal(coaster_priv_judge_block(&r1.m), 4000);
+    assert_float_equal(filtered(&r1.m, 0), 1.0f, 2e-5); /* docs/ride.md: within 2e-5 g at any rate */
+    judged_in_real_time(1e6); /* and sampled at 50 Hz */
     assert_true(sine_out(1e5, 20) < 0.005f);
     rig_start(&r1, 5); /* 0.2 s ticks: no filter */
     hold(&r1, 0.2, 0.0f, 0.0f, 0.0f);
     hold(&r1, 0.2, 3.0f, 0.0f, 0.0f);
-    assert_true(r1.m.out_[0] == 3.0f);
+    assert_true(filtered(&r1.m, 0) == 3.0f);
     hold(&r1, 0.2, -1.7f, 0.0f, 0.0f); /* one tick spans no time: not judged */
     assert_int_equal(r1.rep.exceeded, 0);
     hold(&r1, 0.8, -1.7f, 0.0f, 0.0f); /* five span 0.8 s: past 1.5 g */
@@ -356,16 +360,58 @@ static void any_tick_rate(void **state)
     assert_true(r1.rep.worst[COASTER_AXIS_AIR].limit == 1.5f);
 }
 
+/* After 2 s at 1 g (from a settled start), the longest duration judged is the time the ride has
+ * run: the UP limit steps from 4 to 3 g past 4 s, and that is judged the moment the history
+ * spans more than 4 s, at the first sample past it. Samples at COASTER_JUDGE_RATE on average
+ * (the time carried) or, for ticks slower than that, one a tick: the duration judged is its
+ * sample count less one over that rate, so a sample too many or too few moves the event by a
+ * whole sampling period (more than a tick). */
+static void judged_in_real_time(double rate)
+{
+    const double dt = 1.0 / rate, period = dt >= 1.0 / COASTER_JUDGE_RATE ? dt : 1.0 / COASTER_JUDGE_RATE;
+    const coaster_event *e = &r1.rep.worst[COASTER_AXIS_UP];
+    double late;
+    rig_start(&r1, rate);
+    hold(&r1, 5.0, 1.0f, 0.0f, 0.0f);
+    assert_true(e->limit == 3.0f);
+    print_message("%g Hz: %.9g g held %.4f s, judged at %.6f s\n", rate, (double)e->load, (double)e->seconds, e->time);
+    assert_float_equal(e->load, 1.0f, 1e-5);
+    /* the first duration past 4 s: 4 s and at most one period more */
+    assert_true(e->seconds > 4.0f && e->seconds <= 4.0 + period + 1e-6);
+    /* judged at the sample that closed it: `period` after the first sample (at the first tick
+     * for slow ticks, else within a tick of the first period's end) */
+    late = e->time - e->seconds;
+    if (dt >= 1.0 / COASTER_JUDGE_RATE) assert_true(fabs(late) < 1e-6);
+    else if (!(late >= period - dt - 1e-6 && late <= period + 1e-6))
+        fail_msg("%g Hz: %.4f s judged at %.6f s", rate, (double)e->seconds, e->time);
+}
+
+/* The meter r, from here on, judges a ride as a fresh meter does whose first tick was `first`
+ * (NULL: none): the same worst events to the bit (so no sample, no filter state and no time was
+ * left behind). The ride starts at 5.5 g up (a
+ * filter not settled at the start, or settled at other loads, moves the events). */
+static void judges_as_fresh(rig *r, const coaster_ride_state *first)
+{
+    rig_start(&r2, r->rate);
+    if (first) coaster_meter_add(&r2.m, first, 1.0 / r->rate);
+    hold(r, 0.5, 5.5f, 0.2f, 0.3f), hold(&r2, 0.5, 5.5f, 0.2f, 0.3f);
+    hold(r, 3.0, 4.5f, 1.2f, -1.6f), hold(&r2, 3.0, 4.5f, 1.2f, -1.6f);
+    hold(r, 1.5, -0.6f, -0.3f, 2.0f), hold(&r2, 1.5, -0.6f, -0.3f, 2.0f);
+    assert_int_equal(r2.rep.exceeded, 1);
+    assert_int_equal(r->rep.exceeded, 1);
+    assert_memory_equal(r->rep.worst, r2.rep.worst, sizeof r2.rep.worst);
+}
+
 static void bad_input(void **state)
 {
-    static coaster_meter zeroed;
+    static coaster_meter zeroed, never_started;
     coaster_ride_state s;
     coaster_status st;
     (void)state;
     memset(&s, 0, sizeof s);
     coaster_meter_add(NULL, &s, 0.01);
     coaster_meter_add(&zeroed, &s, 0.01); /* never started: nothing */
-    assert_true(zeroed.env_.seconds == 0.0 && zeroed.jany_ == 0);
+    assert_memory_equal(&zeroed, &never_started, sizeof zeroed); /* not a byte written */
     assert_int_equal(coaster_meter_read(&zeroed, &r1.rep, &st), COASTER_EINVAL);
     assert_int_equal(coaster_meter_init(NULL, &track, NULL, &st), COASTER_EINVAL);
     assert_int_equal(coaster_meter_init(&r1.m, NULL, NULL, &st), COASTER_EINVAL);
@@ -377,19 +423,29 @@ static void bad_input(void **state)
     coaster_meter_add(&r1.m, &s, -1.0);
     coaster_meter_add(&r1.m, &s, NAN);
     coaster_meter_add(&r1.m, &s, 1e-60); /* 0 s as a float */
-    assert_true(r1.m.exceeded_ == 0 && r1.m.jany_ == 0 && r1.m.filled_ == 0 && r1.m.carry_ == 0.0);
+    /* none judged: nothing exceeded, the filter not started, no sample taken, no time carried */
+    assert_int_equal(coaster_meter_read(&r1.m, &r1.rep, NULL), COASTER_OK);
+    assert_int_equal(r1.rep.exceeded, 0);
+    judges_as_fresh(&r1, NULL);
+    rig_start(&r1, 100);
+    coaster_meter_add(&r1.m, NULL, 0.01);
+    coaster_meter_add(&r1.m, &s, 0.0);
+    coaster_meter_add(&r1.m, &s, -1.0);
+    coaster_meter_add(&r1.m, &s, NAN);
+    coaster_meter_add(&r1.m, &s, 1e-60);
     s.g_vert = NAN; /* cannot be judged: not passed, and kept out of the filter */
     coaster_meter_add(&r1.m, &s, 0.01);
     assert_int_equal(coaster_meter_read(&r1.m, &r1.rep, NULL), COASTER_OK);
     assert_int_equal(r1.rep.exceeded, 1);
     s.g_vert = 1.0f;
-    coaster_meter_add(&r1.m, &s, 0.01);
-    assert_true(r1.m.out_[0] == 1.0f);
+    coaster_meter_add(&r1.m, &s, 0.01); /* the filter starts here, settled at 1 g */
+    judges_as_fresh(&r1, &s);
     rig_start(&r1, 100);
     s.g_vert = 1e30f; /* finite, but past what the filter can take */
     coaster_meter_add(&r1.m, &s, 0.01);
     assert_int_equal(coaster_meter_read(&r1.m, &r1.rep, NULL), COASTER_OK);
-    assert_true(r1.rep.exceeded == 1 && r1.m.jany_ == 0);
+    assert_true(r1.rep.exceeded == 1);
+    judges_as_fresh(&r1, NULL); /* the filter not started by it */
 }
 
 int main(void)

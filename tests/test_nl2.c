@@ -169,44 +169,11 @@ static void default_track(void **state)
     if (!check(&t)) fail_msg("default: %s", t.segments < 0 ? err : "outside the tolerances");
 }
 
-/* Point and velocity (d/dtheta) of the big track's centreline: a 191 m ring with three hills. */
-static coaster_vec3 ring_at(double th, double scale)
-{
-    return V((float)(scale * 191.0 * cos(th)), (float)(20.0 * (scale == 1.0) + 6.0 * scale * sin(3.0 * th)),
-             (float)(scale * 191.0 * sin(th)));
-}
-static coaster_vec3 ring_dir(double th)
-{
-    return V((float)(-191.0 * sin(th)), (float)(18.0 * cos(3.0 * th)), (float)(191.0 * cos(th)));
-}
-
-/* 200 cubic segments (Hermite to Bezier), a corkscrew rolling +360 degrees over segments 40..45
- * and one rolling back over 120..125: 1,202.7 m, net roll 0. */
-static void make_big_track(coaster_track *tr)
-{
-    const int n = 200;
-    int s;
-    track_new(tr, n);
-    for (s = 0; s < n; s++) {
-        double a = 2.0 * M_PI * s / n, b = 2.0 * M_PI * (s + 1) / n, h = (b - a) / 3.0;
-        coaster_vec3 q[4];
-        q[0] = ring_at(a, 1.0), q[3] = ring_at(b, 1.0);
-        q[1] = vadd(q[0], vscale(ring_dir(a), (float)h)), q[2] = vsub(q[3], vscale(ring_dir(b), (float)h));
-        assert_int_equal(coaster_track_add_segment(tr, q, s == 0, 0.0f, NULL), COASTER_OK);
-        if (s == 0 || (s >= 40 && s <= 46) || (s >= 120 && s <= 125))
-            assert_int_equal(coaster_track_set_segment_bank(tr, s, 1, s == 0 ? 0.0f : s <= 46 ? 72.0f * (float)(s > 45 ? 5 : s - 40)
-                                                                                      : 360.0f - 72.0f * (float)(s - 120), NULL),
-                             COASTER_OK);
-    }
-    assert_int_equal(coaster_track_close(tr, NULL), COASTER_OK);
-    assert_int_equal(coaster_track_build(tr, NULL), COASTER_OK);
-}
-
 static void a_track_of_200_segments(void **state)
 {
     trip t;
     (void)state;
-    make_big_track(&orig);
+    make_big_track(&orig, 0);
     assert_int_equal(orig.count, 200);
     assert_true(coaster_track_length(&orig) > 1200.0f);
     round_trip("200 segs", &t);

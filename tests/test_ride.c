@@ -1,10 +1,11 @@
 /* test_ride.c - the three ride modes, g-forces, the clock, random tracks, morphing, editing. */
 #include "helpers.h"
 #include "report.h"
+#include "physics.h" /* COASTER_CLASSIC_START_STEP */
 
-static coaster_track tr, tr2;
+static coaster_track tr, tr2, probe;
 static coaster_ride ride;
-static coaster_morph morph;
+static coaster_morph morph, probe_morph;
 
 static int state_finite(const coaster_ride_state *s)
 {
@@ -69,7 +70,7 @@ static void frictionless_energy_conserved(void **state)
     assert_int_equal(coaster_ride_init(&ride, &tr, &d, NULL), COASTER_OK);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     e0 = s.kinetic + s.potential;
-    while (ride.laps_ < 100 && ticks < 10000000) {
+    while (coaster_ride_laps(&ride) < 100 && ticks < 10000000) {
         coaster_ride_tick(&ride, &tr, NULL);
         coaster_ride_query(&ride, &tr, 0, &s, NULL);
         ticks++;
@@ -77,7 +78,7 @@ static void frictionless_energy_conserved(void **state)
         worst = fmax(worst, fabs(s.kinetic + s.potential - e0) / e0);
         assert_true(state_finite(&s));
     }
-    assert_int_equal(ride.laps_, 100);
+    assert_int_equal(coaster_ride_laps(&ride), 100);
     assert_int_equal(lift_ticks, 0);
     assert_true(worst < 1e-3);
 }
@@ -103,7 +104,7 @@ static void friction_and_drag_only_lose_energy(void **state)
         coaster_ride_init(&ride, &tr, &d, NULL);
         coaster_ride_query(&ride, &tr, 0, &s, NULL);
         prev = s.kinetic + s.potential;
-        while (ride.laps_ < 20 && ticks++ < 120L * 1200 && !coaster_ride_valley(&ride, &v)) {
+        while (coaster_ride_laps(&ride) < 20 && ticks++ < 120L * 1200 && !coaster_ride_valley(&ride, &v)) {
             double e;
             coaster_ride_tick(&ride, &tr, NULL);
             coaster_ride_query(&ride, &tr, 0, &s, NULL);
@@ -113,7 +114,7 @@ static void friction_and_drag_only_lose_energy(void **state)
             prev = e;
         }
         if (pass == 3) {
-            assert_int_equal(ride.laps_, 20); /* the floor carried it */
+            assert_int_equal(coaster_ride_laps(&ride), 20); /* the floor carried it */
             assert_true(lifts > 0);
             continue;
         }
@@ -164,7 +165,7 @@ static void constant_speed_is_constant(void **state)
         assert_float_equal(dd, 12.0 / 120, 0.1 * 0.005);
         a = b;
     }
-    assert_true(ride.laps_ >= 3);
+    assert_true(coaster_ride_laps(&ride) >= 3);
 }
 
 static void g_forces(void **state)
@@ -241,17 +242,37 @@ static void classic_matches_report(void **state)
     d.mode = COASTER_MODE_CLASSIC;
     coaster_ride_init(&ride, &tr, &d, NULL);
     assert_float_equal(coaster_ride_tick_seconds(&ride), 1.0 / 60, 1e-12);
-    step = ride.step_;
-    for (tick = 0; tick < 60 * 240; tick++) {
-        coaster_point p;
-        int seg = ride.segment_, idx = (int)(ride.t_ * (COASTER_STEPS - 1));
-        coaster_track_point(&tr, seg, sample_t(&tr, idx), COASTER_POINT_ALL, &p, NULL);
-        step = report_check_slope(step, p.slope_k, dt);
-        coaster_ride_tick(&ride, &tr, NULL);
-        assert_float_equal(ride.step_, step, 1e-9);
+    step = COASTER_CLASSIC_START_STEP; /* physics.h: the step a classic ride starts with */
+    {
+        long banded = 0;
+        for (tick = 0; tick < 60 * 240; tick++) {
+            coaster_point p;
+            coaster_ride_state before = ride_now(&ride, &tr), after;
+            int seg = before.segment, idx = (int)(before.t * (COASTER_STEPS - 1));
+            float t;
+            coaster_track_point(&tr, seg, sample_t(&tr, idx), COASTER_POINT_ALL, &p, NULL);
+            step = report_check_slope(step, p.slope_k, dt);
+            coaster_ride_tick(&ride, &tr, NULL);
+            after = ride_now(&ride, &tr);
+            if (after.lift) { /* the bands would stall it: the floor speed moves it further than the step */
+                float moved = after.t - before.t + (float)((after.segment - before.segment + tr.count) % tr.count);
+                assert_true(moved >= step - 1e-9f);
+                continue;
+            }
+            /* the car moved by the step, to the bit: t carried over from one curve to the next */
+            assert_true(step >= 0.0f && step <= 1.0f);
+            t = before.t + step;
+            while (t >= 1.0f) t -= 1.0f, seg = (seg + 1) % tr.count;
+            if (after.segment != seg || !(after.t == t))
+                fail_msg("tick %d: at (%d, %.9g), the report's step %.9g leads to (%d, %.9g)", tick, after.segment,
+                         (double)after.t, (double)step, seg, (double)t);
+            banded++;
+        }
+        print_message("classic: %ld of %d ticks moved by the bands' step\n", banded, 60 * 240);
+        assert_true(banded > 60 * 120);
     }
     /* and it gets round: laps on the default track */
-    assert_true(ride.laps_ >= 3);
+    assert_true(coaster_ride_laps(&ride) >= 3);
 }
 
 static void clock_is_frame_rate_independent(void **state)
@@ -273,10 +294,12 @@ static void clock_is_frame_rate_independent(void **state)
             coaster_ride_init(&ride, &tr, &d, NULL);
             for (f = 0; f < frames; f++) coaster_ride_advance(&ride, &tr, 1.0 / rates[i], &alpha, NULL);
             if (i < 3) {
-                assert_int_equal(ride.ticks_, ref.ticks_);
-                assert_memory_equal(&ride.distance_, &ref.distance_, sizeof ride.distance_);
-                assert_memory_equal(&ride.speed_, &ref.speed_, sizeof ride.speed_);
-                assert_int_equal(ride.laps_, ref.laps_);
+                float da = ride_distance(&ride, &tr), db = ride_distance(&ref, &tr);
+                float va = coaster_ride_speed(&ride), vb = coaster_ride_speed(&ref);
+                assert_true(coaster_ride_time(&ride) == coaster_ride_time(&ref)); /* the same ticks run */
+                assert_memory_equal(&da, &db, sizeof da);
+                assert_memory_equal(&va, &vb, sizeof va);
+                assert_int_equal(coaster_ride_laps(&ride), coaster_ride_laps(&ref));
             }
             assert_true(alpha >= 0 && alpha < 1);
         }
@@ -317,7 +340,7 @@ static void vertical_loop_is_finite(void **state)
             gmax = fmaxf(gmax, s.g_vert);
         }
         /* classic rides this curve (not the default one) at constant velocity */
-        if (mode != COASTER_MODE_PHYSICS) assert_true(ride.laps_ >= 1);
+        if (mode != COASTER_MODE_PHYSICS) assert_true(coaster_ride_laps(&ride) >= 1);
         if (mode == COASTER_MODE_PHYSICS) assert_true(gmax > 2.0f); /* the loop's bottom presses */
     }
 }
@@ -347,13 +370,13 @@ static void slow_loop_valleys(void **state)
     assert_true(coaster_ride_valley(&ride, &v));
     assert_true(v.rolled_back);
     assert_true(v.back_time > 0.5 && v.back_time < 5.0);
-    assert_int_equal(ride.laps_, 0);
+    assert_int_equal(coaster_ride_laps(&ride), 0);
     assert_true(inverted < 120); /* never carried round upside down */
     d.min_speed = 1.5f; /* the old hidden motor, on request */
     coaster_ride_init(&ride, &tr, &d, NULL);
     coaster_ride_advance(&ride, &tr, 60.0, NULL, NULL);
     assert_false(coaster_ride_valley(&ride, NULL));
-    assert_true(ride.laps_ >= 1);
+    assert_true(coaster_ride_laps(&ride) >= 1);
 }
 
 static void random_tracks(void **state)
@@ -394,7 +417,7 @@ static void random_tracks(void **state)
         assert_float_equal(tr.cp[i][3].y, top, 0); /* the lift climbs to the highest point */
         coaster_ride_init(&ride, &tr, &d, NULL);
         coaster_ride_advance(&ride, &tr, 180.0, NULL, NULL);
-        if (ride.laps_ < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride.distance_, coaster_track_length(&tr));
+        if (coaster_ride_laps(&ride) < 1) fail_msg("seed %d: no lap in 180 s (at %.1f of %.1f m)", (int)seed, ride_distance(&ride, &tr), coaster_track_length(&tr));
     }
 }
 
@@ -423,9 +446,16 @@ static void morph_storm_stays_finite_and_smooth(void **state)
         track_new(&tr2, 0);
         assert_int_equal(coaster_track_random(&tr2, (uint64_t)m * 7919u + 1u, NULL), COASTER_OK);
         assert_int_equal(morph_start(&morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
-        assert_int_equal(morph.count_, tr.count > tr2.count ? tr.count : tr2.count);
-        assert_true(morph.count_ <= TEST_DEFAULT_SEGMENTS);
-        memcpy(before, morph.from_.cp, sizeof before[0] * (size_t)morph.count_);
+        { /* the shape it starts from: the same morph on a copy, advanced by no time (lerp 0: exactly its "from" side) */
+            int probe_done = 1;
+            track_dup(&probe, &tr);
+            assert_int_equal(morph_start(&probe_morph, &tr, &tr2, 0.25f, NULL), COASTER_OK);
+            assert_int_equal(coaster_morph_advance(&probe_morph, &probe, 0.0f, &probe_done, NULL), COASTER_OK);
+            assert_true(!probe_done && coaster_morph_active(&probe_morph));
+            assert_int_equal(probe.count, tr.count > tr2.count ? tr.count : tr2.count);
+            assert_true(probe.count <= TEST_DEFAULT_SEGMENTS);
+            memcpy(before, probe.cp, sizeof before[0] * (size_t)probe.count);
+        }
         for (f = 0, done = 0; !done; f++) {
             assert_int_equal(coaster_morph_advance(&morph, &tr, 1.0f / 60, &done, NULL), COASTER_OK);
             coaster_ride_advance(&ride, &tr, 1.0 / 60, NULL, NULL);
@@ -488,14 +518,14 @@ static void editing_while_riding(void **state)
     load_default(&tr);
     coaster_ride_init(&ride, &tr, &d, NULL);
     coaster_ride_advance(&ride, &tr, 8.0, NULL, NULL);
-    frac = ride.distance_ / coaster_track_length(&tr);
+    frac = ride_distance(&ride, &tr) / coaster_track_length(&tr);
     p = tr.cp[1][2];
     p.y += 3;
     assert_int_equal(coaster_track_move_point(&tr, 1, 2, p, COASTER_MOVE_MIRROR, NULL), COASTER_OK);
     coaster_ride_advance(&ride, &tr, 1.0 / 120, NULL, NULL);
     coaster_ride_query(&ride, &tr, 0, &s, NULL);
     assert_true(state_finite(&s));
-    assert_float_equal(ride.distance_ / coaster_track_length(&tr), frac, 0.01);
+    assert_float_equal(ride_distance(&ride, &tr) / coaster_track_length(&tr), frac, 0.01);
 }
 
 int main(void)

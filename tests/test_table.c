@@ -367,13 +367,13 @@ static void broken_mark_is_refused(void **state)
     coaster_status st;
     (void)state;
     load_default(&tr);
-    tr.magic_ ^= 0x100u; /* on purpose: a private field */
+    tr.magic_ ^= 0x100u; /* corrupt: on purpose */ /* the set-up mark */
     assert_int_equal(coaster_track_point(&tr, 0, 0.5f, COASTER_POINT_FAST, &o, &st), COASTER_EINVAL);
     assert_int_equal(st.code, COASTER_EINVAL);
     assert_true(st.message[0] != '\0');
     assert_int_equal(coaster_track_point(&tr, COASTER_BY_DISTANCE, 1.0f, 0, &o, NULL), COASTER_EINVAL);
     assert_int_equal(coaster_ride_init(&ride, &tr, NULL, NULL), COASTER_EINVAL);
-    tr.magic_ ^= 0x100u;
+    tr.magic_ ^= 0x100u; /* corrupt: on purpose */ /* mended */
     assert_int_equal(coaster_track_point(&tr, 0, 0.5f, COASTER_POINT_FAST, &o, NULL), COASTER_OK);
     assert_int_equal(coaster_ride_init(&ride, &tr, NULL, NULL), COASTER_OK);
 }

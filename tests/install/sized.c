@@ -1,6 +1,7 @@
 /* Built by `make check-install` against the installed library: a track sized at compile time for
  * static storage (COASTER_TRACK_BYTES, 100 steps: not the default) rides, and memory one byte short
- * is refused with COASTER_ESPACE and a message that names the bytes needed. */
+ * is refused with COASTER_ESPACE and a message that names the bytes needed; a segment more than it
+ * holds is refused with COASTER_ECAPACITY. */
 #include <coaster.h>
 #include <stdio.h>
 #include <string.h>
@@ -28,7 +29,9 @@ int main(void)
     coaster_track_close(&track, NULL);
     if (coaster_track_build(&track, &st) != COASTER_OK) return 6;
     if (coaster_track_table(&track, 1, &tab, &st) != COASTER_OK || tab.count != STEPS) return 7;
-    if (coaster_track_parse(&track, "more", text, 24, &st) != COASTER_OK) return 8; /* a third segment's first points */
     printf("%d segments of %d steps, %.1f m\n", track.count, tab.count, (double)coaster_track_length(&track));
+    /* a third segment does not fit: refused, the track as it was */
+    if (coaster_track_parse(&track, "more", text, 29, &st) != COASTER_ECAPACITY || track.count != SEGMENTS) return 8;
+    printf("a third segment: %s\n", st.message);
     return 0;
 }

@@ -110,12 +110,15 @@ BENCH_NOINLINE void build_ours(void)
     coaster_track_build(&track, NULL);
     sink = coaster_track_length(&track);
 }
-/* The report's bare point loop (tests/report.h ComputeBezier) over the same samples. */
+/* The report's bare point loop (tests/report.h ComputeBezier) over the same samples, from the
+ * segment's control points in its own array, as the report kept them (through the track's pointer
+ * the compiler would reload them each sample: the stores might alias them). */
 BENCH_NOINLINE void report_decasteljau(void)
 {
     int s, i;
     for (s = 0; s < track.count; s++) {
-        const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
+        GLfloatPoint p[4];
+        memcpy(p, track.cp[s], sizeof p);
         for (i = 0; i < BASE_STEPS; i++)
             ComputeBezier(&out_pts[s][i], &p[0], &p[1], &p[2], &p[3], (float)i / (float)(BASE_STEPS - 1));
     }
@@ -125,7 +128,8 @@ BENCH_NOINLINE void report_bernstein(void)
 {
     int s, i;
     for (s = 0; s < track.count; s++) {
-        const GLfloatPoint *p = (const GLfloatPoint *)track.cp[s];
+        GLfloatPoint p[4];
+        memcpy(p, track.cp[s], sizeof p);
         for (i = 0; i < BASE_STEPS; i++) out_pts[s][i] = PointOnSpline(p, (float)i / (float)(BASE_STEPS - 1));
     }
     sink = out_pts[track.count - 1][BASE_STEPS - 1].x;
