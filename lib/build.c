@@ -64,9 +64,11 @@ static inline void widen_run(const float *x, const float *y, const float *z, int
 static void widen(coaster_track *tr, int s, int32_t b[6])
 {
     const float *x = coaster_priv_pos(tr, s, 0), *y = coaster_priv_pos(tr, s, 1), *z = coaster_priv_pos(tr, s, 2);
-    int i, n = tr->steps_;
-    for (i = 0; i + 200 <= n; i += 200) widen_run(x, y, z, i, 200, b); /* 1000 = 5 x 200 */
+    int i = 0, n = tr->steps_;
+#ifndef __OPTIMIZE_SIZE__ /* -Os (a firmware): one loop, the smallest code; the same box */
+    for (; i + 200 <= n; i += 200) widen_run(x, y, z, i, 200, b); /* 1000 = 5 x 200 */
     for (; i + 8 <= n; i += 8) widen_run(x, y, z, i, 8, b);
+#endif
     widen_run(x, y, z, i, n - i, b);
 }
 

@@ -67,8 +67,11 @@ static int points(const vec3 *c, int n, const float *restrict tt, float *restric
         q.e[k] = q.a[k] - 2.0f * q.b[k] + q.c[k];
         q.f[k] = q.b[k] - 2.0f * q.c[k] + q.d[k] - q.e[k];
     }
-    for (i = 0; i + 200 <= n; i += 200) bad |= point_run(&q, i, 200, tt, x, y, z, tx, ty, tz, arc, g); /* 1000 = 5 x 200 */
+    i = 0;
+#ifndef __OPTIMIZE_SIZE__ /* -Os (a firmware): one loop, the smallest code; the same values */
+    for (; i + 200 <= n; i += 200) bad |= point_run(&q, i, 200, tt, x, y, z, tx, ty, tz, arc, g); /* 1000 = 5 x 200 */
     for (; i + 8 <= n; i += 8) bad |= point_run(&q, i, 8, tt, x, y, z, tx, ty, tz, arc, g);
+#endif
     return bad | point_run(&q, i, n - i, tt, x, y, z, tx, ty, tz, arc, g);
 }
 
@@ -128,9 +131,12 @@ static void integrate_arc(float *restrict arc, const float *restrict g, int n)
 void coaster_priv_sample_ts(float *tt, int steps)
 {
     const float last = (float)(steps - 1);
-    int i, k;
-    for (i = 0; i + 8 <= steps; i += 8) /* blocks of a known count: vectorised at -O2 */
+    int i = 0;
+#ifndef __OPTIMIZE_SIZE__
+    int k;
+    for (; i + 8 <= steps; i += 8) /* blocks of a known count: vectorised at -O2 */
         for (k = 0; k < 8; k++) tt[i + k] = (float)(i + k) / last; /* the report's t, exactly */
+#endif
     for (; i < steps; i++) tt[i] = (float)i / last;
 }
 
