@@ -49,8 +49,10 @@ static coaster_track track;
 static const coaster_track_desc desc = {FW_SEGMENTS, FW_STEPS, 2};
 static unsigned char mem[COASTER_TRACK_BYTES(FW_SEGMENTS, FW_STEPS, 2)];
 #else
-static const coaster_track_desc desc = FW_TRACK_DESC;
-static unsigned char mem[FW_TRACK_BYTES];
+/* Linked to be measured, not run (below): the fewest steps and keys, so that with the meter it fits
+ * the micro:bit's RAM beside its stack (the sizes change no code linked). */
+static const coaster_track_desc desc = {FW_SEGMENTS, 2, 2};
+static unsigned char mem[COASTER_TRACK_BYTES(FW_SEGMENTS, 2, 2)];
 #endif
 
 /* Builds only the tables when the firmware rides for speed alone (no frame code linked). */
