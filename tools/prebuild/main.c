@@ -198,7 +198,7 @@ static void load_or_die(int n, char **files, const config *c)
 {
     coaster_status st;
     char err[4200];
-    int *first = malloc((size_t)n * sizeof *first); /* never freed: cli_die below leaves nothing to free */
+    int *first = malloc((size_t)n * sizeof *first); /* cli_die below exits; the end frees it */
     int i, f = 0, cap = FIRST_SEGMENTS;
     if (!first) cli_die(EXIT_RUNTIME, "no memory for %d track files", n);
     size_track_or_die(c, cap, 0);
@@ -221,6 +221,7 @@ static void load_or_die(int n, char **files, const config *c)
             if (first[i] <= (st.segment < 0 ? 0 : st.segment)) f = i;
         cli_die(EXIT_USAGE, "%s:%d: %s", files[f], st.line > 0 ? st.line : 1, st.message + st.what);
     }
+    free(first);
 }
 
 /* A caught signal: the temporary goes (unlink is async-signal-safe), the old output stays as
