@@ -95,6 +95,14 @@ def test_the_frames_are_the_pictures():
     assert top[2] > top[1] > top[0] and bottom[1] > bottom[0] and bottom[1] > bottom[2], (top, bottom)
 
 
+def without_progress(r):
+    """r with coaster-render's progress lines taken out of its stderr: they appear once a sequence
+    looks like more than a second's work, which on a busy machine (or under ASan) even a short one
+    does; what is checked is the error line."""
+    keep = [l for l in r.stderr.splitlines(True) if not re.match(r"coaster-render: (frame \d+ of \d+, [\d.]+ s left|\d+ frames in [\d.]+ s)$", l.strip())]
+    return subprocess.CompletedProcess(r.args, r.returncode, r.stdout, "".join(keep))
+
+
 def test_a_failing_ffmpeg_keeps_the_old_file():  # (a fake ffmpeg: no need of the real one)
     d = tmpdir()
     out = os.path.join(d, "out.mp4")
@@ -103,7 +111,7 @@ def test_a_failing_ffmpeg_keeps_the_old_file():  # (a fake ffmpeg: no need of th
     # one that stops reading early, one that writes part of a file and fails at the end
     for body in ("head -c 100000 >/dev/null\nexit 1\n",
                  'for a; do last=$a; done\necho partial > "$last"\ncat >/dev/null\nexit 3\n'):
-        r = run([RENDER, "--video", out, *SMALL], env=fake_ffmpeg(d, body))
+        r = without_progress(run([RENDER, "--video", out, *SMALL], env=fake_ffmpeg(d, body)))
         one_line_error(r, 1, "--video", "ffmpeg failed", "as it was")
         with open(out, "rb") as f:
             assert f.read() == b"the old video\x00\xff"
