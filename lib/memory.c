@@ -40,8 +40,10 @@ static size_t lay_out(coaster_track *t, unsigned char *m, const coaster_track_de
     size_t i, at = 0, n = (size_t)d->segments, steps = (size_t)d->steps, keys = (size_t)d->frame_keys;
     for (i = 0; i < sizeof parts / sizeof parts[0]; i++) {
         const part *p = &parts[i];
-        unsigned char *here = m + at;
-        if (t) memcpy((unsigned char *)t + p->at, &here, sizeof here);
+        if (t) { /* (no arithmetic on m when only counting: it is NULL then) */
+            unsigned char *here = m + at;
+            memcpy((unsigned char *)t + p->at, &here, sizeof here);
+        }
         at += COASTER_PRIV_A16(p->one + n * (p->seg + steps * p->sample + keys * p->key));
     }
     if (t) t->work_ = (float *)(void *)(m + at);
